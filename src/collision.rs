@@ -1,0 +1,253 @@
+//! Exact robot-versus-world queries on primitives, calling parry's per-pair
+//! GJK routines directly: with a few dozen shapes this beat parry's
+//! `Compound` and its dynamic dispatch by about 2× (measured for the SM-465).
+
+use nalgebra::{Isometry3, Point3};
+use parry3d::bounding_volume::{Aabb, BoundingVolume};
+use parry3d::math::{Pose, Vector};
+use parry3d::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
+use parry3d::query::details::intersection_test_support_map_support_map_with_params;
+use parry3d::shape::{Ball, Cuboid, Cylinder, SupportMap};
+
+use crate::error::ModelError;
+use crate::geometry::Geometry;
+use crate::math::{aabb_from_parry, to_parry};
+use crate::robot::RigidBodyTree;
+
+/// A convex primitive as parry holds it.
+#[derive(Debug, Clone, Copy)]
+pub enum Primitive {
+    Cuboid(Cuboid),
+    /// Parry cylinders run along local y; the URDF-z to parry-y turn lives in
+    /// the shape's pose (see [`Primitive::from_geometry`]).
+    Cylinder(Cylinder),
+    Ball(Ball),
+}
+
+/// Expands `$body` once per pair of concrete shape types, so every GJK call
+/// is monomorphised instead of going through `dyn SupportMap`.
+macro_rules! with_pair {
+    ($a:expr, $b:expr, |$g1:ident, $g2:ident| $body:expr) => {
+        match ($a, $b) {
+            (Primitive::Cuboid($g1), Primitive::Cuboid($g2)) => $body,
+            (Primitive::Cuboid($g1), Primitive::Cylinder($g2)) => $body,
+            (Primitive::Cuboid($g1), Primitive::Ball($g2)) => $body,
+            (Primitive::Cylinder($g1), Primitive::Cuboid($g2)) => $body,
+            (Primitive::Cylinder($g1), Primitive::Cylinder($g2)) => $body,
+            (Primitive::Cylinder($g1), Primitive::Ball($g2)) => $body,
+            (Primitive::Ball($g1), Primitive::Cuboid($g2)) => $body,
+            (Primitive::Ball($g1), Primitive::Cylinder($g2)) => $body,
+            (Primitive::Ball($g1), Primitive::Ball($g2)) => $body,
+        }
+    };
+}
+
+impl Primitive {
+    /// The parry shape for a URDF geometry, and the pose correction to
+    /// compose after the URDF shape pose. `None` for meshes.
+    pub fn from_geometry(g: &Geometry) -> Option<(Primitive, Isometry3<f64>)> {
+        match g {
+            Geometry::Box { size } => Some((
+                Primitive::Cuboid(Cuboid::new(Vector::new(
+                    (size.x / 2.0) as f32,
+                    (size.y / 2.0) as f32,
+                    (size.z / 2.0) as f32,
+                ))),
+                Isometry3::identity(),
+            )),
+            Geometry::Cylinder { radius, length } => Some((
+                Primitive::Cylinder(Cylinder::new((length / 2.0) as f32, *radius as f32)),
+                // Rx(+90°) maps parry's y axis onto URDF's z axis.
+                Isometry3::rotation(nalgebra::Vector3::x() * std::f64::consts::FRAC_PI_2),
+            )),
+            Geometry::Sphere { radius } => Some((Primitive::Ball(Ball::new(*radius as f32)), Isometry3::identity())),
+            Geometry::Mesh { .. } => None,
+        }
+    }
+
+    pub fn aabb(&self, pose: &Pose) -> Aabb {
+        match self {
+            Primitive::Cuboid(s) => s.aabb(pose),
+            Primitive::Cylinder(s) => s.aabb(pose),
+            Primitive::Ball(s) => s.aabb(pose),
+        }
+    }
+}
+
+/// Reusable per-query scratch (the `Data` half of a model/data split).
+#[derive(Debug, Default)]
+pub struct QueryScratch {
+    poses: Vec<Pose>,
+    aabbs: Vec<Aabb>,
+    pairs: Vec<(f32, u32, u32)>,
+    candidates: Vec<u32>,
+    simplex: Option<VoronoiSimplex>,
+}
+
+impl QueryScratch {
+    pub fn new() -> Self {
+        Self::default()
+    }
+}
+
+/// Do two placed primitives overlap (touching counts)?
+pub fn intersects(a: &Primitive, pa: &Pose, b: &Primitive, pb: &Pose, simplex: &mut VoronoiSimplex) -> bool {
+    let pos12 = pa.inv_mul(pb);
+    with_pair!(a, b, |g1, g2| {
+        let dir = initial_dir(&pos12);
+        simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, dir));
+        intersection_test_support_map_support_map_with_params(&pos12, g1, g2, simplex, Some(dir)).0
+    })
+}
+
+/// A lower bound on the distance between two placed primitives (tight to
+/// f32 rounding when GJK converges): 0 when they touch or overlap, and `cap`
+/// whenever the distance is at least `cap` (GJK stops early).
+pub fn distance_capped(a: &Primitive, pa: &Pose, b: &Primitive, pb: &Pose, cap: f32, simplex: &mut VoronoiSimplex) -> f32 {
+    let pos12 = pa.inv_mul(pb);
+    with_pair!(a, b, |g1, g2| {
+        let dir = initial_dir(&pos12);
+        simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, dir));
+        match gjk::closest_points(&pos12, g1, g2, cap, true, simplex) {
+            GJKResult::Intersection => 0.0,
+            // GJK's witness distance is an upper bound, off by up to ~0.2 %
+            // in f32 here; the separating-axis bound along its direction is
+            // a proven lower bound, and tight when the direction is right.
+            GJKResult::ClosestPoints(p1, p2, dir) => {
+                let lower = dir.dot(g2.support_point(&pos12, -dir)) - dir.dot(g1.local_support_point(dir));
+                lower.clamp(0.0, (p2 - p1).length()).min(cap)
+            }
+            GJKResult::Proximity(_) | GJKResult::NoIntersection(_) => cap,
+        }
+    })
+}
+
+fn initial_dir(pos12: &Pose) -> Vector {
+    let d = -pos12.translation;
+    d.try_normalize().unwrap_or(Vector::X)
+}
+
+/// Lower bound on the distance between anything inside two boxes.
+pub fn aabb_distance(a: &Aabb, b: &Aabb) -> f32 {
+    let gap = (a.mins - b.maxs).max(b.mins - a.maxs).max(Vector::ZERO);
+    gap.length()
+}
+
+/// One collision shape of the robot, posed relative to the root link.
+#[derive(Debug, Clone)]
+pub struct PartShape {
+    /// Name of the body (link) the shape belongs to.
+    pub link: String,
+    pub primitive: Primitive,
+    /// Pose in the root-link frame, parry convention (cylinder along y).
+    pub pose: Pose,
+}
+
+/// The robot as one rigid part: its collision shapes at a fixed joint
+/// configuration, relative to the root link. Immutable and shareable.
+#[derive(Debug, Clone)]
+pub struct RigidPart {
+    shapes: Vec<PartShape>,
+    /// Centre of the shapes' bounding box in the root-link frame.
+    centre: Point3<f64>,
+    /// Largest distance from the centre to any point of the part.
+    radius: f64,
+    /// Bounding box in the root-link frame.
+    bounds: (Point3<f64>, Point3<f64>),
+}
+
+impl RigidPart {
+    /// Collision shapes of `tree` at configuration `q`; meshes are an error
+    /// naming the link and file, until mesh support arrives.
+    pub fn new(tree: &RigidBodyTree, q: &[f64]) -> Result<Self, ModelError> {
+        let mut poses = Vec::new();
+        tree.body_poses(&Isometry3::identity(), q, &mut poses)?;
+        let mut shapes = Vec::new();
+        for spec in tree.collisions() {
+            let link = tree.bodies()[spec.body].name.clone();
+            let Some((primitive, fix)) = Primitive::from_geometry(&spec.geometry) else {
+                let Geometry::Mesh { filename, .. } = &spec.geometry else { unreachable!() };
+                return Err(ModelError::MeshUnsupported {
+                    path: tree.source().to_path_buf(),
+                    link,
+                    filename: filename.clone(),
+                });
+            };
+            let pose = to_parry(&(poses[spec.body] * spec.origin * fix));
+            shapes.push(PartShape { link, primitive, pose });
+        }
+        if shapes.is_empty() {
+            return Err(ModelError::NoCollisionGeometry { path: tree.source().to_path_buf() });
+        }
+        let mut aabb = shapes[0].primitive.aabb(&shapes[0].pose);
+        for s in &shapes[1..] {
+            aabb.merge(&s.primitive.aabb(&s.pose));
+        }
+        let (lo, hi) = aabb_from_parry(&aabb);
+        let centre = nalgebra::center(&lo, &hi);
+        let c = to_parry(&Isometry3::translation(centre.x, centre.y, centre.z)).translation;
+        let radius = shapes
+            .iter()
+            .map(|s| bounding_radius(&s.primitive, &s.pose, c))
+            .fold(0.0_f32, f32::max) as f64;
+        Ok(RigidPart { shapes, centre, radius, bounds: (lo, hi) })
+    }
+
+    pub fn shapes(&self) -> &[PartShape] {
+        &self.shapes
+    }
+
+    pub fn centre(&self) -> Point3<f64> {
+        self.centre
+    }
+
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Bounding box in the root-link frame (min, max).
+    pub fn local_bounds(&self) -> (Point3<f64>, Point3<f64>) {
+        self.bounds
+    }
+
+    /// World bounding box of the part at a root-link pose.
+    pub fn world_aabb(&self, base: &Isometry3<f64>) -> Aabb {
+        let b = to_parry(base);
+        let mut aabb = Aabb::new_invalid();
+        for s in &self.shapes {
+            aabb.merge(&s.primitive.aabb(&(b * s.pose)));
+        }
+        aabb
+    }
+
+    /// Fills the scratch with world poses and boxes of every shape.
+    pub(crate) fn place(&self, base: &Isometry3<f64>, scratch: &mut QueryScratch) {
+        let b = to_parry(base);
+        scratch.poses.clear();
+        scratch.aabbs.clear();
+        for s in &self.shapes {
+            let p = b * s.pose;
+            scratch.aabbs.push(s.primitive.aabb(&p));
+            scratch.poses.push(p);
+        }
+    }
+}
+
+/// Upper bound of |x − c| over the shape, conservative (bounding sphere of
+/// each primitive about its own centre, plus the centre offset).
+fn bounding_radius(p: &Primitive, pose: &Pose, c: Vector) -> f32 {
+    let own = match p {
+        Primitive::Cuboid(s) => s.half_extents.length(),
+        Primitive::Cylinder(s) => (s.radius * s.radius + s.half_height * s.half_height).sqrt(),
+        Primitive::Ball(s) => s.radius,
+    };
+    (pose.translation - c).length() + own
+}
+
+impl QueryScratch {
+    pub(crate) fn split(&mut self) -> (&[Pose], &[Aabb], &mut Vec<(f32, u32, u32)>, &mut Vec<u32>, &mut VoronoiSimplex) {
+        let simplex = self.simplex.get_or_insert_with(VoronoiSimplex::new);
+        (&self.poses, &self.aabbs, &mut self.pairs, &mut self.candidates, simplex)
+    }
+}
+

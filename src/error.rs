@@ -1,0 +1,132 @@
+//! Typed errors of the library. Every message names the file (or flag) and
+//! the element that is wrong, so the binary can print it as one line.
+
+use std::path::PathBuf;
+
+use thiserror::Error;
+
+/// Why a URDF file could not be turned into a [`crate::robot::RigidBodyTree`].
+#[derive(Debug, Error)]
+pub enum UrdfError {
+    #[error("{path}: cannot read file: {source}", path = .path.display())]
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{path}: malformed URDF: {message}", path = .path.display())]
+    Parse { path: PathBuf, message: String },
+    #[error("{path}: robot has no <link> elements", path = .path.display())]
+    NoLinks { path: PathBuf },
+    #[error("{path}: duplicate link name '{name}'", path = .path.display())]
+    DuplicateLink { path: PathBuf, name: String },
+    #[error("{path}: duplicate joint name '{name}'", path = .path.display())]
+    DuplicateJoint { path: PathBuf, name: String },
+    #[error("{path}: joint '{joint}' names parent link '{link}', which does not exist", path = .path.display())]
+    MissingParent {
+        path: PathBuf,
+        joint: String,
+        link: String,
+    },
+    #[error("{path}: joint '{joint}' names child link '{link}', which does not exist", path = .path.display())]
+    MissingChild {
+        path: PathBuf,
+        joint: String,
+        link: String,
+    },
+    #[error("{path}: link '{link}' has two parents (joints '{first}' and '{second}')", path = .path.display())]
+    TwoParents {
+        path: PathBuf,
+        link: String,
+        first: String,
+        second: String,
+    },
+    #[error("{path}: more than one root link: {}", .roots.join(", "), path = .path.display())]
+    MultipleRoots { path: PathBuf, roots: Vec<String> },
+    #[error("{path}: no root link: every link has a parent", path = .path.display())]
+    NoRoot { path: PathBuf },
+    #[error("{path}: joints form a cycle through links {}", .links.join(", "), path = .path.display())]
+    Cycle { path: PathBuf, links: Vec<String> },
+    #[error("{path}: joint '{joint}' mimics joint '{target}', which does not exist", path = .path.display())]
+    MimicMissing {
+        path: PathBuf,
+        joint: String,
+        target: String,
+    },
+    #[error("{path}: joint '{joint}' mimics joint '{target}', which is itself a mimic or not movable", path = .path.display())]
+    MimicChain {
+        path: PathBuf,
+        joint: String,
+        target: String,
+    },
+    #[error("{path}: link '{link}': {what} must be positive and finite, got {value}", path = .path.display())]
+    BadDimension {
+        path: PathBuf,
+        link: String,
+        what: String,
+        value: f64,
+    },
+    #[error("{path}: {element}: {what} is not finite", path = .path.display())]
+    NonFinite {
+        path: PathBuf,
+        element: String,
+        what: String,
+    },
+    #[error("{path}: joint '{joint}' has a zero-length axis", path = .path.display())]
+    ZeroAxis { path: PathBuf, joint: String },
+    #[error("{path}: joint '{joint}' has lower limit {lower} above upper limit {upper}", path = .path.display())]
+    BadLimits {
+        path: PathBuf,
+        joint: String,
+        lower: f64,
+        upper: f64,
+    },
+    #[error("{path}: joint '{joint}' is of type {kind}, which is unsupported (use fixed, revolute, continuous or prismatic)", path = .path.display())]
+    UnsupportedJoint {
+        path: PathBuf,
+        joint: String,
+        kind: String,
+    },
+    #[error("{path}: link '{link}': {kind} geometry is unsupported (use box, cylinder, sphere or mesh)", path = .path.display())]
+    UnsupportedGeometry {
+        path: PathBuf,
+        link: String,
+        kind: String,
+    },
+}
+
+/// Errors of joint configurations and collision-geometry building.
+#[derive(Debug, Error)]
+pub enum ModelError {
+    #[error("unknown joint '{name}' (movable joints: {})", .known.join(", "))]
+    UnknownJoint { name: String, known: Vec<String> },
+    #[error("joint '{name}' is a mimic joint; set the joint it follows instead")]
+    MimicJointSet { name: String },
+    #[error("joint '{name}' value {value} is outside its limits [{lower}, {upper}]")]
+    OutOfLimits {
+        name: String,
+        value: f64,
+        lower: f64,
+        upper: f64,
+    },
+    #[error("joint '{name}' value {value} is not finite")]
+    NonFiniteJoint { name: String, value: f64 },
+    #[error("configuration has {got} values, the robot has {expected} movable joints")]
+    ConfigLength { expected: usize, got: usize },
+    #[error("{path}: link '{link}' has mesh collision geometry '{filename}': meshes are not supported for collision checking yet", path = .path.display())]
+    MeshUnsupported {
+        path: PathBuf,
+        link: String,
+        filename: String,
+    },
+    #[error("{path}: the robot has no collision geometry", path = .path.display())]
+    NoCollisionGeometry { path: PathBuf },
+}
+
+/// Any error of loading a model for collision queries.
+#[derive(Debug, Error)]
+pub enum LoadError {
+    #[error(transparent)]
+    Urdf(#[from] UrdfError),
+    #[error(transparent)]
+    Model(#[from] ModelError),
+}

@@ -1,0 +1,13 @@
+//! rrt-planner: motion planning for rigid parts loaded from URDF.
+//!
+//! The pieces, as OMPL separates them: a [`robot::RigidBodyTree`] and a
+//! [`world::World`] (the model, immutable and shareable), collision queries
+//! in [`collision`], and (in later modules) the state space, validity and
+//! motion checking, and the planners.
+
+pub mod collision;
+pub mod error;
+pub mod geometry;
+pub mod math;
+pub mod robot;
+pub mod world;

@@ -1,0 +1,183 @@
+//! The static world: every collision shape of a world URDF at its home
+//! configuration, in world coordinates, with a broad phase.
+
+use std::path::Path;
+
+use nalgebra::{Isometry3, Point3};
+use parry3d::bounding_volume::{Aabb, BoundingVolume};
+use parry3d::math::Pose;
+use parry3d::partitioning::{Bvh, BvhBuildStrategy};
+
+use crate::collision::{QueryScratch, RigidPart, aabb_distance, distance_capped, intersects};
+use crate::error::LoadError;
+use crate::math::aabb_from_parry;
+use crate::robot::RigidBodyTree;
+
+/// Above this many shapes the world gets a BVH; below it a flat loop with an
+/// AABB pre-filter is faster (measured on the 26-shape SM-465 case).
+pub const BVH_MIN_SHAPES: usize = 64;
+
+/// One world shape, placed.
+#[derive(Debug, Clone)]
+pub struct WorldShape {
+    pub link: String,
+    pub primitive: crate::collision::Primitive,
+    pub pose: Pose,
+    pub aabb: Aabb,
+}
+
+enum BroadPhase {
+    Flat,
+    Bvh(Bvh),
+}
+
+/// The world model: immutable once built, shareable across threads.
+pub struct World {
+    tree: RigidBodyTree,
+    shapes: Vec<WorldShape>,
+    aabb: Aabb,
+    broad: BroadPhase,
+}
+
+impl std::fmt::Debug for World {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("World")
+            .field("source", &self.tree.source())
+            .field("shapes", &self.shapes.len())
+            .finish()
+    }
+}
+
+impl World {
+    pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, LoadError> {
+        let tree = RigidBodyTree::from_urdf_file(path)?;
+        Self::from_tree(tree)
+    }
+
+    /// The world at its home configuration with its root at the origin.
+    pub fn from_tree(tree: RigidBodyTree) -> Result<Self, LoadError> {
+        let part = RigidPart::new(&tree, &tree.home())?;
+        let shapes: Vec<WorldShape> = part
+            .shapes()
+            .iter()
+            .map(|s| WorldShape {
+                link: s.link.clone(),
+                primitive: s.primitive,
+                pose: s.pose,
+                aabb: s.primitive.aabb(&s.pose),
+            })
+            .collect();
+        let mut aabb = shapes[0].aabb;
+        for s in &shapes[1..] {
+            aabb.merge(&s.aabb);
+        }
+        // The one place the broad phase is chosen.
+        let broad = if shapes.len() >= BVH_MIN_SHAPES {
+            let leaves: Vec<Aabb> = shapes.iter().map(|s| s.aabb).collect();
+            BroadPhase::Bvh(Bvh::from_leaves(BvhBuildStrategy::default(), &leaves))
+        } else {
+            BroadPhase::Flat
+        };
+        Ok(World { tree, shapes, aabb, broad })
+    }
+
+    pub fn tree(&self) -> &RigidBodyTree {
+        &self.tree
+    }
+
+    pub fn shapes(&self) -> &[WorldShape] {
+        &self.shapes
+    }
+
+    /// World bounding box (min, max).
+    pub fn bounds(&self) -> (Point3<f64>, Point3<f64>) {
+        aabb_from_parry(&self.aabb)
+    }
+
+    pub fn uses_bvh(&self) -> bool {
+        matches!(self.broad, BroadPhase::Bvh(_))
+    }
+
+    /// Calls `f` with every world shape whose box meets `aabb`, until `f`
+    /// returns true; returns whether it did.
+    #[inline]
+    fn any_candidate(&self, aabb: &Aabb, mut f: impl FnMut(usize) -> bool) -> bool {
+        match &self.broad {
+            BroadPhase::Flat => (0..self.shapes.len()).any(|j| self.shapes[j].aabb.intersects(aabb) && f(j)),
+            BroadPhase::Bvh(bvh) => bvh.intersect_aabb(aabb).any(|j| f(j as usize)),
+        }
+    }
+
+    /// Does the part at this root-link pose touch or overlap the world?
+    /// (Self-collision is ignored: a rigid part cannot hit itself.)
+    pub fn in_collision(&self, part: &RigidPart, base: &Isometry3<f64>, scratch: &mut QueryScratch) -> bool {
+        part.place(base, scratch);
+        let (poses, aabbs, _, _, simplex) = scratch.split();
+        let shapes = part.shapes();
+        (0..shapes.len()).any(|i| {
+            aabbs[i].intersects(&self.aabb)
+                && self.any_candidate(&aabbs[i], |j| {
+                    let w = &self.shapes[j];
+                    intersects(&shapes[i].primitive, &poses[i], &w.primitive, &w.pose, simplex)
+                })
+        })
+    }
+
+    /// Smallest distance between the part and the world (0 when touching),
+    /// or `cap` if it is at least `cap`. Pairs are visited in order of their
+    /// box distance, which bounds the true distance from below, so most of
+    /// them are never handed to GJK.
+    pub fn distance(&self, part: &RigidPart, base: &Isometry3<f64>, cap: f64, scratch: &mut QueryScratch) -> f64 {
+        let cap = if cap.is_finite() { cap as f32 } else { f32::MAX };
+        part.place(base, scratch);
+        let (poses, aabbs, pairs, candidates, simplex) = scratch.split();
+        pairs.clear();
+        for (i, a) in aabbs.iter().enumerate() {
+            let grown = if cap < f32::MAX { a.loosened(cap) } else { self.aabb.merged(a) };
+            candidates.clear();
+            self.any_candidate(&grown, |j| {
+                candidates.push(j as u32);
+                false
+            });
+            for &j in candidates.iter() {
+                let lb = aabb_distance(a, &self.shapes[j as usize].aabb);
+                if lb < cap {
+                    pairs.push((lb, i as u32, j));
+                }
+            }
+        }
+        pairs.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        let shapes = part.shapes();
+        let mut best = cap;
+        for &(lb, i, j) in pairs.iter() {
+            if lb >= best {
+                break;
+            }
+            let (i, j) = (i as usize, j as usize);
+            let w = &self.shapes[j];
+            best = best.min(distance_capped(&shapes[i].primitive, &poses[i], &w.primitive, &w.pose, best, simplex));
+            if best <= 0.0 {
+                return 0.0;
+            }
+        }
+        if best == f32::MAX { f64::INFINITY } else { best as f64 }
+    }
+
+    /// Every (robot link, world link) pair in contact at this pose, for
+    /// error messages.
+    pub fn contacts(&self, part: &RigidPart, base: &Isometry3<f64>) -> Vec<(String, String)> {
+        let mut scratch = QueryScratch::new();
+        part.place(base, &mut scratch);
+        let (poses, _, _, _, simplex) = scratch.split();
+        let mut out = Vec::new();
+        for (i, s) in part.shapes().iter().enumerate() {
+            for w in &self.shapes {
+                if intersects(&s.primitive, &poses[i], &w.primitive, &w.pose, simplex) {
+                    out.push((s.link.clone(), w.link.clone()));
+                }
+            }
+        }
+        out.dedup();
+        out
+    }
+}

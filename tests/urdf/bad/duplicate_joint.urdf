@@ -1,0 +1,40 @@
+<?xml version="1.0"?>
+<!--
+  Error: two joints are both named 'j1' (base -> a and base -> b).
+-->
+<robot name="duplicate_joint">
+  <link name="base">
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry>
+        <box size="0.2 0.2 0.1"/>
+      </geometry>
+    </collision>
+  </link>
+  <link name="a">
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry>
+        <sphere radius="0.05"/>
+      </geometry>
+    </collision>
+  </link>
+  <link name="b">
+    <collision>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry>
+        <sphere radius="0.05"/>
+      </geometry>
+    </collision>
+  </link>
+  <joint name="j1" type="fixed">
+    <parent link="base"/>
+    <child link="a"/>
+    <origin xyz="0 0 0.1" rpy="0 0 0"/>
+  </joint>
+  <joint name="j1" type="fixed">
+    <parent link="base"/>
+    <child link="b"/>
+    <origin xyz="0 0.1 0.1" rpy="0 0 0"/>
+  </joint>
+</robot>

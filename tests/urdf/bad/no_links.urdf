@@ -1,0 +1,6 @@
+<?xml version="1.0"?>
+<!--
+  Error: the robot has no links at all.
+-->
+<robot name="empty">
+</robot>
