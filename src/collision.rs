@@ -5,8 +5,8 @@
 use nalgebra::{Isometry3, Point3};
 use parry3d::bounding_volume::{Aabb, BoundingVolume};
 use parry3d::math::{Pose, Vector};
-use parry3d::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 use parry3d::query::details::intersection_test_support_map_support_map_with_params;
+use parry3d::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 use parry3d::shape::{Ball, Cuboid, Cylinder, SupportMap};
 
 use crate::error::ModelError;
@@ -60,7 +60,10 @@ impl Primitive {
                 // Rx(+90°) maps parry's y axis onto URDF's z axis.
                 Isometry3::rotation(nalgebra::Vector3::x() * std::f64::consts::FRAC_PI_2),
             )),
-            Geometry::Sphere { radius } => Some((Primitive::Ball(Ball::new(*radius as f32)), Isometry3::identity())),
+            Geometry::Sphere { radius } => Some((
+                Primitive::Ball(Ball::new(*radius as f32)),
+                Isometry3::identity(),
+            )),
             Geometry::Mesh { .. } => None,
         }
     }
@@ -91,7 +94,13 @@ impl QueryScratch {
 }
 
 /// Do two placed primitives overlap (touching counts)?
-pub fn intersects(a: &Primitive, pa: &Pose, b: &Primitive, pb: &Pose, simplex: &mut VoronoiSimplex) -> bool {
+pub fn intersects(
+    a: &Primitive,
+    pa: &Pose,
+    b: &Primitive,
+    pb: &Pose,
+    simplex: &mut VoronoiSimplex,
+) -> bool {
     let pos12 = pa.inv_mul(pb);
     with_pair!(a, b, |g1, g2| {
         let dir = initial_dir(&pos12);
@@ -103,7 +112,14 @@ pub fn intersects(a: &Primitive, pa: &Pose, b: &Primitive, pb: &Pose, simplex: &
 /// A lower bound on the distance between two placed primitives (tight to
 /// f32 rounding when GJK converges): 0 when they touch or overlap, and `cap`
 /// whenever the distance is at least `cap` (GJK stops early).
-pub fn distance_capped(a: &Primitive, pa: &Pose, b: &Primitive, pb: &Pose, cap: f32, simplex: &mut VoronoiSimplex) -> f32 {
+pub fn distance_capped(
+    a: &Primitive,
+    pa: &Pose,
+    b: &Primitive,
+    pb: &Pose,
+    cap: f32,
+    simplex: &mut VoronoiSimplex,
+) -> f32 {
     let pos12 = pa.inv_mul(pb);
     with_pair!(a, b, |g1, g2| {
         let dir = initial_dir(&pos12);
@@ -114,7 +130,8 @@ pub fn distance_capped(a: &Primitive, pa: &Pose, b: &Primitive, pb: &Pose, cap: 
             // in f32 here; the separating-axis bound along its direction is
             // a proven lower bound, and tight when the direction is right.
             GJKResult::ClosestPoints(p1, p2, dir) => {
-                let lower = dir.dot(g2.support_point(&pos12, -dir)) - dir.dot(g1.local_support_point(dir));
+                let lower =
+                    dir.dot(g2.support_point(&pos12, -dir)) - dir.dot(g1.local_support_point(dir));
                 lower.clamp(0.0, (p2 - p1).length()).min(cap)
             }
             GJKResult::Proximity(_) | GJKResult::NoIntersection(_) => cap,
@@ -166,7 +183,9 @@ impl RigidPart {
         for spec in tree.collisions() {
             let link = tree.bodies()[spec.body].name.clone();
             let Some((primitive, fix)) = Primitive::from_geometry(&spec.geometry) else {
-                let Geometry::Mesh { filename, .. } = &spec.geometry else { unreachable!() };
+                let Geometry::Mesh { filename, .. } = &spec.geometry else {
+                    unreachable!()
+                };
                 return Err(ModelError::MeshUnsupported {
                     path: tree.source().to_path_buf(),
                     link,
@@ -174,10 +193,16 @@ impl RigidPart {
                 });
             };
             let pose = to_parry(&(poses[spec.body] * spec.origin * fix));
-            shapes.push(PartShape { link, primitive, pose });
+            shapes.push(PartShape {
+                link,
+                primitive,
+                pose,
+            });
         }
         if shapes.is_empty() {
-            return Err(ModelError::NoCollisionGeometry { path: tree.source().to_path_buf() });
+            return Err(ModelError::NoCollisionGeometry {
+                path: tree.source().to_path_buf(),
+            });
         }
         let mut aabb = shapes[0].primitive.aabb(&shapes[0].pose);
         for s in &shapes[1..] {
@@ -190,7 +215,12 @@ impl RigidPart {
             .iter()
             .map(|s| bounding_radius(&s.primitive, &s.pose, c))
             .fold(0.0_f32, f32::max) as f64;
-        Ok(RigidPart { shapes, centre, radius, bounds: (lo, hi) })
+        Ok(RigidPart {
+            shapes,
+            centre,
+            radius,
+            bounds: (lo, hi),
+        })
     }
 
     pub fn shapes(&self) -> &[PartShape] {
@@ -245,9 +275,22 @@ fn bounding_radius(p: &Primitive, pose: &Pose, c: Vector) -> f32 {
 }
 
 impl QueryScratch {
-    pub(crate) fn split(&mut self) -> (&[Pose], &[Aabb], &mut Vec<(f32, u32, u32)>, &mut Vec<u32>, &mut VoronoiSimplex) {
+    pub(crate) fn split(
+        &mut self,
+    ) -> (
+        &[Pose],
+        &[Aabb],
+        &mut Vec<(f32, u32, u32)>,
+        &mut Vec<u32>,
+        &mut VoronoiSimplex,
+    ) {
         let simplex = self.simplex.get_or_insert_with(VoronoiSimplex::new);
-        (&self.poses, &self.aabbs, &mut self.pairs, &mut self.candidates, simplex)
+        (
+            &self.poses,
+            &self.aabbs,
+            &mut self.pairs,
+            &mut self.candidates,
+            simplex,
+        )
     }
 }
-

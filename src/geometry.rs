@@ -7,10 +7,20 @@ use nalgebra::Vector3;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Geometry {
     /// Full extents along x, y, z (metres).
-    Box { size: Vector3<f64> },
+    Box {
+        size: Vector3<f64>,
+    },
     /// Axis along local z, centred on the origin.
-    Cylinder { radius: f64, length: f64 },
-    Sphere { radius: f64 },
+    Cylinder {
+        radius: f64,
+        length: f64,
+    },
+    Sphere {
+        radius: f64,
+    },
     /// Kept as a reference only: kinematics work, collision shapes do not yet.
-    Mesh { filename: String, scale: Vector3<f64> },
+    Mesh {
+        filename: String,
+        scale: Vector3<f64>,
+    },
 }

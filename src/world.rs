@@ -78,7 +78,12 @@ impl World {
         } else {
             BroadPhase::Flat
         };
-        Ok(World { tree, shapes, aabb, broad })
+        Ok(World {
+            tree,
+            shapes,
+            aabb,
+            broad,
+        })
     }
 
     pub fn tree(&self) -> &RigidBodyTree {
@@ -103,14 +108,21 @@ impl World {
     #[inline]
     fn any_candidate(&self, aabb: &Aabb, mut f: impl FnMut(usize) -> bool) -> bool {
         match &self.broad {
-            BroadPhase::Flat => (0..self.shapes.len()).any(|j| self.shapes[j].aabb.intersects(aabb) && f(j)),
+            BroadPhase::Flat => {
+                (0..self.shapes.len()).any(|j| self.shapes[j].aabb.intersects(aabb) && f(j))
+            }
             BroadPhase::Bvh(bvh) => bvh.intersect_aabb(aabb).any(|j| f(j as usize)),
         }
     }
 
     /// Does the part at this root-link pose touch or overlap the world?
     /// (Self-collision is ignored: a rigid part cannot hit itself.)
-    pub fn in_collision(&self, part: &RigidPart, base: &Isometry3<f64>, scratch: &mut QueryScratch) -> bool {
+    pub fn in_collision(
+        &self,
+        part: &RigidPart,
+        base: &Isometry3<f64>,
+        scratch: &mut QueryScratch,
+    ) -> bool {
         part.place(base, scratch);
         let (poses, aabbs, _, _, simplex) = scratch.split();
         let shapes = part.shapes();
@@ -118,7 +130,13 @@ impl World {
             aabbs[i].intersects(&self.aabb)
                 && self.any_candidate(&aabbs[i], |j| {
                     let w = &self.shapes[j];
-                    intersects(&shapes[i].primitive, &poses[i], &w.primitive, &w.pose, simplex)
+                    intersects(
+                        &shapes[i].primitive,
+                        &poses[i],
+                        &w.primitive,
+                        &w.pose,
+                        simplex,
+                    )
                 })
         })
     }
@@ -127,13 +145,27 @@ impl World {
     /// or `cap` if it is at least `cap`. Pairs are visited in order of their
     /// box distance, which bounds the true distance from below, so most of
     /// them are never handed to GJK.
-    pub fn distance(&self, part: &RigidPart, base: &Isometry3<f64>, cap: f64, scratch: &mut QueryScratch) -> f64 {
-        let cap = if cap.is_finite() { cap as f32 } else { f32::MAX };
+    pub fn distance(
+        &self,
+        part: &RigidPart,
+        base: &Isometry3<f64>,
+        cap: f64,
+        scratch: &mut QueryScratch,
+    ) -> f64 {
+        let cap = if cap.is_finite() {
+            cap as f32
+        } else {
+            f32::MAX
+        };
         part.place(base, scratch);
         let (poses, aabbs, pairs, candidates, simplex) = scratch.split();
         pairs.clear();
         for (i, a) in aabbs.iter().enumerate() {
-            let grown = if cap < f32::MAX { a.loosened(cap) } else { self.aabb.merged(a) };
+            let grown = if cap < f32::MAX {
+                a.loosened(cap)
+            } else {
+                self.aabb.merged(a)
+            };
             candidates.clear();
             self.any_candidate(&grown, |j| {
                 candidates.push(j as u32);
@@ -155,12 +187,23 @@ impl World {
             }
             let (i, j) = (i as usize, j as usize);
             let w = &self.shapes[j];
-            best = best.min(distance_capped(&shapes[i].primitive, &poses[i], &w.primitive, &w.pose, best, simplex));
+            best = best.min(distance_capped(
+                &shapes[i].primitive,
+                &poses[i],
+                &w.primitive,
+                &w.pose,
+                best,
+                simplex,
+            ));
             if best <= 0.0 {
                 return 0.0;
             }
         }
-        if best == f32::MAX { f64::INFINITY } else { best as f64 }
+        if best == f32::MAX {
+            f64::INFINITY
+        } else {
+            best as f64
+        }
     }
 
     /// Every (robot link, world link) pair in contact at this pose, for

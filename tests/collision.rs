@@ -81,7 +81,10 @@ fn far_above_the_case_is_free_and_distance_matches_the_gap() {
     let d = world.distance(&part, &pose, f64::INFINITY, &mut s);
     // Far from contact f32 GJK converges only to ~0.2 %; the query returns
     // a lower bound, never more than the true distance.
-    assert!(d <= expected + 1e-6 && d > expected * 0.997, "distance {d}, expected {expected}");
+    assert!(
+        d <= expected + 1e-6 && d > expected * 0.997,
+        "distance {d}, expected {expected}"
+    );
 }
 
 #[test]
@@ -94,7 +97,10 @@ fn capped_distance_never_exceeds_the_cap_and_agrees_below_it() {
         for cap in [0.001, 0.005, 0.02, 1.0] {
             let capped = world.distance(&part, &pose, cap, &mut s);
             assert!(capped <= cap + 1e-9);
-            assert!((capped - full.min(cap)).abs() < 2e-5, "dz {dz} cap {cap}: {capped} vs {full}");
+            assert!(
+                (capped - full.min(cap)).abs() < 2e-5,
+                "dz {dz} cap {cap}: {capped} vs {full}"
+            );
         }
     }
 }

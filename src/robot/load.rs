@@ -26,13 +26,19 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
     let mut link_index = HashMap::new();
     for (i, link) in robot.links.iter().enumerate() {
         if link_index.insert(link.name.as_str(), i).is_some() {
-            return Err(UrdfError::DuplicateLink { path: p(), name: link.name.clone() });
+            return Err(UrdfError::DuplicateLink {
+                path: p(),
+                name: link.name.clone(),
+            });
         }
     }
     let mut joint_names = HashMap::new();
     for (i, joint) in robot.joints.iter().enumerate() {
         if joint_names.insert(joint.name.as_str(), i).is_some() {
-            return Err(UrdfError::DuplicateJoint { path: p(), name: joint.name.clone() });
+            return Err(UrdfError::DuplicateJoint {
+                path: p(),
+                name: joint.name.clone(),
+            });
         }
     }
 
@@ -66,7 +72,9 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
         children[parent].push(ji);
     }
 
-    let roots: Vec<usize> = (0..robot.links.len()).filter(|&i| parent_joint[i].is_none()).collect();
+    let roots: Vec<usize> = (0..robot.links.len())
+        .filter(|&i| parent_joint[i].is_none())
+        .collect();
     match roots.len() {
         0 => return Err(UrdfError::NoRoot { path: p() }),
         1 => {}
@@ -128,10 +136,22 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
             Some(ji) => {
                 let joint = &robot.joints[ji];
                 let parent = body_of_link[link_index[joint.parent.link.as_str()]];
-                (Some(parent), Some(convert_joint(joint, &variable_of_joint, &joint_names, path)?))
+                (
+                    Some(parent),
+                    Some(convert_joint(
+                        joint,
+                        &variable_of_joint,
+                        &joint_names,
+                        path,
+                    )?),
+                )
             }
         };
-        bodies.push(Body { name: urdf_link.name.clone(), parent, joint });
+        bodies.push(Body {
+            name: urdf_link.name.clone(),
+            parent,
+            joint,
+        });
     }
 
     let materials: HashMap<&str, [f64; 4]> = robot
@@ -147,7 +167,11 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
         for c in &urdf_link.collision {
             collisions.push(ShapeSpec {
                 body,
-                origin: checked_origin(&c.origin, &format!("link '{}' collision origin", urdf_link.name), path)?,
+                origin: checked_origin(
+                    &c.origin,
+                    &format!("link '{}' collision origin", urdf_link.name),
+                    path,
+                )?,
                 geometry: convert_geometry(&c.geometry, &urdf_link.name, path)?,
                 rgba: None,
             });
@@ -161,7 +185,11 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
             });
             visuals.push(ShapeSpec {
                 body,
-                origin: checked_origin(&v.origin, &format!("link '{}' visual origin", urdf_link.name), path)?,
+                origin: checked_origin(
+                    &v.origin,
+                    &format!("link '{}' visual origin", urdf_link.name),
+                    path,
+                )?,
                 geometry: convert_geometry(&v.geometry, &urdf_link.name, path)?,
                 rgba,
             });
@@ -203,7 +231,12 @@ fn check_joint(joint: &urdf_rs::Joint, path: &Path) -> Result<(), UrdfError> {
             });
         }
         if lower > upper {
-            return Err(UrdfError::BadLimits { path: path.to_path_buf(), joint: joint.name.clone(), lower, upper });
+            return Err(UrdfError::BadLimits {
+                path: path.to_path_buf(),
+                joint: joint.name.clone(),
+                lower,
+                upper,
+            });
         }
     }
     Ok(())
@@ -221,9 +254,16 @@ fn convert_joint(
     let axis = || -> Result<Unit<Vector3<f64>>, UrdfError> {
         let a = Vector3::from(joint.axis.xyz.0);
         if !a.iter().all(|v| v.is_finite()) {
-            return Err(UrdfError::NonFinite { path: path.to_path_buf(), element: element.clone(), what: "axis".into() });
+            return Err(UrdfError::NonFinite {
+                path: path.to_path_buf(),
+                element: element.clone(),
+                what: "axis".into(),
+            });
         }
-        Unit::try_new(a, 1e-12).ok_or_else(|| UrdfError::ZeroAxis { path: path.to_path_buf(), joint: joint.name.clone() })
+        Unit::try_new(a, 1e-12).ok_or_else(|| UrdfError::ZeroAxis {
+            path: path.to_path_buf(),
+            joint: joint.name.clone(),
+        })
     };
     // `k` does the URDF-to-joint conversion (origin from xyz/rpy, limits);
     // we keep its results in plain data so the tree stays Send + Sync.
@@ -261,12 +301,24 @@ fn convert_joint(
             let multiplier = m.multiplier.unwrap_or(1.0);
             let offset = m.offset.unwrap_or(0.0);
             if !multiplier.is_finite() || !offset.is_finite() {
-                return Err(UrdfError::NonFinite { path: path.to_path_buf(), element, what: "mimic".into() });
+                return Err(UrdfError::NonFinite {
+                    path: path.to_path_buf(),
+                    element,
+                    what: "mimic".into(),
+                });
             }
-            Some(Mimic { variable, multiplier, offset })
+            Some(Mimic {
+                variable,
+                multiplier,
+                offset,
+            })
         }
     };
-    let mimic = if kind == JointKind::Fixed { None } else { mimic };
+    let mimic = if kind == JointKind::Fixed {
+        None
+    } else {
+        mimic
+    };
     Ok(Joint {
         name: joint.name.clone(),
         kind,
@@ -277,9 +329,23 @@ fn convert_joint(
     })
 }
 
-fn checked_origin(pose: &urdf_rs::Pose, element: &str, path: &Path) -> Result<nalgebra::Isometry3<f64>, UrdfError> {
-    if !pose.xyz.0.iter().chain(pose.rpy.0.iter()).all(|v| v.is_finite()) {
-        return Err(UrdfError::NonFinite { path: path.to_path_buf(), element: element.to_string(), what: "origin".into() });
+fn checked_origin(
+    pose: &urdf_rs::Pose,
+    element: &str,
+    path: &Path,
+) -> Result<nalgebra::Isometry3<f64>, UrdfError> {
+    if !pose
+        .xyz
+        .0
+        .iter()
+        .chain(pose.rpy.0.iter())
+        .all(|v| v.is_finite())
+    {
+        return Err(UrdfError::NonFinite {
+            path: path.to_path_buf(),
+            element: element.to_string(),
+            what: "origin".into(),
+        });
     }
     Ok(k::urdf::isometry_from(pose))
 }
@@ -289,7 +355,12 @@ fn convert_geometry(g: &urdf_rs::Geometry, link: &str, path: &Path) -> Result<Ge
         if value.is_finite() && value > 0.0 {
             Ok(value)
         } else {
-            Err(UrdfError::BadDimension { path: path.to_path_buf(), link: link.to_string(), what: what.to_string(), value })
+            Err(UrdfError::BadDimension {
+                path: path.to_path_buf(),
+                link: link.to_string(),
+                what: what.to_string(),
+                value,
+            })
         }
     };
     Ok(match g {
@@ -304,7 +375,9 @@ fn convert_geometry(g: &urdf_rs::Geometry, link: &str, path: &Path) -> Result<Ge
             radius: positive("cylinder radius", *radius)?,
             length: positive("cylinder length", *length)?,
         },
-        urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius: positive("sphere radius", *radius)? },
+        urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere {
+            radius: positive("sphere radius", *radius)?,
+        },
         urdf_rs::Geometry::Mesh { filename, scale } => {
             let s = scale.as_ref().map(|s| s.0).unwrap_or([1.0; 3]);
             Geometry::Mesh {

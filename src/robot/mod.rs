@@ -19,11 +19,17 @@ use crate::geometry::Geometry;
 pub enum JointKind {
     Fixed,
     /// Rotation about `axis` (in the joint frame), within limits.
-    Revolute { axis: Unit<Vector3<f64>> },
+    Revolute {
+        axis: Unit<Vector3<f64>>,
+    },
     /// Rotation about `axis` without limits.
-    Continuous { axis: Unit<Vector3<f64>> },
+    Continuous {
+        axis: Unit<Vector3<f64>>,
+    },
     /// Translation along `axis`, within limits.
-    Prismatic { axis: Unit<Vector3<f64>> },
+    Prismatic {
+        axis: Unit<Vector3<f64>>,
+    },
 }
 
 /// A mimic joint follows another joint: value = multiplier · other + offset.
@@ -157,7 +163,12 @@ impl RigidBodyTree {
     pub fn configuration(&self, assignments: &[(String, f64)]) -> Result<Vec<f64>, ModelError> {
         let mut q = self.home();
         for (name, value) in assignments {
-            let Some(joint) = self.bodies.iter().filter_map(|b| b.joint.as_ref()).find(|j| &j.name == name) else {
+            let Some(joint) = self
+                .bodies
+                .iter()
+                .filter_map(|b| b.joint.as_ref())
+                .find(|j| &j.name == name)
+            else {
                 return Err(ModelError::UnknownJoint {
                     name: name.clone(),
                     known: self.variable_joints().map(|j| j.name.clone()).collect(),
@@ -173,7 +184,10 @@ impl RigidBodyTree {
                 });
             };
             if !value.is_finite() {
-                return Err(ModelError::NonFiniteJoint { name: name.clone(), value: *value });
+                return Err(ModelError::NonFiniteJoint {
+                    name: name.clone(),
+                    value: *value,
+                });
             }
             if let Some((lower, upper)) = joint.limits {
                 if *value < lower || *value > upper {
@@ -200,7 +214,10 @@ impl RigidBodyTree {
         poses: &mut Vec<Isometry3<f64>>,
     ) -> Result<(), ModelError> {
         if q.len() != self.dof() {
-            return Err(ModelError::ConfigLength { expected: self.dof(), got: q.len() });
+            return Err(ModelError::ConfigLength {
+                expected: self.dof(),
+                got: q.len(),
+            });
         }
         poses.clear();
         poses.push(*base);
@@ -221,7 +238,12 @@ impl RigidBodyTree {
     }
 
     /// MATLAB's `getTransform`: world pose of one body.
-    pub fn transform(&self, base: &Isometry3<f64>, q: &[f64], body: &str) -> Option<Isometry3<f64>> {
+    pub fn transform(
+        &self,
+        base: &Isometry3<f64>,
+        q: &[f64],
+        body: &str,
+    ) -> Option<Isometry3<f64>> {
         let index = self.body_index(body)?;
         let mut poses = Vec::with_capacity(self.bodies.len());
         self.body_poses(base, q, &mut poses).ok()?;
@@ -231,16 +253,20 @@ impl RigidBodyTree {
     /// World pose of every collision shape, given body poses from
     /// [`Self::body_poses`].
     pub fn collision_poses(&self, body_poses: &[Isometry3<f64>]) -> Vec<Isometry3<f64>> {
-        self.collisions.iter().map(|s| body_poses[s.body] * s.origin).collect()
+        self.collisions
+            .iter()
+            .map(|s| body_poses[s.body] * s.origin)
+            .collect()
     }
 }
 
 fn joint_motion(kind: &JointKind, value: f64) -> Isometry3<f64> {
     match kind {
         JointKind::Fixed => Isometry3::identity(),
-        JointKind::Revolute { axis } | JointKind::Continuous { axis } => {
-            Isometry3::from_parts(Translation3::identity(), UnitQuaternion::from_axis_angle(axis, value))
-        }
+        JointKind::Revolute { axis } | JointKind::Continuous { axis } => Isometry3::from_parts(
+            Translation3::identity(),
+            UnitQuaternion::from_axis_angle(axis, value),
+        ),
         JointKind::Prismatic { axis } => Isometry3::from_parts(
             Translation3::from(axis.into_inner() * value),
             UnitQuaternion::identity(),
