@@ -1,0 +1,121 @@
+//! RRT-Connect (Kuffner & LaValle, 2000): a tree from the start and one from
+//! the goal; each round one tree EXTENDs towards a random sample and the
+//! other CONNECTs (extends repeatedly) towards the new node. For a goal
+//! region the goal tree has several roots, valid states sampled from it.
+
+use std::time::Instant;
+
+use rand::Rng;
+
+use super::{Outcome, Progress, Settings, Stats, Tree, extend, out_of_budget};
+use crate::problem::{Goal, Problem};
+use crate::space::State;
+use crate::validity::Checker;
+
+/// Goal roots kept at most (a region goal adds them as the search goes).
+const MAX_GOAL_ROOTS: usize = 16;
+/// Chance per round of adding another goal root while below the maximum.
+const NEW_ROOT_CHANCE: f64 = 0.05;
+
+pub(crate) fn solve<R: Rng>(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    settings: &Settings,
+    rng: &mut R,
+    started: Instant,
+    progress: Progress<'_>,
+) -> Outcome {
+    let mut trees = [Tree::with_root(problem.start), Tree::default()];
+    let mut roots = 0;
+    let mut samples = Vec::new();
+    let mut iterations = 0;
+    let mut solution = None;
+    let region = matches!(problem.goal, Goal::Extracted { .. });
+    // Tree 0 grows from the start; `a` is the tree that extends this round.
+    let mut a = 0;
+    while !out_of_budget(settings, started, iterations) {
+        iterations += 1;
+        if iterations % 256 == 0 {
+            progress(iterations, trees[0].len() + trees[1].len());
+        }
+        if roots == 0 || (region && roots < MAX_GOAL_ROOTS && rng.random::<f64>() < NEW_ROOT_CHANCE)
+        {
+            if let Some(g) = problem.sample_goal(checker, rng, 100) {
+                trees[1].add(g, None);
+                roots += 1;
+            }
+            if roots == 0 {
+                continue;
+            }
+        }
+        let target = problem.space.sample(rng);
+        if settings.record_samples {
+            samples.push(target.centre);
+        }
+        let (near, _) = trees[a].nearest(problem, &target);
+        if let Some((new, _)) = extend(
+            problem,
+            checker,
+            &mut trees[a],
+            near,
+            &target,
+            settings.range,
+        ) {
+            let q = trees[a].states[new];
+            let b = 1 - a;
+            if let Some(other) = connect(problem, checker, &mut trees[b], &q, settings.range) {
+                let (from_start, from_goal) = if a == 0 { (new, other) } else { (other, new) };
+                solution = Some(join(&trees[0], from_start, &trees[1], from_goal));
+                break;
+            }
+            // A start-tree node may already lie in the goal region.
+            if a == 0 && region && problem.is_goal(checker, &q) {
+                solution = Some(trees[0].branch(new));
+                break;
+            }
+        }
+        a = 1 - a;
+    }
+    Outcome {
+        path: solution,
+        stats: Stats {
+            iterations,
+            ..Stats::default()
+        },
+        trees: trees.into(),
+        samples,
+    }
+}
+
+/// Extends `tree` towards `target` until it reaches it (returns the node
+/// that coincides with it) or is blocked.
+fn connect(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    tree: &mut Tree,
+    target: &State,
+    range: f64,
+) -> Option<usize> {
+    let (mut from, _) = tree.nearest(problem, target);
+    loop {
+        let (id, reached) = extend(problem, checker, tree, from, target, range)?;
+        if reached {
+            return Some(id);
+        }
+        // A prefix stops short of the step: blocked.
+        if problem.space.distance(&tree.states[from], &tree.states[id]) < range * (1.0 - 1e-9) {
+            return None;
+        }
+        from = id;
+    }
+}
+
+/// Start tree's branch to `s`, then the goal tree's branch from `g` back to
+/// its root (`s` and `g` are the same state; it appears once).
+fn join(start_tree: &Tree, s: usize, goal_tree: &Tree, g: usize) -> Vec<State> {
+    let mut path = start_tree.branch(s);
+    let mut back = goal_tree.branch(g);
+    back.reverse();
+    path.extend(back.into_iter().skip(1));
+    path
+}

@@ -1,0 +1,311 @@
+//! The planning problem handed to a planner: state space (with bounds),
+//! start and goal, checked for consistency before any search starts.
+
+use nalgebra::{Isometry3, Vector3};
+use rand::Rng;
+use thiserror::Error;
+
+use crate::collision::RigidPart;
+use crate::space::{Rotations, State, StateSpace};
+use crate::validity::Checker;
+use crate::world::World;
+
+/// Default growth of the world's box for the `extracted` goal (metres).
+pub const DEFAULT_GOAL_MARGIN: f64 = 0.01;
+/// Default tolerances for an explicit goal pose.
+pub const DEFAULT_GOAL_POSITION_TOLERANCE: f64 = 1e-3;
+pub const DEFAULT_GOAL_ANGLE_TOLERANCE: f64 = 1e-2;
+
+/// Where the part must end.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Goal {
+    /// The part's world box is clear of the world's box grown by `margin`.
+    Extracted { margin: f64 },
+    /// Within `position` metres (centre) and `angle` radians of `state`.
+    Pose {
+        state: State,
+        position: f64,
+        angle: f64,
+    },
+}
+
+/// Which of the six coordinates the search may change.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Dof {
+    /// x, y, z, roll, pitch, yaw
+    pub free: [bool; 6],
+}
+
+impl Dof {
+    pub const ALL: Dof = Dof { free: [true; 6] };
+    pub const NAMES: [&'static str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
+}
+
+impl std::str::FromStr for Dof {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let mut free = [false; 6];
+        for name in s.split(',').map(str::trim) {
+            let i = Self::NAMES.iter().position(|n| *n == name).ok_or_else(|| {
+                format!("unknown degree of freedom '{name}' (use x,y,z,roll,pitch,yaw)")
+            })?;
+            if free[i] {
+                return Err(format!("'{name}' is listed twice"));
+            }
+            free[i] = true;
+        }
+        Ok(Dof { free })
+    }
+}
+
+/// What the user asked for, in root-link poses.
+#[derive(Debug, Clone)]
+pub struct ProblemSpec {
+    pub start: Isometry3<f64>,
+    pub goal: GoalSpec,
+    /// Centre bounds (min, max); `None`: the world's box grown by the part's
+    /// largest dimension on every side.
+    pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
+    pub dof: Dof,
+}
+
+#[derive(Debug, Clone)]
+pub enum GoalSpec {
+    Extracted {
+        margin: f64,
+    },
+    Pose {
+        pose: Isometry3<f64>,
+        position: f64,
+        angle: f64,
+    },
+}
+
+#[derive(Debug, Error)]
+pub enum ProblemError {
+    #[error("--start is in collision: {}", contacts_text(.0))]
+    StartInCollision(Vec<(String, String)>),
+    #[error("--goal is in collision: {}", contacts_text(.0))]
+    GoalInCollision(Vec<(String, String)>),
+    #[error("{which}: the part's centre ({x:.4}, {y:.4}, {z:.4}) is outside --bounds")]
+    OutOfBounds {
+        which: &'static str,
+        x: f64,
+        y: f64,
+        z: f64,
+    },
+    #[error("--bounds: minimum {axis} {min} is not below maximum {max}")]
+    EmptyBounds { axis: char, min: f64, max: f64 },
+    #[error("--dof: at least one degree of freedom must be free")]
+    NoDof,
+    #[error("--goal differs from --start in {0}, which --dof locks")]
+    GoalOnLockedAxis(String),
+    #[error("--goal-margin/--goal-tolerance must be non-negative and finite")]
+    BadTolerance,
+    #[error("the start already satisfies the goal")]
+    StartIsGoal,
+    #[error(
+        "the extracted goal region has no collision-free state inside --bounds (tried {0} samples)"
+    )]
+    NoGoalStates(usize),
+}
+
+fn contacts_text(contacts: &[(String, String)]) -> String {
+    if contacts.is_empty() {
+        return "touches the world".into();
+    }
+    contacts
+        .iter()
+        .map(|(a, b)| format!("{a} touches {b}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// A consistent planning problem.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    pub space: StateSpace,
+    pub start: State,
+    pub goal: Goal,
+}
+
+impl Problem {
+    /// Builds the state space and checks start and goal against the world.
+    pub fn new(
+        world: &World,
+        part: &RigidPart,
+        spec: &ProblemSpec,
+    ) -> Result<Problem, ProblemError> {
+        if !spec.dof.free.iter().any(|&f| f) {
+            return Err(ProblemError::NoDof);
+        }
+        let bounds = match spec.bounds {
+            Some(b) => b,
+            None => {
+                let (lo, hi) = world.bounds();
+                let (plo, phi) = part.local_bounds();
+                let grow = (phi - plo).max();
+                (
+                    lo.coords - Vector3::repeat(grow),
+                    hi.coords + Vector3::repeat(grow),
+                )
+            }
+        };
+        for (i, axis) in ['x', 'y', 'z'].into_iter().enumerate() {
+            if !(bounds.0[i] < bounds.1[i]) {
+                return Err(ProblemError::EmptyBounds {
+                    axis,
+                    min: bounds.0[i],
+                    max: bounds.1[i],
+                });
+            }
+        }
+        let f = spec.dof.free;
+        let rotations = if f[3] && f[4] && f[5] {
+            Rotations::Full
+        } else {
+            Rotations::Euler {
+                free: [f[3], f[4], f[5]],
+            }
+        };
+        // Build with a provisional start to convert poses, then for real.
+        let provisional = StateSpace::new(
+            part.centre(),
+            part.radius(),
+            bounds,
+            [f[0], f[1], f[2]],
+            rotations.clone(),
+            State {
+                centre: Vector3::zeros(),
+                rotation: spec.start.rotation,
+                angles: [0.0; 3],
+            },
+        );
+        let start = provisional.state_from_root_pose(&spec.start);
+        let space = StateSpace::new(
+            part.centre(),
+            part.radius(),
+            bounds,
+            [f[0], f[1], f[2]],
+            rotations,
+            start,
+        );
+
+        let goal = match &spec.goal {
+            GoalSpec::Extracted { margin } => {
+                if !(margin.is_finite() && *margin >= 0.0) {
+                    return Err(ProblemError::BadTolerance);
+                }
+                Goal::Extracted { margin: *margin }
+            }
+            GoalSpec::Pose {
+                pose,
+                position,
+                angle,
+            } => {
+                if !(position.is_finite() && *position >= 0.0 && angle.is_finite() && *angle >= 0.0)
+                {
+                    return Err(ProblemError::BadTolerance);
+                }
+                let state = space.state_from_root_pose(pose);
+                check_locked_axes(&space, &spec.dof, &start, &state)?;
+                Goal::Pose {
+                    state,
+                    position: *position,
+                    angle: *angle,
+                }
+            }
+        };
+        let problem = Problem { space, start, goal };
+
+        let mut checker = Checker::new(
+            world,
+            part,
+            &problem.space,
+            crate::validity::EdgeMode::Discrete { resolution: 1.0 },
+        );
+        let oob = |which, s: &State| ProblemError::OutOfBounds {
+            which,
+            x: s.centre.x,
+            y: s.centre.y,
+            z: s.centre.z,
+        };
+        if !problem.space.in_bounds(&start) {
+            return Err(oob("--start", &start));
+        }
+        if !checker.is_valid(&start) {
+            return Err(ProblemError::StartInCollision(checker.contacts(&start)));
+        }
+        if let Goal::Pose { state, .. } = &problem.goal {
+            if !problem.space.in_bounds(state) {
+                return Err(oob("--goal", state));
+            }
+            if !checker.is_valid(state) {
+                return Err(ProblemError::GoalInCollision(checker.contacts(state)));
+            }
+        }
+        if problem.is_goal(&mut checker, &start) {
+            return Err(ProblemError::StartIsGoal);
+        }
+        Ok(problem)
+    }
+
+    /// Does `s` satisfy the goal? (Validity is checked separately.)
+    pub fn is_goal(&self, checker: &mut Checker<'_>, s: &State) -> bool {
+        match &self.goal {
+            Goal::Extracted { margin } => checker.outside_world(s, *margin),
+            Goal::Pose {
+                state,
+                position,
+                angle,
+            } => {
+                (s.centre - state.centre).norm() <= *position
+                    && self.space.angle_between(s, state) <= *angle
+            }
+        }
+    }
+
+    /// A valid state in the goal (the goal pose itself for a pose goal; a
+    /// random valid state of the region for `extracted`).
+    pub fn sample_goal<R: Rng + ?Sized>(
+        &self,
+        checker: &mut Checker<'_>,
+        rng: &mut R,
+        tries: usize,
+    ) -> Option<State> {
+        match &self.goal {
+            Goal::Pose { state, .. } => Some(*state),
+            Goal::Extracted { .. } => (0..tries).find_map(|_| {
+                let s = self.space.sample(rng);
+                (self.is_goal(checker, &s) && checker.is_valid(&s)).then_some(s)
+            }),
+        }
+    }
+}
+
+fn check_locked_axes(
+    space: &StateSpace,
+    dof: &Dof,
+    start: &State,
+    goal: &State,
+) -> Result<(), ProblemError> {
+    let mut locked = Vec::new();
+    for i in 0..3 {
+        if !dof.free[i] && (goal.centre[i] - start.centre[i]).abs() > 1e-9 {
+            locked.push(Dof::NAMES[i]);
+        }
+    }
+    if let Rotations::Euler { free } = space.rotations() {
+        for i in 0..3 {
+            let diff = (goal.angles[i] - start.angles[i]).rem_euclid(std::f64::consts::TAU);
+            if !free[i] && diff.min(std::f64::consts::TAU - diff) > 1e-9 {
+                locked.push(Dof::NAMES[3 + i]);
+            }
+        }
+    }
+    if locked.is_empty() {
+        Ok(())
+    } else {
+        Err(ProblemError::GoalOnLockedAxis(locked.join(", ")))
+    }
+}

@@ -1,0 +1,355 @@
+//! The SE(3) state space of a rigid part: sampling, distance and
+//! interpolation of poses about the part's own centre.
+//!
+//! A state is the world position of the part's centre and its rotation, so
+//! rotating a state turns the part in place. The distance
+//! `|Δcentre| + r·angle` (r: the part's radius about its centre) bounds how
+//! far any point of the part moves along the interpolated motion, which is
+//! what the certified edge checker relies on.
+
+use std::f64::consts::{PI, TAU};
+
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use rand::Rng;
+
+/// A pose of the part: centre position (world) and rotation. `angles` holds
+/// roll, pitch, yaw in Euler mode (see [`Rotations::Euler`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct State {
+    pub centre: Vector3<f64>,
+    pub rotation: UnitQuaternion<f64>,
+    pub angles: [f64; 3],
+}
+
+/// Which rotations the planner may use.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Rotations {
+    /// All of SO(3): uniform sampling, slerp.
+    Full,
+    /// Fixed-axis roll, pitch, yaw, some of them locked at the start value;
+    /// angles interpolate linearly (wrapped), as the seed study searched.
+    Euler { free: [bool; 3] },
+}
+
+/// Bounds and metric of the search.
+#[derive(Debug, Clone)]
+pub struct StateSpace {
+    /// The part's centre in its root-link frame (the pivot).
+    pivot: Point3<f64>,
+    radius: f64,
+    lower: Vector3<f64>,
+    upper: Vector3<f64>,
+    /// Free translation axes; locked ones keep the start's value.
+    free_position: [bool; 3],
+    rotations: Rotations,
+    start: State,
+}
+
+impl StateSpace {
+    /// `radius` must bound the distance from `pivot` to every point of the part.
+    pub fn new(
+        pivot: Point3<f64>,
+        radius: f64,
+        bounds: (Vector3<f64>, Vector3<f64>),
+        free_position: [bool; 3],
+        rotations: Rotations,
+        start: State,
+    ) -> Self {
+        StateSpace {
+            pivot,
+            radius,
+            lower: bounds.0,
+            upper: bounds.1,
+            free_position,
+            rotations,
+            start,
+        }
+    }
+
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    pub fn pivot(&self) -> Point3<f64> {
+        self.pivot
+    }
+
+    pub fn bounds(&self) -> (Vector3<f64>, Vector3<f64>) {
+        (self.lower, self.upper)
+    }
+
+    pub fn rotations(&self) -> &Rotations {
+        &self.rotations
+    }
+
+    pub fn in_bounds(&self, s: &State) -> bool {
+        (0..3).all(|i| s.centre[i] >= self.lower[i] && s.centre[i] <= self.upper[i])
+    }
+
+    /// The state whose root-link pose is `pose`.
+    pub fn state_from_root_pose(&self, pose: &Isometry3<f64>) -> State {
+        let rotation = pose.rotation;
+        let centre = pose * self.pivot;
+        let (r, p, y) = rotation.euler_angles();
+        State {
+            centre: centre.coords,
+            rotation,
+            angles: [r, p, y],
+        }
+    }
+
+    /// The root-link pose that puts the part's centre at the state's centre.
+    pub fn root_pose(&self, s: &State) -> Isometry3<f64> {
+        let t = s.centre - s.rotation * self.pivot.coords;
+        Isometry3::from_parts(Translation3::from(t), s.rotation)
+    }
+
+    /// Euler-mode states are rebuilt from their angles; full-mode states
+    /// from their quaternion.
+    fn from_angles(&self, centre: Vector3<f64>, angles: [f64; 3]) -> State {
+        State {
+            centre,
+            rotation: UnitQuaternion::from_euler_angles(angles[0], angles[1], angles[2]),
+            angles,
+        }
+    }
+
+    /// Uniform in the bounds (free axes) and over the allowed rotations.
+    pub fn sample<R: Rng + ?Sized>(&self, rng: &mut R) -> State {
+        let mut centre = self.start.centre;
+        for i in 0..3 {
+            if self.free_position[i] {
+                centre[i] = rng.random_range(self.lower[i]..=self.upper[i]);
+            }
+        }
+        match &self.rotations {
+            Rotations::Full => State {
+                centre,
+                rotation: uniform_rotation(rng),
+                angles: [0.0; 3],
+            },
+            Rotations::Euler { free } => {
+                let mut angles = self.start.angles;
+                for i in 0..3 {
+                    if free[i] {
+                        // Pitch beyond ±90° repeats orientations reached
+                        // with roll and yaw turned by 180°.
+                        let half = if i == 1 { PI / 2.0 } else { PI };
+                        angles[i] = rng.random_range(-half..=half);
+                    }
+                }
+                self.from_angles(centre, angles)
+            }
+        }
+    }
+
+    /// Rotation part of the distance, in radians.
+    pub fn angle_between(&self, a: &State, b: &State) -> f64 {
+        match &self.rotations {
+            Rotations::Full => a.rotation.angle_to(&b.rotation),
+            Rotations::Euler { .. } => (0..3).map(|i| wrap(b.angles[i] - a.angles[i]).abs()).sum(),
+        }
+    }
+
+    /// |Δcentre| + r·(rotation angle): an upper bound on the displacement
+    /// of every point of the part along [`Self::interpolate`].
+    pub fn distance(&self, a: &State, b: &State) -> f64 {
+        (b.centre - a.centre).norm() + self.radius * self.angle_between(a, b)
+    }
+
+    /// The state a fraction `t` of the way from `a` to `b`: centre
+    /// linearly, rotation by slerp (or wrapped linear Euler angles).
+    pub fn interpolate(&self, a: &State, b: &State, t: f64) -> State {
+        let centre = a.centre + (b.centre - a.centre) * t;
+        match &self.rotations {
+            Rotations::Full => {
+                let rotation = a
+                    .rotation
+                    .try_slerp(&b.rotation, t, 1e-12)
+                    .unwrap_or_else(|| {
+                        // Opposite rotations: any geodesic of angle π will do;
+                        // take the one about a's x axis.
+                        a.rotation * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), PI * t)
+                    });
+                State {
+                    centre,
+                    rotation,
+                    angles: [0.0; 3],
+                }
+            }
+            Rotations::Euler { .. } => {
+                let mut angles = a.angles;
+                for (i, angle) in angles.iter_mut().enumerate() {
+                    *angle += wrap(b.angles[i] - a.angles[i]) * t;
+                }
+                self.from_angles(centre, angles)
+            }
+        }
+    }
+
+    /// Moves at most `step` (in the metric) from `a` towards `b`.
+    pub fn steer(&self, a: &State, b: &State, step: f64) -> State {
+        let d = self.distance(a, b);
+        if d <= step {
+            *b
+        } else {
+            self.interpolate(a, b, step / d)
+        }
+    }
+}
+
+/// Angle difference wrapped into (-π, π].
+fn wrap(a: f64) -> f64 {
+    let w = a.rem_euclid(TAU);
+    if w > PI { w - TAU } else { w }
+}
+
+/// Uniform random rotation (Shoemake's subgroup algorithm).
+pub fn uniform_rotation<R: Rng + ?Sized>(rng: &mut R) -> UnitQuaternion<f64> {
+    let (u1, u2, u3): (f64, f64, f64) = (rng.random(), rng.random(), rng.random());
+    let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
+    let (t2, t3) = (TAU * u2, TAU * u3);
+    UnitQuaternion::new_normalize(nalgebra::Quaternion::new(
+        b * t3.cos(),
+        a * t2.sin(),
+        a * t2.cos(),
+        b * t3.sin(),
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+
+    fn space(rotations: Rotations) -> StateSpace {
+        let start = State {
+            centre: Vector3::zeros(),
+            rotation: UnitQuaternion::identity(),
+            angles: [0.0; 3],
+        };
+        StateSpace::new(
+            Point3::new(0.1, 0.2, 0.3),
+            0.5,
+            (Vector3::repeat(-1.0), Vector3::repeat(1.0)),
+            [true; 3],
+            rotations,
+            start,
+        )
+    }
+
+    #[test]
+    fn interpolation_hits_both_ends() {
+        for rot in [
+            Rotations::Full,
+            Rotations::Euler {
+                free: [true, true, true],
+            },
+        ] {
+            let sp = space(rot);
+            let mut rng = ChaCha8Rng::seed_from_u64(1);
+            for _ in 0..100 {
+                let (a, b) = (sp.sample(&mut rng), sp.sample(&mut rng));
+                let s0 = sp.interpolate(&a, &b, 0.0);
+                let s1 = sp.interpolate(&a, &b, 1.0);
+                assert!(sp.distance(&s0, &a) < 1e-9 && sp.distance(&s1, &b) < 1e-9);
+                assert!(
+                    s0.rotation.angle_to(&a.rotation) < 1e-9
+                        && s1.rotation.angle_to(&b.rotation) < 1e-9
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn distance_bounds_the_displacement_of_every_point() {
+        for rot in [
+            Rotations::Full,
+            Rotations::Euler {
+                free: [true, false, true],
+            },
+        ] {
+            let sp = space(rot);
+            let mut rng = ChaCha8Rng::seed_from_u64(2);
+            for _ in 0..300 {
+                let (a, b) = (sp.sample(&mut rng), sp.sample(&mut rng));
+                // A point of the part at most `radius` from the pivot.
+                let dir = uniform_rotation(&mut rng) * Vector3::x();
+                let local = sp.pivot() + dir * sp.radius() * rng.random::<f64>();
+                let (t0, t1) = (rng.random::<f64>() * 0.5, 0.5 + rng.random::<f64>() * 0.5);
+                let p = |t: f64| sp.root_pose(&sp.interpolate(&a, &b, t)) * local;
+                // Along a fine subdivision, the point's path length stays
+                // within (t1 - t0) times the metric distance.
+                let mut travelled = 0.0;
+                let n = 200;
+                for k in 0..n {
+                    let (u, v) = (
+                        t0 + (t1 - t0) * k as f64 / n as f64,
+                        t0 + (t1 - t0) * (k + 1) as f64 / n as f64,
+                    );
+                    travelled += (p(v) - p(u)).norm();
+                }
+                assert!(
+                    travelled <= (t1 - t0) * sp.distance(&a, &b) + 1e-9,
+                    "{travelled}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn root_pose_round_trips_and_turns_about_the_centre() {
+        let sp = space(Rotations::Full);
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let s = sp.sample(&mut rng);
+        let pose = sp.root_pose(&s);
+        assert!(((pose * sp.pivot()).coords - s.centre).norm() < 1e-12);
+        let back = sp.state_from_root_pose(&pose);
+        assert!(sp.distance(&back, &s) < 1e-9);
+    }
+
+    #[test]
+    fn rotation_sampling_is_uniform_enough() {
+        // For uniform rotations the angle has density (1 - cos θ)/π on
+        // [0, π]: mean π/2 + 2/π, and P(θ < π/2) = 1/2 - 1/π.
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let n = 20000;
+        let angles: Vec<f64> = (0..n).map(|_| uniform_rotation(&mut rng).angle()).collect();
+        let mean = angles.iter().sum::<f64>() / n as f64;
+        assert!((mean - (PI / 2.0 + 2.0 / PI)).abs() < 0.02, "mean {mean}");
+        let below = angles.iter().filter(|&&a| a < PI / 2.0).count() as f64 / n as f64;
+        assert!((below - (0.5 - 1.0 / PI)).abs() < 0.015, "fraction {below}");
+        // And the rotated x axis covers the sphere evenly: mean near zero.
+        let m: Vector3<f64> = (0..n)
+            .map(|_| uniform_rotation(&mut rng) * Vector3::x())
+            .sum::<Vector3<f64>>()
+            / n as f64;
+        assert!(m.norm() < 0.03, "{m}");
+    }
+
+    #[test]
+    fn locked_axes_keep_their_start_values() {
+        let start = State {
+            centre: Vector3::new(0.5, 0.0, 0.0),
+            rotation: UnitQuaternion::from_euler_angles(0.0, 0.2, 0.3),
+            angles: [0.0, 0.2, 0.3],
+        };
+        let sp = StateSpace::new(
+            Point3::origin(),
+            1.0,
+            (Vector3::repeat(-1.0), Vector3::repeat(1.0)),
+            [false, true, true],
+            Rotations::Euler {
+                free: [true, false, false],
+            },
+            start,
+        );
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for _ in 0..50 {
+            let s = sp.sample(&mut rng);
+            assert_eq!(s.centre.x, 0.5);
+            assert_eq!(&s.angles[1..], &[0.2, 0.3]);
+        }
+    }
+}

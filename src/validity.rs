@@ -1,0 +1,200 @@
+//! Validity checking (is this state free?) and motion validation (is this
+//! edge free?), with query counters. The checker owns the per-query scratch;
+//! the world and the part it reads are shared and immutable.
+
+use crate::collision::{QueryScratch, RigidPart};
+use crate::space::{State, StateSpace};
+use crate::world::World;
+
+/// Relative convergence tolerance of parry's f32 GJK, sqrt(10·ε); every
+/// distance is shrunk by it before it is trusted.
+pub const GJK_RELATIVE_TOLERANCE: f64 = 1.0911e-3;
+
+/// Default clearance floor of certified edges (metres): well above the
+/// ~1e-5 m numerical error of f32 GJK near contact.
+pub const DEFAULT_FLOOR: f64 = 1e-4;
+
+/// How edges are validated.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EdgeMode {
+    /// Proven free: cover the edge with intervals on which no point of the
+    /// part can move further than the clearance at the interval's start,
+    /// keeping at least `floor` everywhere.
+    Certified { floor: f64 },
+    /// States at most `resolution` (point displacement) apart are checked.
+    Discrete { resolution: f64 },
+}
+
+/// How far an edge got.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EdgeCheck {
+    /// The whole edge is free.
+    Free,
+    /// Free from the start up to this fraction (> 0), blocked beyond.
+    Prefix(f64),
+    /// Blocked at once.
+    Blocked,
+}
+
+/// Query counters, reported in the summary.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct QueryCounts {
+    pub collision: u64,
+    pub distance: u64,
+}
+
+/// Validity and motion checker for one planning query.
+pub struct Checker<'a> {
+    world: &'a World,
+    part: &'a RigidPart,
+    space: &'a StateSpace,
+    mode: EdgeMode,
+    scratch: QueryScratch,
+    pub counts: QueryCounts,
+}
+
+impl<'a> Checker<'a> {
+    pub fn new(
+        world: &'a World,
+        part: &'a RigidPart,
+        space: &'a StateSpace,
+        mode: EdgeMode,
+    ) -> Self {
+        Checker {
+            world,
+            part,
+            space,
+            mode,
+            scratch: QueryScratch::new(),
+            counts: QueryCounts::default(),
+        }
+    }
+
+    pub fn space(&self) -> &'a StateSpace {
+        self.space
+    }
+
+    pub fn mode(&self) -> EdgeMode {
+        self.mode
+    }
+
+    /// In bounds and not touching the world.
+    pub fn is_valid(&mut self, s: &State) -> bool {
+        if !self.space.in_bounds(s) {
+            return false;
+        }
+        self.counts.collision += 1;
+        !self
+            .world
+            .in_collision(self.part, &self.space.root_pose(s), &mut self.scratch)
+    }
+
+    /// Proven lower bound on the clearance of a state, capped at `cap`.
+    pub fn clearance(&mut self, s: &State, cap: f64) -> f64 {
+        self.clearance_capped(s, cap).0
+    }
+
+    /// The clearance, and whether it is at least `cap` (the query stopped
+    /// there).
+    fn clearance_capped(&mut self, s: &State, cap: f64) -> (f64, bool) {
+        self.counts.distance += 1;
+        let d = self
+            .world
+            .distance(self.part, &self.space.root_pose(s), cap, &mut self.scratch);
+        (d * (1.0 - GJK_RELATIVE_TOLERANCE), d >= cap as f32 as f64)
+    }
+
+    /// Checks the edge from `a` (assumed valid) to `b`.
+    pub fn check_edge(&mut self, a: &State, b: &State) -> EdgeCheck {
+        match self.mode {
+            // While planning, a step must gain at least `floor` of point
+            // displacement, so an edge grazing an obstacle fails fast.
+            EdgeMode::Certified { floor } => self.certify(a, b, floor, floor),
+            EdgeMode::Discrete { resolution } => self.discrete(a, b, resolution),
+        }
+    }
+
+    /// Re-validates an accepted edge, in either direction. A planned edge
+    /// only guarantees `floor` between its own checked states, so the
+    /// re-check (whose states differ) accepts any step that still keeps
+    /// `floor`, down to a hundredth of it.
+    pub fn verify_edge(&mut self, a: &State, b: &State) -> bool {
+        match self.mode {
+            EdgeMode::Certified { floor } => {
+                self.certify(a, b, floor, floor * 0.01) == EdgeCheck::Free
+                    || self.certify(b, a, floor, floor * 0.01) == EdgeCheck::Free
+            }
+            EdgeMode::Discrete { resolution } => self.discrete(a, b, resolution) == EdgeCheck::Free,
+        }
+    }
+
+    fn certify(&mut self, a: &State, b: &State, floor: f64, min_step: f64) -> EdgeCheck {
+        let length = self.space.distance(a, b);
+        if length <= 0.0 {
+            return EdgeCheck::Free;
+        }
+        let (mut t, mut last_good) = (0.0, 0.0);
+        loop {
+            let s = if t == 0.0 {
+                *a
+            } else {
+                self.space.interpolate(a, b, t)
+            };
+            // No need to know the clearance beyond what the rest of the edge
+            // uses: the cap lets GJK and the pair loop stop early.
+            // (Asked above the need by the shrink factor: a capped answer
+            // then proves the rest of the edge.)
+            let cap = ((1.0 - t) * length + floor) / (1.0 - GJK_RELATIVE_TOLERANCE);
+            let (d, capped) = self.clearance_capped(&s, cap);
+            if capped {
+                return EdgeCheck::Free;
+            }
+            if d < floor + min_step {
+                return if last_good > 0.0 {
+                    EdgeCheck::Prefix(last_good)
+                } else {
+                    EdgeCheck::Blocked
+                };
+            }
+            last_good = t;
+            // Every state within (d - floor) of s, in point displacement,
+            // keeps at least `floor` of clearance.
+            t += (d - floor) / length;
+            if t >= 1.0 {
+                return EdgeCheck::Free;
+            }
+        }
+    }
+
+    fn discrete(&mut self, a: &State, b: &State, resolution: f64) -> EdgeCheck {
+        let length = self.space.distance(a, b);
+        let n = (length / resolution).ceil().max(1.0) as usize;
+        let mut last_good = 0.0;
+        for i in 1..=n {
+            let t = i as f64 / n as f64;
+            if !self.is_valid(&self.space.interpolate(a, b, t)) {
+                return if last_good > 0.0 {
+                    EdgeCheck::Prefix(last_good)
+                } else {
+                    EdgeCheck::Blocked
+                };
+            }
+            last_good = t;
+        }
+        EdgeCheck::Free
+    }
+
+    /// Links of the part touching the world at `s`, as (part link, world link).
+    pub fn contacts(&self, s: &State) -> Vec<(String, String)> {
+        self.world.contacts(self.part, &self.space.root_pose(s))
+    }
+
+    /// Is the part's box clear of the world's box grown by `margin`?
+    pub fn outside_world(&self, s: &State, margin: f64) -> bool {
+        let aabb = self.part.world_aabb(&self.space.root_pose(s));
+        let (lo, hi) = self.world.bounds();
+        (0..3).any(|i| {
+            (aabb.mins[i] as f64) > hi[i] + margin || (aabb.maxs[i] as f64) < lo[i] - margin
+        })
+    }
+}
