@@ -24,6 +24,9 @@ pub enum Primitive {
     Ball(Ball),
 }
 
+/// Relative convergence tolerance of parry's f32 GJK: sqrt(10·ε).
+pub const GJK_EPS_REL: f32 = 1.0911e-3;
+
 /// Expands `$body` once per pair of concrete shape types, so every GJK call
 /// is monomorphised instead of going through `dyn SupportMap`.
 macro_rules! with_pair {
@@ -126,13 +129,25 @@ pub fn distance_capped(
         simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, dir));
         match gjk::closest_points(&pos12, g1, g2, cap, true, simplex) {
             GJKResult::Intersection => 0.0,
-            // GJK's witness distance is an upper bound, off by up to ~0.2 %
-            // in f32 here; the separating-axis bound along its direction is
-            // a proven lower bound, and tight when the direction is right.
+            // GJK's witness distance is an upper bound that f32 GJK gets to
+            // within ~0.16 % here (worst seen, far from contact). Take the
+            // larger of a proven separating-axis bound (tight when GJK's
+            // axis is right, loose on flat faces when it is not) and the
+            // witness distance shrunk by twice GJK's relative tolerance; the
+            // validity checker shrinks once more.
             GJKResult::ClosestPoints(p1, p2, dir) => {
-                let lower =
-                    dir.dot(g2.support_point(&pos12, -dir)) - dir.dot(g1.local_support_point(dir));
-                lower.clamp(0.0, (p2 - p1).length()).min(cap)
+                let upper = (p2 - p1).length();
+                let sat = |n: Vector| {
+                    n.dot(g2.support_point(&pos12, -n)) - n.dot(g1.local_support_point(n))
+                };
+                let mut lower = sat(dir);
+                if let Some(n) = (p2 - p1).try_normalize() {
+                    lower = lower.max(sat(n));
+                }
+                lower
+                    .max(upper * (1.0 - 2.0 * GJK_EPS_REL))
+                    .clamp(0.0, upper)
+                    .min(cap)
             }
             GJKResult::Proximity(_) | GJKResult::NoIntersection(_) => cap,
         }
@@ -275,6 +290,10 @@ fn bounding_radius(p: &Primitive, pose: &Pose, c: Vector) -> f32 {
 }
 
 impl QueryScratch {
+    pub(crate) fn aabbs(&self) -> &[Aabb] {
+        &self.aabbs
+    }
+
     pub(crate) fn split(
         &mut self,
     ) -> (

@@ -5,6 +5,7 @@
 //! in [`collision`], and (in later modules) the state space, validity and
 //! motion checking, and the planners.
 
+pub mod cli;
 pub mod collision;
 pub mod error;
 pub mod geometry;
@@ -15,4 +16,5 @@ pub mod problem;
 pub mod robot;
 pub mod space;
 pub mod validity;
+pub mod viz;
 pub mod world;

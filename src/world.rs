@@ -152,20 +152,24 @@ impl World {
         cap: f64,
         scratch: &mut QueryScratch,
     ) -> f64 {
-        let cap = if cap.is_finite() {
-            cap as f32
-        } else {
-            f32::MAX
-        };
         part.place(base, scratch);
+        // No pair is further apart than the diagonal of the box around the
+        // world and the part: a finite stand-in for "no cap" (GJK misreports
+        // contact when handed f32::MAX as its limit).
+        let mut around = self.aabb;
+        for a in scratch.aabbs() {
+            around.merge(a);
+        }
+        let reach = (around.maxs - around.mins).length() * 2.0 + 1.0;
+        let cap = if cap.is_finite() {
+            (cap as f32).min(reach)
+        } else {
+            reach
+        };
         let (poses, aabbs, pairs, candidates, simplex) = scratch.split();
         pairs.clear();
         for (i, a) in aabbs.iter().enumerate() {
-            let grown = if cap < f32::MAX {
-                a.loosened(cap)
-            } else {
-                self.aabb.merged(a)
-            };
+            let grown = a.loosened(cap);
             candidates.clear();
             self.any_candidate(&grown, |j| {
                 candidates.push(j as u32);
@@ -199,11 +203,7 @@ impl World {
                 return 0.0;
             }
         }
-        if best == f32::MAX {
-            f64::INFINITY
-        } else {
-            best as f64
-        }
+        best as f64
     }
 
     /// Every (robot link, world link) pair in contact at this pose, for
