@@ -40,6 +40,29 @@ pub fn write_gif(
     info: &FigureInfo,
     progress: &(dyn Fn() + Sync),
 ) -> Result<usize, VizError> {
+    write_gif_sized(
+        file,
+        scene,
+        path,
+        view,
+        frames,
+        info,
+        progress,
+        (GIF_WIDTH, GIF_HEIGHT),
+    )
+}
+
+#[allow(clippy::too_many_arguments)]
+fn write_gif_sized(
+    file: &Path,
+    scene: &Scene,
+    path: &PathView,
+    view: View,
+    frames: usize,
+    info: &FigureInfo,
+    progress: &(dyn Fn() + Sync),
+    (w, h): (u16, u16),
+) -> Result<usize, VizError> {
     if path.poses.is_empty() {
         return Err(VizError::EmptyPath {
             path: file.to_path_buf(),
@@ -60,7 +83,6 @@ pub fn write_gif(
     let (lines, markers) = path_overlays(scene, path, 0.45);
     let cum = super::arc_lengths(scene, &path.poses);
     let total = cum.last().copied().unwrap_or(0.0);
-    let (w, h) = (GIF_WIDTH, GIF_HEIGHT);
 
     let out = File::create(file).map_err(|source| VizError::Io {
         path: file.to_path_buf(),
@@ -184,11 +206,10 @@ mod tests {
     fn gif_frame_count_is_clamped_above_and_needs_a_path() {
         let dir = tempfile::tempdir().expect("tempdir");
         let scene = test_scene::scene();
-        // Two poses keep this quick; the count is clamped to the maximum.
-        let mut path = test_scene::path();
-        path.poses = vec![path.poses[0], path.poses[19]];
+        // Small frames keep this quick; the count is clamped to the maximum.
+        let path = test_scene::path();
         let file = dir.path().join("yz.gif");
-        let n = write_gif(
+        let n = write_gif_sized(
             &file,
             &scene,
             &path,
@@ -196,10 +217,25 @@ mod tests {
             1000,
             &FigureInfo::default(),
             &|| {},
+            (200, 150),
         )
         .expect("gif");
         assert_eq!(n, MAX_FRAMES);
-        assert_eq!(decode(&file).2, MAX_FRAMES);
+        let (w, h, count, _) = decode(&file);
+        assert_eq!((w, h, count), (200, 150, MAX_FRAMES));
+        // In range: as asked.
+        let n = write_gif_sized(
+            &file,
+            &scene,
+            &path,
+            View::Xy,
+            77,
+            &FigureInfo::default(),
+            &|| {},
+            (200, 150),
+        )
+        .expect("gif");
+        assert_eq!((n, decode(&file).2), (77, 77));
 
         let err = write_gif(
             &file,

@@ -25,6 +25,10 @@ use super::scene::{PathView, Scene, SceneShape};
 pub const ANIMATION_SECONDS: f32 = 6.0;
 /// Name of the node that holds the world's links.
 pub const WORLD_NODE: &str = "world";
+/// Name of the scene's top node, which turns the planner's z-up frame into
+/// glTF's y-up convention (viewers then show z up); the "world" node and the
+/// robot root node are its children, so both keep world-frame coordinates.
+pub const Z_UP_NODE: &str = "z_up";
 
 const GLB_MAGIC: &[u8; 4] = b"glTF";
 const CHUNK_JSON: u32 = 0x4E4F_534A;
@@ -48,9 +52,7 @@ struct Builder {
 
 impl Builder {
     fn view(&mut self, bytes: &[u8], target: Option<Target>) -> Index<json::buffer::View> {
-        while self.bin.len() % 4 != 0 {
-            self.bin.push(0);
-        }
+        self.bin.resize(self.bin.len().next_multiple_of(4), 0);
         let offset = self.bin.len();
         self.bin.extend_from_slice(bytes);
         self.root.push(json::buffer::View {
@@ -322,10 +324,10 @@ fn build(scene: &Scene, path: &PathView) -> Result<(Root, Vec<u8>), VizError> {
         q = q
             .try_normalize(1e-6)
             .unwrap_or(Vector4::new(0.0, 0.0, 0.0, 1.0));
-        if let Some(prev) = rotations.last() {
-            if Vector4::from(*prev).dot(&q) < 0.0 {
-                q = -q;
-            }
+        if let Some(prev) = rotations.last()
+            && Vector4::from(*prev).dot(&q) < 0.0
+        {
+            q = -q;
         }
         rotations.push([q.x, q.y, q.z, q.w]);
     }
@@ -410,16 +412,20 @@ fn build(scene: &Scene, path: &PathView) -> Result<(Root, Vec<u8>), VizError> {
         samplers: vec![sampler(input, trans_out), sampler(input, rot_out)],
     });
 
+    // -90 degrees about x: world z becomes glTF y, world y becomes -z.
+    let h = std::f32::consts::FRAC_1_SQRT_2;
+    let mut z_up = node(Z_UP_NODE);
+    z_up.rotation = Some(json::scene::UnitQuaternion([-h, 0.0, 0.0, h]));
+    z_up.children = Some(vec![world, robot]);
+    let z_up = b.root.push(z_up);
     let scene_ix = b.root.push(json::Scene {
         extensions: None,
         extras: Default::default(),
         name: Some("scene".to_string()),
-        nodes: vec![world, robot],
+        nodes: vec![z_up],
     });
     b.root.scene = Some(scene_ix);
-    while b.bin.len() % 4 != 0 {
-        b.bin.push(0);
-    }
+    b.bin.resize(b.bin.len().next_multiple_of(4), 0);
     let len = b.bin.len();
     b.root.push(json::Buffer {
         byte_length: USize64::from(len),
@@ -434,13 +440,9 @@ fn build(scene: &Scene, path: &PathView) -> Result<(Root, Vec<u8>), VizError> {
 /// Frames a JSON document and binary buffer as a GLB file.
 fn glb_bytes(json_doc: Vec<u8>, bin: Vec<u8>) -> Result<Vec<u8>, String> {
     let mut json_chunk = json_doc;
-    while json_chunk.len() % 4 != 0 {
-        json_chunk.push(b' ');
-    }
+    json_chunk.resize(json_chunk.len().next_multiple_of(4), b' ');
     let mut bin_chunk = bin;
-    while bin_chunk.len() % 4 != 0 {
-        bin_chunk.push(0);
-    }
+    bin_chunk.resize(bin_chunk.len().next_multiple_of(4), 0);
     let too_big = || "the scene is too large for a GLB file (4 GiB)".to_string();
     let json_len = u32::try_from(json_chunk.len()).map_err(|_| too_big())?;
     let bin_len = u32::try_from(bin_chunk.len()).map_err(|_| too_big())?;
@@ -470,9 +472,10 @@ fn glb_bytes(json_doc: Vec<u8>, bin: Vec<u8>) -> Result<Vec<u8>, String> {
 
 /// Binary glTF 2.0 (.glb): world and robot shapes as triangle meshes, one
 /// node per link (world links under a node "world", robot links under a
-/// node named `scene.robot_root`), materials per kind of part, and one
-/// animation "path" moving the robot root node along the path (translation
-/// and rotation, LINEAR, keyframes evenly spaced over 6 s).
+/// node named `scene.robot_root`, both under a z-up to y-up node "z_up"),
+/// materials per kind of part, and one animation "path" moving the robot
+/// root node along the path (translation and rotation, LINEAR, keyframes
+/// evenly spaced over 6 s).
 pub fn write_glb(file: &Path, scene: &Scene, path: &PathView) -> Result<(), VizError> {
     if path.poses.is_empty() {
         return Err(VizError::EmptyPath {
@@ -531,13 +534,11 @@ mod tests {
             .find(|n| n.name() == Some("world"))
             .expect("world");
         assert_eq!(world.children().count(), scene.world.len());
-        let top: Vec<_> = doc
-            .default_scene()
-            .expect("scene")
-            .nodes()
-            .map(|n| n.index())
-            .collect();
-        assert_eq!(top, vec![world.index(), root.index()]);
+        let top: Vec<_> = doc.default_scene().expect("scene").nodes().collect();
+        assert_eq!(top.len(), 1);
+        assert_eq!(top[0].name(), Some(Z_UP_NODE));
+        let under: Vec<_> = top[0].children().map(|n| n.index()).collect();
+        assert_eq!(under, vec![world.index(), root.index()]);
 
         let anims: Vec<_> = doc.animations().collect();
         assert_eq!(anims.len(), 1);
@@ -625,6 +626,51 @@ mod tests {
         };
         let dot: f32 = (0..4).map(|k| f(k) * f(4 + k)).sum();
         assert!(dot > 0.99, "dot {dot}");
+    }
+
+    #[test]
+    fn glb_with_spheres_own_links_and_one_pose() {
+        use crate::geometry::Geometry;
+        let mut scene = test_scene::scene();
+        let ball = |link: &str| SceneShape {
+            link: link.to_string(),
+            geometry: Geometry::Sphere { radius: 0.02 },
+            pose: nalgebra::Isometry3::translation(0.0, 0.0, 0.2),
+        };
+        scene.world.push(ball("world"));
+        scene.world.push(ball("fixture_ball"));
+        scene.robot.push(ball("part_root"));
+        let path = PathView {
+            poses: vec![test_scene::path().poses[3]],
+        };
+        let dir = tempfile::tempdir().expect("tempdir");
+        let file = dir.path().join("one.glb");
+        write_glb(&file, &scene, &path).expect("glb");
+        let bytes = std::fs::read(&file).expect("read");
+        let doc = ::gltf::Gltf::from_slice(&bytes).expect("valid glTF");
+        let named = |name: &str| doc.nodes().filter(|n| n.name() == Some(name)).count();
+        // The root link's and the world link's shapes sit on the parent
+        // nodes themselves.
+        assert_eq!(named("part_root"), 1);
+        assert_eq!(named("world"), 1);
+        assert_eq!(named("fixture_ball"), 1);
+        let root = doc
+            .nodes()
+            .find(|n| n.name() == Some("part_root"))
+            .expect("root");
+        assert!(root.mesh().is_some());
+        let (t, r, _) = root.transform().decomposed();
+        let p = path.poses[0];
+        assert!((t[2] - p.translation.z as f32).abs() < 1e-6);
+        assert!((r[3] - p.rotation.w as f32).abs() < 1e-6);
+        let anim = doc.animations().next().expect("animation");
+        for c in anim.channels() {
+            assert_eq!(c.sampler().input().count(), 1);
+        }
+        if let Ok(keep) = std::env::var("VIZ_KEEP") {
+            let _ = std::fs::create_dir_all(&keep);
+            let _ = std::fs::copy(&file, Path::new(&keep).join("one_pose.glb"));
+        }
     }
 
     #[test]

@@ -291,7 +291,9 @@ impl Role {
             return Role::Robot;
         }
         let l = link.to_ascii_lowercase();
-        if l.starts_with("case") || l.contains("housing") {
+        // The parts a housing is made of, by the names URDFs give them.
+        let case_words = ["case", "housing", "wall", "plate", "bar", "panel"];
+        if case_words.iter().any(|w| l.contains(w)) {
             Role::Case
         } else if l.contains("shaft") || l.contains("gear") {
             Role::Shaft

@@ -40,6 +40,9 @@ const GHOSTS: usize = 5;
 /// The tessellated scene, shared by all pictures of one call.
 pub(crate) struct Solids {
     pub world: Vec<(Role, Vec<Face>)>,
+    /// Legend text for the shaft role: "countershaft" when that is all
+    /// there is.
+    shaft_label: &'static str,
     /// Robot faces in the root-link frame, with the index of their shape.
     pub robot: Vec<(u32, Face)>,
 }
@@ -47,12 +50,26 @@ pub(crate) struct Solids {
 impl Solids {
     pub fn new(scene: &Scene) -> Result<Solids, VizError> {
         let world = mesh::tessellate_all(&scene.world, false, FIGURE_DETAIL)?;
+        let only_countershaft = scene
+            .world
+            .iter()
+            .filter(|s| Role::of(&s.link, false) == Role::Shaft)
+            .all(|s| s.link.to_ascii_lowercase().starts_with("countershaft"));
+        let shaft_label = if only_countershaft {
+            Role::Shaft.label()
+        } else {
+            "shafts and gears"
+        };
         let robot = mesh::tessellate_all(&scene.robot, true, FIGURE_DETAIL)?
             .into_iter()
             .zip(0u32..)
             .flat_map(|((_, faces), i)| faces.into_iter().map(move |f| (i, f)))
             .collect();
-        Ok(Solids { world, robot })
+        Ok(Solids {
+            world,
+            shaft_label,
+            robot,
+        })
     }
 
     pub fn world_faces(&self) -> Vec<PaintFace> {
@@ -108,7 +125,11 @@ impl Solids {
         for role in [Role::Case, Role::Shaft, Role::WorldOther] {
             if self.world.iter().any(|(r, _)| *r == role) {
                 out.push(LegendEntry {
-                    label: role.label().to_string(),
+                    label: if role == Role::Shaft {
+                        self.shaft_label.to_string()
+                    } else {
+                        role.label().to_string()
+                    },
                     colour: role.rgb(),
                     alpha: world_alpha(role) * 2.0,
                     glyph: Glyph::Fill,
