@@ -85,7 +85,7 @@ impl Primitive {
 pub struct QueryScratch {
     poses: Vec<Pose>,
     aabbs: Vec<Aabb>,
-    pairs: Vec<(f32, u32, u32)>,
+    pairs: Vec<u128>,
     candidates: Vec<u32>,
     simplex: Option<VoronoiSimplex>,
 }
@@ -299,7 +299,7 @@ impl QueryScratch {
     ) -> (
         &[Pose],
         &[Aabb],
-        &mut Vec<(f32, u32, u32)>,
+        &mut Vec<u128>,
         &mut Vec<u32>,
         &mut VoronoiSimplex,
     ) {

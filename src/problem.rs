@@ -152,7 +152,7 @@ impl Problem {
             }
         };
         for (i, axis) in ['x', 'y', 'z'].into_iter().enumerate() {
-            if !(bounds.0[i] < bounds.1[i]) {
+            if bounds.0[i].partial_cmp(&bounds.1[i]) != Some(std::cmp::Ordering::Less) {
                 return Err(ProblemError::EmptyBounds {
                     axis,
                     min: bounds.0[i],
@@ -296,9 +296,9 @@ fn check_locked_axes(
         }
     }
     if let Rotations::Euler { free } = space.rotations() {
-        for i in 0..3 {
+        for (i, free) in free.iter().enumerate() {
             let diff = (goal.angles[i] - start.angles[i]).rem_euclid(std::f64::consts::TAU);
-            if !free[i] && diff.min(std::f64::consts::TAU - diff) > 1e-9 {
+            if !free && diff.min(std::f64::consts::TAU - diff) > 1e-9 {
                 locked.push(Dof::NAMES[3 + i]);
             }
         }

@@ -106,7 +106,7 @@ impl StateSpace {
 
     /// Euler-mode states are rebuilt from their angles; full-mode states
     /// from their quaternion.
-    fn from_angles(&self, centre: Vector3<f64>, angles: [f64; 3]) -> State {
+    fn with_angles(&self, centre: Vector3<f64>, angles: [f64; 3]) -> State {
         State {
             centre,
             rotation: UnitQuaternion::from_euler_angles(angles[0], angles[1], angles[2]),
@@ -138,7 +138,7 @@ impl StateSpace {
                         angles[i] = rng.random_range(-half..=half);
                     }
                 }
-                self.from_angles(centre, angles)
+                self.with_angles(centre, angles)
             }
         }
     }
@@ -182,7 +182,7 @@ impl StateSpace {
                 for (i, angle) in angles.iter_mut().enumerate() {
                     *angle += wrap(b.angles[i] - a.angles[i]) * t;
                 }
-                self.from_angles(centre, angles)
+                self.with_angles(centre, angles)
             }
         }
     }

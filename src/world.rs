@@ -166,30 +166,43 @@ impl World {
         } else {
             reach
         };
-        let (poses, aabbs, pairs, candidates, simplex) = scratch.split();
+        let (poses, aabbs, pairs, _, simplex) = scratch.split();
         pairs.clear();
+        // Keys sort by box distance: a non-negative f32's bits order like
+        // the float, and the shape indices ride in the low bits.
+        let key = |lb: f32, i: usize, j: usize| {
+            ((lb.to_bits() as u128) << 64) | ((i as u128) << 32) | j as u128
+        };
         for (i, a) in aabbs.iter().enumerate() {
-            let grown = a.loosened(cap);
-            candidates.clear();
-            self.any_candidate(&grown, |j| {
-                candidates.push(j as u32);
-                false
-            });
-            for &j in candidates.iter() {
-                let lb = aabb_distance(a, &self.shapes[j as usize].aabb);
-                if lb < cap {
-                    pairs.push((lb, i as u32, j));
+            match &self.broad {
+                BroadPhase::Flat => {
+                    for (j, w) in self.shapes.iter().enumerate() {
+                        let lb = aabb_distance(a, &w.aabb);
+                        if lb < cap {
+                            pairs.push(key(lb, i, j));
+                        }
+                    }
+                }
+                BroadPhase::Bvh(bvh) => {
+                    let grown = a.loosened(cap);
+                    for j in bvh.intersect_aabb(&grown) {
+                        let lb = aabb_distance(a, &self.shapes[j as usize].aabb);
+                        if lb < cap {
+                            pairs.push(key(lb, i, j as usize));
+                        }
+                    }
                 }
             }
         }
-        pairs.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        pairs.sort_unstable();
         let shapes = part.shapes();
         let mut best = cap;
-        for &(lb, i, j) in pairs.iter() {
+        for &k in pairs.iter() {
+            let lb = f32::from_bits((k >> 64) as u32);
             if lb >= best {
                 break;
             }
-            let (i, j) = (i as usize, j as usize);
+            let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
             best = best.min(distance_capped(
                 &shapes[i].primitive,

@@ -33,7 +33,7 @@ pub enum Command {
     /// Print whether the robot at a base pose collides, and its distance.
     Check(CheckArgs),
     /// Run many seeded plans per planner and goal; print a table and CSV.
-    Bench(BenchArgs),
+    Bench(Box<BenchArgs>),
 }
 
 /// A 6-number pose flag: X,Y,Z,ROLL,PITCH,YAW (metres, radians).
@@ -214,7 +214,7 @@ pub struct SearchArgs {
     #[arg(long, value_name = "LIST", default_value = "x,y,z,roll,pitch,yaw")]
     pub dof: Dof,
     /// Longest extension step, in the state-space metric (metres).
-    #[arg(long, value_name = "METRES", default_value = "0.1", value_parser = parse_positive)]
+    #[arg(long, value_name = "METRES", default_value = "0.2", value_parser = parse_positive)]
     pub range: f64,
     /// Probability of steering towards the goal (rrt).
     #[arg(long, value_name = "P", default_value = "0.05", value_parser = parse_fraction)]

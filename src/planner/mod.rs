@@ -50,7 +50,7 @@ pub struct Settings {
 impl Default for Settings {
     fn default() -> Self {
         Settings {
-            range: 0.1,
+            range: 0.2,
             goal_bias: 0.05,
             time_limit: Duration::from_secs(10),
             max_iterations: u64::MAX,

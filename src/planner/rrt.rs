@@ -39,11 +39,11 @@ pub(crate) fn solve<R: Rng>(
             samples.push(target.centre);
         }
         let (near, _) = tree.nearest(problem, &target);
-        if let Some((id, _)) = extend(problem, checker, &mut tree, near, &target, settings.range) {
-            if problem.is_goal(checker, &tree.states[id]) {
-                solution = Some(tree.branch(id));
-                break;
-            }
+        if let Some((id, _)) = extend(problem, checker, &mut tree, near, &target, settings.range)
+            && problem.is_goal(checker, &tree.states[id])
+        {
+            solution = Some(tree.branch(id));
+            break;
         }
     }
     Outcome {

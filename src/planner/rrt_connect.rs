@@ -13,7 +13,7 @@ use crate::space::State;
 use crate::validity::Checker;
 
 /// Goal roots kept at most (a region goal adds them as the search goes).
-const MAX_GOAL_ROOTS: usize = 16;
+const MAX_GOAL_ROOTS: usize = 8;
 /// Chance per round of adding another goal root while below the maximum.
 const NEW_ROOT_CHANCE: f64 = 0.05;
 

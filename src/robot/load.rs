@@ -116,11 +116,12 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
     let mut variables = Vec::new();
     for (body, &link) in order.iter().enumerate().skip(1) {
         let joint = parent_joint[link].map(|ji| &robot.joints[ji]);
-        if let Some(joint) = joint {
-            if joint.joint_type != urdf_rs::JointType::Fixed && joint.mimic.is_none() {
-                variable_of_joint.insert(joint.name.as_str(), variables.len());
-                variables.push(body);
-            }
+        if let Some(joint) = joint
+            && joint.joint_type != urdf_rs::JointType::Fixed
+            && joint.mimic.is_none()
+        {
+            variable_of_joint.insert(joint.name.as_str(), variables.len());
+            variables.push(body);
         }
     }
 

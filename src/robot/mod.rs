@@ -189,15 +189,15 @@ impl RigidBodyTree {
                     value: *value,
                 });
             }
-            if let Some((lower, upper)) = joint.limits {
-                if *value < lower || *value > upper {
-                    return Err(ModelError::OutOfLimits {
-                        name: name.clone(),
-                        value: *value,
-                        lower,
-                        upper,
-                    });
-                }
+            if let Some((lower, upper)) = joint.limits
+                && (*value < lower || *value > upper)
+            {
+                return Err(ModelError::OutOfLimits {
+                    name: name.clone(),
+                    value: *value,
+                    lower,
+                    upper,
+                });
             }
             q[var] = *value;
         }
