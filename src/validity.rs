@@ -36,6 +36,15 @@ pub enum EdgeCheck {
     Blocked,
 }
 
+/// An edge check and what it learnt about the clearance where it ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EdgeReport {
+    pub check: EdgeCheck,
+    /// Lower bound on the clearance at the edge's end (`Free`) or at the
+    /// prefix's end (`Prefix`); NaN when unknown.
+    pub end_clearance: f64,
+}
+
 /// Query counters, reported in the summary.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
 pub struct QueryCounts {
@@ -106,11 +115,18 @@ impl<'a> Checker<'a> {
 
     /// Checks the edge from `a` (assumed valid) to `b`.
     pub fn check_edge(&mut self, a: &State, b: &State) -> EdgeCheck {
+        self.check_edge_from(a, f64::NAN, b).check
+    }
+
+    /// Checks the edge from `a`, whose clearance is known to be at least
+    /// `a_clearance` (NaN: unknown), to `b`. A tree node's clearance is
+    /// known from the edge that made it, which saves a query per extension.
+    pub fn check_edge_from(&mut self, a: &State, a_clearance: f64, b: &State) -> EdgeReport {
         match self.mode {
             // While planning, a step must gain at least `floor` of point
             // displacement, so an edge grazing an obstacle fails fast.
-            EdgeMode::Certified { floor } => self.certify(a, b, floor, floor),
-            EdgeMode::Discrete { resolution } => self.discrete(a, b, resolution),
+            EdgeMode::Certified { floor } => self.certify(a, a_clearance, b, floor, floor),
+            EdgeMode::Discrete { resolution } => EdgeReport { check: self.discrete(a, b, resolution), end_clearance: f64::NAN },
         }
     }
 
@@ -121,47 +137,48 @@ impl<'a> Checker<'a> {
     pub fn verify_edge(&mut self, a: &State, b: &State) -> bool {
         match self.mode {
             EdgeMode::Certified { floor } => {
-                self.certify(a, b, floor, floor * 0.01) == EdgeCheck::Free
-                    || self.certify(b, a, floor, floor * 0.01) == EdgeCheck::Free
+                self.certify(a, f64::NAN, b, floor, floor * 0.01).check == EdgeCheck::Free
+                    || self.certify(b, f64::NAN, a, floor, floor * 0.01).check == EdgeCheck::Free
             }
             EdgeMode::Discrete { resolution } => self.discrete(a, b, resolution) == EdgeCheck::Free,
         }
     }
 
-    fn certify(&mut self, a: &State, b: &State, floor: f64, min_step: f64) -> EdgeCheck {
+    fn certify(&mut self, a: &State, a_clearance: f64, b: &State, floor: f64, min_step: f64) -> EdgeReport {
+        let report = |check, end_clearance| EdgeReport { check, end_clearance };
         let length = self.space.distance(a, b);
         if length <= 0.0 {
-            return EdgeCheck::Free;
+            return report(EdgeCheck::Free, a_clearance);
         }
-        let (mut t, mut last_good) = (0.0, 0.0);
+        let (mut t, mut last_good, mut last_d) = (0.0, 0.0, f64::NAN);
         loop {
-            let s = if t == 0.0 {
-                *a
-            } else {
-                self.space.interpolate(a, b, t)
-            };
             // No need to know the clearance beyond what the rest of the edge
-            // uses: the cap lets GJK and the pair loop stop early.
-            // (Asked above the need by the shrink factor: a capped answer
-            // then proves the rest of the edge.)
+            // uses: the cap lets GJK and the pair loop stop early. (Asked
+            // above the need by the shrink factor: a capped answer then
+            // proves the rest of the edge.)
             let cap = ((1.0 - t) * length + floor) / (1.0 - GJK_RELATIVE_TOLERANCE);
-            let (d, capped) = self.clearance_capped(&s, cap);
+            let (d, capped) = if t == 0.0 && a_clearance >= floor + min_step {
+                (a_clearance, a_clearance >= cap)
+            } else {
+                let s = if t == 0.0 { *a } else { self.space.interpolate(a, b, t) };
+                self.clearance_capped(&s, cap)
+            };
             if capped {
-                return EdgeCheck::Free;
+                return report(EdgeCheck::Free, d - (1.0 - t) * length);
             }
             if d < floor + min_step {
                 return if last_good > 0.0 {
-                    EdgeCheck::Prefix(last_good)
+                    report(EdgeCheck::Prefix(last_good), last_d)
                 } else {
-                    EdgeCheck::Blocked
+                    report(EdgeCheck::Blocked, f64::NAN)
                 };
             }
-            last_good = t;
+            (last_good, last_d) = (t, d);
             // Every state within (d - floor) of s, in point displacement,
             // keeps at least `floor` of clearance.
             t += (d - floor) / length;
             if t >= 1.0 {
-                return EdgeCheck::Free;
+                return report(EdgeCheck::Free, d - (1.0 - last_good) * length);
             }
         }
     }

@@ -64,19 +64,23 @@ impl Default for Settings {
 pub struct Tree {
     pub states: Vec<State>,
     pub parents: Vec<Option<usize>>,
+    /// Lower bound on each node's clearance, from the edge that made it
+    /// (NaN: unknown).
+    pub clearance: Vec<f64>,
     index: NearestIndex,
 }
 
 impl Tree {
     pub fn with_root(root: State) -> Self {
         let mut t = Tree::default();
-        t.add(root, None);
+        t.add(root, None, f64::NAN);
         t
     }
 
-    pub fn add(&mut self, s: State, parent: Option<usize>) -> usize {
+    pub fn add(&mut self, s: State, parent: Option<usize>, clearance: f64) -> usize {
         self.states.push(s);
         self.parents.push(parent);
+        self.clearance.push(clearance);
         self.index.insert(&self.states);
         self.states.len() - 1
     }
@@ -165,13 +169,14 @@ pub(crate) fn extend(
     let a = tree.states[from];
     let b = problem.space.steer(&a, target, range);
     let reached = b == *target;
-    match checker.check_edge(&a, &b) {
-        EdgeCheck::Free => Some((tree.add(b, Some(from)), reached)),
+    let report = checker.check_edge_from(&a, tree.clearance[from], &b);
+    match report.check {
+        EdgeCheck::Free => Some((tree.add(b, Some(from), report.end_clearance), reached)),
         EdgeCheck::Prefix(t) => {
             let s = problem.space.interpolate(&a, &b, t);
             // A sliver of progress only clutters the tree.
             (problem.space.distance(&a, &s) > range * 1e-3)
-                .then(|| (tree.add(s, Some(from)), false))
+                .then(|| (tree.add(s, Some(from), report.end_clearance), false))
         }
         EdgeCheck::Blocked => None,
     }

@@ -41,7 +41,7 @@ pub(crate) fn solve<R: Rng>(
         if roots == 0 || (region && roots < MAX_GOAL_ROOTS && rng.random::<f64>() < NEW_ROOT_CHANCE)
         {
             if let Some(g) = problem.sample_goal(checker, rng, 100) {
-                trees[1].add(g, None);
+                trees[1].add(g, None, f64::NAN);
                 roots += 1;
             }
             if roots == 0 {
