@@ -3,11 +3,11 @@
 //! `Compound` and its dynamic dispatch by about 2× (measured for the SM-465).
 
 use nalgebra::{Isometry3, Point3};
-use parry3d::bounding_volume::{Aabb, BoundingVolume};
-use parry3d::math::{Pose, Vector};
-use parry3d::query::details::intersection_test_support_map_support_map_with_params;
-use parry3d::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
-use parry3d::shape::{Ball, Cuboid, Cylinder, SupportMap};
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::details::intersection_test_support_map_support_map_with_params;
+use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
+use parry3d_f64::shape::{Ball, Cuboid, Cylinder};
 
 use crate::error::ModelError;
 use crate::geometry::Geometry;
@@ -24,8 +24,8 @@ pub enum Primitive {
     Ball(Ball),
 }
 
-/// Relative convergence tolerance of parry's f32 GJK: sqrt(10·ε).
-pub const GJK_EPS_REL: f32 = 1.0911e-3;
+/// Relative convergence tolerance of parry's (f64) GJK: sqrt(10·ε).
+pub const GJK_EPS_REL: f64 = 4.712e-8;
 
 /// Expands `$body` once per pair of concrete shape types, so every GJK call
 /// is monomorphised instead of going through `dyn SupportMap`.
@@ -52,21 +52,20 @@ impl Primitive {
         match g {
             Geometry::Box { size } => Some((
                 Primitive::Cuboid(Cuboid::new(Vector::new(
-                    (size.x / 2.0) as f32,
-                    (size.y / 2.0) as f32,
-                    (size.z / 2.0) as f32,
+                    size.x / 2.0,
+                    size.y / 2.0,
+                    size.z / 2.0,
                 ))),
                 Isometry3::identity(),
             )),
             Geometry::Cylinder { radius, length } => Some((
-                Primitive::Cylinder(Cylinder::new((length / 2.0) as f32, *radius as f32)),
+                Primitive::Cylinder(Cylinder::new(length / 2.0, *radius)),
                 // Rx(+90°) maps parry's y axis onto URDF's z axis.
                 Isometry3::rotation(nalgebra::Vector3::x() * std::f64::consts::FRAC_PI_2),
             )),
-            Geometry::Sphere { radius } => Some((
-                Primitive::Ball(Ball::new(*radius as f32)),
-                Isometry3::identity(),
-            )),
+            Geometry::Sphere { radius } => {
+                Some((Primitive::Ball(Ball::new(*radius)), Isometry3::identity()))
+            }
             Geometry::Mesh { .. } => None,
         }
     }
@@ -113,41 +112,29 @@ pub fn intersects(
 }
 
 /// A lower bound on the distance between two placed primitives (tight to
-/// f32 rounding when GJK converges): 0 when they touch or overlap, and `cap`
+/// f64 rounding when GJK converges): 0 when they touch or overlap, and `cap`
 /// whenever the distance is at least `cap` (GJK stops early).
 pub fn distance_capped(
     a: &Primitive,
     pa: &Pose,
     b: &Primitive,
     pb: &Pose,
-    cap: f32,
+    cap: f64,
     simplex: &mut VoronoiSimplex,
-) -> f32 {
+) -> f64 {
     let pos12 = pa.inv_mul(pb);
     with_pair!(a, b, |g1, g2| {
         let dir = initial_dir(&pos12);
         simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, dir));
         match gjk::closest_points(&pos12, g1, g2, cap, true, simplex) {
             GJKResult::Intersection => 0.0,
-            // GJK's witness distance is an upper bound that f32 GJK gets to
-            // within ~0.16 % here (worst seen, far from contact). Take the
-            // larger of a proven separating-axis bound (tight when GJK's
-            // axis is right, loose on flat faces when it is not) and the
-            // witness distance shrunk by twice GJK's relative tolerance; the
-            // validity checker shrinks once more.
-            GJKResult::ClosestPoints(p1, p2, dir) => {
-                let upper = (p2 - p1).length();
-                let sat = |n: Vector| {
-                    n.dot(g2.support_point(&pos12, -n)) - n.dot(g1.local_support_point(n))
-                };
-                let mut lower = sat(dir);
-                if let Some(n) = (p2 - p1).try_normalize() {
-                    lower = lower.max(sat(n));
-                }
-                lower
-                    .max(upper * (1.0 - 2.0 * GJK_EPS_REL))
-                    .clamp(0.0, upper)
-                    .min(cap)
+            // In f32 this witness distance stalled up to 0.15 mm above the
+            // truth between near-parallel cylinder faces (found by the dense
+            // path check); in f64 it matches a dense surface sampling of
+            // that case to 1e-7 m. Shrunk by twice GJK's relative tolerance
+            // here, and once more by the validity checker.
+            GJKResult::ClosestPoints(p1, p2, _) => {
+                ((p2 - p1).length() * (1.0 - 2.0 * GJK_EPS_REL)).min(cap)
             }
             GJKResult::Proximity(_) | GJKResult::NoIntersection(_) => cap,
         }
@@ -160,7 +147,7 @@ fn initial_dir(pos12: &Pose) -> Vector {
 }
 
 /// Lower bound on the distance between anything inside two boxes.
-pub fn aabb_distance(a: &Aabb, b: &Aabb) -> f32 {
+pub fn aabb_distance(a: &Aabb, b: &Aabb) -> f64 {
     let gap = (a.mins - b.maxs).max(b.mins - a.maxs).max(Vector::ZERO);
     gap.length()
 }
@@ -229,7 +216,7 @@ impl RigidPart {
         let radius = shapes
             .iter()
             .map(|s| bounding_radius(&s.primitive, &s.pose, c))
-            .fold(0.0_f32, f32::max) as f64;
+            .fold(0.0_f64, f64::max);
         Ok(RigidPart {
             shapes,
             centre,
@@ -280,7 +267,7 @@ impl RigidPart {
 
 /// Upper bound of |x − c| over the shape, conservative (bounding sphere of
 /// each primitive about its own centre, plus the centre offset).
-fn bounding_radius(p: &Primitive, pose: &Pose, c: Vector) -> f32 {
+fn bounding_radius(p: &Primitive, pose: &Pose, c: Vector) -> f64 {
     let own = match p {
         Primitive::Cuboid(s) => s.half_extents.length(),
         Primitive::Cylinder(s) => (s.radius * s.radius + s.half_height * s.half_height).sqrt(),

@@ -1,9 +1,9 @@
 //! The one place where nalgebra (f64, used by `k`, the kinematics and the
-//! planner) meets parry3d's glam types (f32, used by the collision queries).
+//! planner) meets parry3d's glam types (f64, used by the collision queries).
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
-use parry3d::bounding_volume::Aabb;
-use parry3d::math::{Pose, Rotation, Vector};
+use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::math::{Pose, Rotation, Vector};
 
 /// A pose from URDF-style numbers: translation and fixed-axis roll, pitch,
 /// yaw, i.e. R = Rz(yaw)·Ry(pitch)·Rx(roll).
@@ -19,18 +19,18 @@ pub fn to_parry(pose: &Isometry3<f64>) -> Pose {
     let t = pose.translation.vector;
     let q = pose.rotation.quaternion().coords; // [i, j, k, w]
     Pose::from_parts(
-        Vector::new(t.x as f32, t.y as f32, t.z as f32),
-        Rotation::from_xyzw(q.x as f32, q.y as f32, q.z as f32, q.w as f32).normalize(),
+        Vector::new(t.x, t.y, t.z),
+        Rotation::from_xyzw(q.x, q.y, q.z, q.w).normalize(),
     )
 }
 
 /// nalgebra vector to parry vector.
 pub fn vec_to_parry(v: &Vector3<f64>) -> Vector {
-    Vector::new(v.x as f32, v.y as f32, v.z as f32)
+    Vector::new(v.x, v.y, v.z)
 }
 
 /// A parry box as (min corner, max corner) in nalgebra points.
 pub fn aabb_from_parry(aabb: &Aabb) -> (Point3<f64>, Point3<f64>) {
-    let p = |v: Vector| Point3::new(v.x as f64, v.y as f64, v.z as f64);
+    let p = |v: Vector| Point3::new(v.x, v.y, v.z);
     (p(aabb.mins), p(aabb.maxs))
 }

@@ -6,12 +6,13 @@ use crate::collision::{QueryScratch, RigidPart};
 use crate::space::{State, StateSpace};
 use crate::world::World;
 
-/// Relative convergence tolerance of parry's f32 GJK, sqrt(10·ε); every
+/// Relative convergence tolerance of parry's GJK, sqrt(10·ε); every
 /// distance is shrunk by it before it is trusted.
-pub const GJK_RELATIVE_TOLERANCE: f64 = 1.0911e-3;
+pub const GJK_RELATIVE_TOLERANCE: f64 = crate::collision::GJK_EPS_REL;
 
-/// Default clearance floor of certified edges (metres): well above the
-/// ~1e-5 m numerical error of f32 GJK near contact.
+/// Default clearance floor of certified edges (metres): far above the
+/// numerical error of GJK near contact (~1e-5 m in f32, which is why the
+/// queries run in f64).
 pub const DEFAULT_FLOOR: f64 = 1e-4;
 
 /// How edges are validated.
@@ -110,7 +111,7 @@ impl<'a> Checker<'a> {
         let d = self
             .world
             .distance(self.part, &self.space.root_pose(s), cap, &mut self.scratch);
-        (d * (1.0 - GJK_RELATIVE_TOLERANCE), d >= cap as f32 as f64)
+        (d * (1.0 - GJK_RELATIVE_TOLERANCE), d >= cap)
     }
 
     /// Checks the edge from `a` (assumed valid) to `b`.
@@ -126,7 +127,10 @@ impl<'a> Checker<'a> {
             // While planning, a step must gain at least `floor` of point
             // displacement, so an edge grazing an obstacle fails fast.
             EdgeMode::Certified { floor } => self.certify(a, a_clearance, b, floor, floor),
-            EdgeMode::Discrete { resolution } => EdgeReport { check: self.discrete(a, b, resolution), end_clearance: f64::NAN },
+            EdgeMode::Discrete { resolution } => EdgeReport {
+                check: self.discrete(a, b, resolution),
+                end_clearance: f64::NAN,
+            },
         }
     }
 
@@ -144,8 +148,18 @@ impl<'a> Checker<'a> {
         }
     }
 
-    fn certify(&mut self, a: &State, a_clearance: f64, b: &State, floor: f64, min_step: f64) -> EdgeReport {
-        let report = |check, end_clearance| EdgeReport { check, end_clearance };
+    fn certify(
+        &mut self,
+        a: &State,
+        a_clearance: f64,
+        b: &State,
+        floor: f64,
+        min_step: f64,
+    ) -> EdgeReport {
+        let report = |check, end_clearance| EdgeReport {
+            check,
+            end_clearance,
+        };
         let length = self.space.distance(a, b);
         if length <= 0.0 {
             return report(EdgeCheck::Free, a_clearance);
@@ -160,7 +174,11 @@ impl<'a> Checker<'a> {
             let (d, capped) = if t == 0.0 && a_clearance >= floor + min_step {
                 (a_clearance, a_clearance >= cap)
             } else {
-                let s = if t == 0.0 { *a } else { self.space.interpolate(a, b, t) };
+                let s = if t == 0.0 {
+                    *a
+                } else {
+                    self.space.interpolate(a, b, t)
+                };
                 self.clearance_capped(&s, cap)
             };
             if capped {
@@ -210,8 +228,6 @@ impl<'a> Checker<'a> {
     pub fn outside_world(&self, s: &State, margin: f64) -> bool {
         let aabb = self.part.world_aabb(&self.space.root_pose(s));
         let (lo, hi) = self.world.bounds();
-        (0..3).any(|i| {
-            (aabb.mins[i] as f64) > hi[i] + margin || (aabb.maxs[i] as f64) < lo[i] - margin
-        })
+        (0..3).any(|i| aabb.mins[i] > hi[i] + margin || aabb.maxs[i] < lo[i] - margin)
     }
 }

@@ -4,9 +4,9 @@
 use std::path::Path;
 
 use nalgebra::{Isometry3, Point3};
-use parry3d::bounding_volume::{Aabb, BoundingVolume};
-use parry3d::math::Pose;
-use parry3d::partitioning::{Bvh, BvhBuildStrategy};
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::math::Pose;
+use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::collision::{QueryScratch, RigidPart, aabb_distance, distance_capped, intersects};
 use crate::error::LoadError;
@@ -155,22 +155,22 @@ impl World {
         part.place(base, scratch);
         // No pair is further apart than the diagonal of the box around the
         // world and the part: a finite stand-in for "no cap" (GJK misreports
-        // contact when handed f32::MAX as its limit).
+        // contact when handed a huge limit).
         let mut around = self.aabb;
         for a in scratch.aabbs() {
             around.merge(a);
         }
         let reach = (around.maxs - around.mins).length() * 2.0 + 1.0;
         let cap = if cap.is_finite() {
-            (cap as f32).min(reach)
+            cap.min(reach)
         } else {
             reach
         };
         let (poses, aabbs, pairs, _, simplex) = scratch.split();
         pairs.clear();
-        // Keys sort by box distance: a non-negative f32's bits order like
+        // Keys sort by box distance: a non-negative f64's bits order like
         // the float, and the shape indices ride in the low bits.
-        let key = |lb: f32, i: usize, j: usize| {
+        let key = |lb: f64, i: usize, j: usize| {
             ((lb.to_bits() as u128) << 64) | ((i as u128) << 32) | j as u128
         };
         for (i, a) in aabbs.iter().enumerate() {
@@ -198,7 +198,7 @@ impl World {
         let shapes = part.shapes();
         let mut best = cap;
         for &k in pairs.iter() {
-            let lb = f32::from_bits((k >> 64) as u32);
+            let lb = f64::from_bits((k >> 64) as u64);
             if lb >= best {
                 break;
             }
@@ -216,7 +216,7 @@ impl World {
                 return 0.0;
             }
         }
-        best as f64
+        best
     }
 
     /// Every (robot link, world link) pair in contact at this pose, for

@@ -79,10 +79,9 @@ fn far_above_the_case_is_free_and_distance_matches_the_gap() {
     // wall's top edge (y 0.635, z 0.65).
     let expected = (0.051_f64.powi(2) + 0.71_f64.powi(2)).sqrt();
     let d = world.distance(&part, &pose, f64::INFINITY, &mut s);
-    // Far from contact f32 GJK converges only to ~0.2 %; the query returns
-    // a lower bound, never more than the true distance.
+    let d = world.distance(&part, &pose, f64::INFINITY, &mut s);
     assert!(
-        d <= expected + 1e-6 && d > expected * 0.997,
+        (d - expected).abs() < 1e-6,
         "distance {d}, expected {expected}"
     );
 }
