@@ -79,7 +79,6 @@ fn far_above_the_case_is_free_and_distance_matches_the_gap() {
     // wall's top edge (y 0.635, z 0.65).
     let expected = (0.051_f64.powi(2) + 0.71_f64.powi(2)).sqrt();
     let d = world.distance(&part, &pose, f64::INFINITY, &mut s);
-    let d = world.distance(&part, &pose, f64::INFINITY, &mut s);
     assert!(
         (d - expected).abs() < 1e-6,
         "distance {d}, expected {expected}"
