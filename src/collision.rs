@@ -7,7 +7,7 @@ use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::query::details::intersection_test_support_map_support_map_with_params;
 use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
-use parry3d_f64::shape::{Ball, Cuboid, Cylinder};
+use parry3d_f64::shape::{Ball, Cuboid, Cylinder, SupportMap};
 
 use crate::error::ModelError;
 use crate::geometry::Geometry;
@@ -128,13 +128,22 @@ pub fn distance_capped(
         simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, dir));
         match gjk::closest_points(&pos12, g1, g2, cap, true, simplex) {
             GJKResult::Intersection => 0.0,
-            // In f32 this witness distance stalled up to 0.15 mm above the
-            // truth between near-parallel cylinder faces (found by the dense
-            // path check); in f64 it matches a dense surface sampling of
-            // that case to 1e-7 m. Shrunk by twice GJK's relative tolerance
-            // here, and once more by the validity checker.
-            GJKResult::ClosestPoints(p1, p2, _) => {
-                ((p2 - p1).length() * (1.0 - 2.0 * GJK_EPS_REL)).min(cap)
+            // GJK's witness distance is an upper bound, and parry returns
+            // it unconverged when GJK stalls (up to 1.2 % high in f64 on
+            // near-parallel cylinder faces; in f32 millimetres, which is why
+            // queries run in f64). The separating-axis bound along GJK's
+            // axis, or along the witness direction, is a proven lower bound
+            // and, in f64, tight to ~1e-7 m in those cases.
+            GJKResult::ClosestPoints(p1, p2, dir) => {
+                let upper = (p2 - p1).length();
+                let sat = |n: Vector| {
+                    n.dot(g2.support_point(&pos12, -n)) - n.dot(g1.local_support_point(n))
+                };
+                let mut lower = sat(dir);
+                if let Some(n) = (p2 - p1).try_normalize() {
+                    lower = lower.max(sat(n));
+                }
+                lower.clamp(0.0, upper).min(cap)
             }
             GJKResult::Proximity(_) | GJKResult::NoIntersection(_) => cap,
         }

@@ -16,6 +16,9 @@ pub const DEFAULT_GOAL_MARGIN: f64 = 0.01;
 pub const DEFAULT_GOAL_POSITION_TOLERANCE: f64 = 1e-3;
 pub const DEFAULT_GOAL_ANGLE_TOLERANCE: f64 = 1e-2;
 
+/// Samples tried before the `extracted` region is declared empty.
+const GOAL_PROBES: usize = 20_000;
+
 /// Where the part must end.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Goal {
@@ -246,6 +249,17 @@ impl Problem {
         }
         if problem.is_goal(&mut checker, &start) {
             return Err(ProblemError::StartIsGoal);
+        }
+        if matches!(problem.goal, Goal::Extracted { .. }) {
+            // A fixed seed: this only asks whether the region is empty, and
+            // must not disturb the planner's random stream.
+            let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(0);
+            if problem
+                .sample_goal(&mut checker, &mut rng, GOAL_PROBES)
+                .is_none()
+            {
+                return Err(ProblemError::NoGoalStates(GOAL_PROBES));
+            }
         }
         Ok(problem)
     }

@@ -322,3 +322,18 @@ fn no_path_exits_1_with_statistics() {
             predicate::str::contains("no path found").and(predicate::str::contains("iterations")),
         );
 }
+
+#[test]
+fn an_empty_goal_region_is_an_input_error() {
+    bin()
+        .args([
+            "--robot",
+            ROBOT,
+            "--world",
+            WORLD,
+            "--bounds=-0.2,0,0.3,0.2,0.7,0.6",
+        ])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("extracted goal region"));
+}

@@ -11,7 +11,15 @@ fn plot_animate_gltf_and_tree_outputs_are_written_and_well_formed() {
     let tree = dir.path().join("tree.csv");
     Command::cargo_bin("rrt-planner")
         .expect("binary")
-        .args(["--robot", "urdf/mainshaft.urdf", "--world", "urdf/case.urdf", "--seed", "2", "--quiet"])
+        .args([
+            "--robot",
+            "urdf/mainshaft.urdf",
+            "--world",
+            "urdf/case.urdf",
+            "--seed",
+            "2",
+            "--quiet",
+        ])
         .arg("--plot")
         .arg(&figs)
         .arg("--animate")
@@ -25,12 +33,17 @@ fn plot_animate_gltf_and_tree_outputs_are_written_and_well_formed() {
         .success();
 
     for name in ["tree_iso", "tree_yz", "path_iso", "path_yz"] {
-        let png = image::open(figs.join(format!("{name}.png"))).expect("png decodes").to_rgb8();
+        let png = image::open(figs.join(format!("{name}.png")))
+            .expect("png decodes")
+            .to_rgb8();
         assert_eq!(png.dimensions(), (1200, 900));
         let distinct: std::collections::HashSet<[u8; 3]> = png.pixels().map(|p| p.0).collect();
         assert!(distinct.len() > 50, "{name}.png looks blank");
         let svg = std::fs::read_to_string(figs.join(format!("{name}.svg"))).expect("svg");
-        assert!(svg.starts_with("<svg") || svg.contains("<svg"), "{name}.svg is SVG");
+        assert!(
+            svg.starts_with("<svg") || svg.contains("<svg"),
+            "{name}.svg is SVG"
+        );
     }
 
     let file = std::fs::File::open(&gif).expect("gif");
@@ -45,17 +58,38 @@ fn plot_animate_gltf_and_tree_outputs_are_written_and_well_formed() {
 
     let doc = gltf::Gltf::open(&glb).expect("glb parses");
     let names: Vec<&str> = doc.nodes().filter_map(|n| n.name()).collect();
-    for link in ["mainshaft", "mainshaft_gear_2", "countershaft_gear_4", "rear_wall_top_bar"] {
+    for link in [
+        "mainshaft",
+        "mainshaft_gear_2",
+        "countershaft_gear_4",
+        "rear_wall_top_bar",
+    ] {
         assert!(names.contains(&link), "node {link} missing from {names:?}");
     }
     let anim = doc.animations().next().expect("one animation");
-    let paths: Vec<_> = anim.channels().map(|c| (c.target().node().name().map(String::from), c.target().property())).collect();
-    assert!(paths.contains(&(Some("mainshaft".into()), gltf::animation::Property::Translation)));
-    assert!(paths.contains(&(Some("mainshaft".into()), gltf::animation::Property::Rotation)));
+    let paths: Vec<_> = anim
+        .channels()
+        .map(|c| {
+            (
+                c.target().node().name().map(String::from),
+                c.target().property(),
+            )
+        })
+        .collect();
+    assert!(paths.contains(&(
+        Some("mainshaft".into()),
+        gltf::animation::Property::Translation
+    )));
+    assert!(paths.contains(&(
+        Some("mainshaft".into()),
+        gltf::animation::Property::Rotation
+    )));
 
     let rows = std::fs::read_to_string(&tree).expect("tree csv");
     let mut lines = rows.lines();
     assert_eq!(lines.next(), Some("id,parent,tree,x,y,z,qx,qy,qz,qw"));
-    let trees: std::collections::HashSet<&str> = lines.map(|l| l.split(',').nth(2).expect("tree id")).collect();
+    let trees: std::collections::HashSet<&str> = lines
+        .map(|l| l.split(',').nth(2).expect("tree id"))
+        .collect();
     assert_eq!(trees.len(), 2, "rrt-connect writes both trees");
 }
