@@ -73,7 +73,15 @@ impl Primitive {
     pub fn aabb(&self, pose: &Pose) -> Aabb {
         match self {
             Primitive::Cuboid(s) => s.aabb(pose),
-            Primitive::Cylinder(s) => s.aabb(pose),
+            // Exact and closed-form: along each world axis k the cylinder
+            // reaches h·|a_k| + r·sqrt(1 − a_k²) from its centre. (Parry's
+            // version goes through six support-point queries.)
+            Primitive::Cylinder(s) => {
+                let a = pose.rotation * Vector::Y;
+                let reach = |ak: f64| s.half_height * ak.abs() + s.radius * (1.0 - ak * ak).max(0.0).sqrt();
+                let half = Vector::new(reach(a.x), reach(a.y), reach(a.z));
+                Aabb::new(pose.translation - half, pose.translation + half)
+            }
             Primitive::Ball(s) => s.aabb(pose),
         }
     }
@@ -150,8 +158,10 @@ pub fn distance_capped(
     })
 }
 
+/// The CSO (A − B) point nearest the origin is its support point along the
+/// direction from A to B, so start GJK there.
 fn initial_dir(pos12: &Pose) -> Vector {
-    let d = -pos12.translation;
+    let d = pos12.translation;
     d.try_normalize().unwrap_or(Vector::X)
 }
 

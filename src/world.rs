@@ -17,6 +17,8 @@ use crate::robot::RigidBodyTree;
 /// AABB pre-filter is faster (measured on the 26-shape SM-465 case).
 pub const BVH_MIN_SHAPES: usize = 64;
 
+pub static GJK_CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+pub static PAIRS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 /// One world shape, placed.
 #[derive(Debug, Clone)]
 pub struct WorldShape {
@@ -195,6 +197,7 @@ impl World {
             }
         }
         pairs.sort_unstable();
+        PAIRS.fetch_add(pairs.len() as u64, std::sync::atomic::Ordering::Relaxed);
         let shapes = part.shapes();
         let mut best = cap;
         for &k in pairs.iter() {
@@ -204,6 +207,7 @@ impl World {
             }
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
+            GJK_CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             best = best.min(distance_capped(
                 &shapes[i].primitive,
                 &poses[i],

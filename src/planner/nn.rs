@@ -61,12 +61,13 @@ impl NearestIndex {
     /// The id and distance of the state nearest to `q`.
     pub fn nearest(&self, space: &StateSpace, states: &[State], q: &State) -> (usize, f64) {
         if states.len() < LINEAR_SCAN_BELOW {
-            return states
-                .iter()
-                .enumerate()
-                .map(|(i, s)| (i, space.distance(s, q)))
-                .min_by(|a, b| a.1.total_cmp(&b.1))
-                .unwrap_or((0, f64::INFINITY));
+            let mut best = (0, f64::INFINITY);
+            for (i, s) in states.iter().enumerate() {
+                if let Some(d) = distance_below(space, s, q, best.1) {
+                    best = (i, d);
+                }
+            }
+            return best;
         }
         let mut best = (0, f64::INFINITY);
         let mut stack: Vec<u32> = Vec::with_capacity(64);
@@ -80,8 +81,7 @@ impl NearestIndex {
                 continue;
             }
             let id = id as usize;
-            let d = space.distance(&states[id], q);
-            if d < best.1 {
+            if let Some(d) = distance_below(space, &states[id], q, best.1) {
                 best = (id, d);
             }
             let n = self.nodes[id];
@@ -103,6 +103,19 @@ impl NearestIndex {
         }
         best
     }
+}
+
+/// The metric distance if it is below `bound`. The centre part is cheap
+/// and often already exceeds the bound, which saves the rotation angle (an
+/// inverse trigonometric function).
+#[inline]
+fn distance_below(space: &StateSpace, a: &State, b: &State, bound: f64) -> Option<f64> {
+    let centre = (b.centre - a.centre).norm();
+    if centre >= bound {
+        return None;
+    }
+    let d = centre + space.radius() * space.angle_between(a, b);
+    (d < bound).then_some(d)
 }
 
 #[cfg(test)]
