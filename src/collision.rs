@@ -78,7 +78,8 @@ impl Primitive {
             // version goes through six support-point queries.)
             Primitive::Cylinder(s) => {
                 let a = pose.rotation * Vector::Y;
-                let reach = |ak: f64| s.half_height * ak.abs() + s.radius * (1.0 - ak * ak).max(0.0).sqrt();
+                let reach =
+                    |ak: f64| s.half_height * ak.abs() + s.radius * (1.0 - ak * ak).max(0.0).sqrt();
                 let half = Vector::new(reach(a.x), reach(a.y), reach(a.z));
                 Aabb::new(pose.translation - half, pose.translation + half)
             }
@@ -93,7 +94,8 @@ pub struct QueryScratch {
     poses: Vec<Pose>,
     aabbs: Vec<Aabb>,
     pairs: Vec<u128>,
-    candidates: Vec<u32>,
+    /// Per (robot shape, world shape) pair, row-major.
+    warm: Vec<WarmStart>,
     simplex: Option<VoronoiSimplex>,
 }
 
@@ -129,34 +131,93 @@ pub fn distance_capped(
     pb: &Pose,
     cap: f64,
     simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
 ) -> f64 {
+    let WarmStart { axis, last } = warm;
     let pos12 = pa.inv_mul(pb);
     with_pair!(a, b, |g1, g2| {
-        let dir = initial_dir(&pos12);
-        simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, dir));
+        // Along any unit axis n, the support points of the two shapes give
+        // a proven lower bound (the separating-axis gap) and an upper bound
+        // (their distance: both are points of the shapes).
+        let probe = |n: Vector| {
+            let (s1, s2) = (g1.local_support_point(n), g2.support_point(&pos12, -n));
+            (n.dot(s2) - n.dot(s1), (s2 - s1).length())
+        };
+        // The axis that separated this pair at the previous query usually
+        // still brackets the distance tightly after the small moves along
+        // an edge; then GJK is not needed at all.
+        if *axis != Vector::ZERO {
+            let (lower, upper) = probe(*axis);
+            if lower >= cap {
+                return cap;
+            }
+            // Accepted when the bracket is tight, or when the bound has not
+            // dropped since this pair's last answer (a proven bound either
+            // way; only the step length is at stake).
+            let slack = 1.0 - WARM_AXIS_SLACK;
+            if lower > 0.0 && (lower >= upper * slack || lower >= *last * slack) {
+                *last = lower;
+                return lower;
+            }
+        }
+        let start = if *axis != Vector::ZERO {
+            *axis
+        } else {
+            initial_dir(&pos12)
+        };
+        simplex.reset(CsoPoint::from_shapes(&pos12, g1, g2, start));
         match gjk::closest_points(&pos12, g1, g2, cap, true, simplex) {
             GJKResult::Intersection => 0.0,
             // GJK's witness distance is an upper bound, and parry returns
             // it unconverged when GJK stalls (up to 1.2 % high in f64 on
-            // near-parallel cylinder faces; in f32 millimetres, which is why
+            // near-parallel cylinder faces; millimetres in f32, which is why
             // queries run in f64). The separating-axis bound along GJK's
             // axis, or along the witness direction, is a proven lower bound
             // and, in f64, tight to ~1e-7 m in those cases.
             GJKResult::ClosestPoints(p1, p2, dir) => {
                 let upper = (p2 - p1).length();
-                let sat = |n: Vector| {
-                    n.dot(g2.support_point(&pos12, -n)) - n.dot(g1.local_support_point(n))
-                };
-                let mut lower = sat(dir);
+                let (mut lower, _) = probe(dir);
+                *axis = dir;
                 if let Some(n) = (p2 - p1).try_normalize() {
-                    lower = lower.max(sat(n));
+                    let (l, _) = probe(n);
+                    if l > lower {
+                        (lower, *axis) = (l, n);
+                    }
                 }
+                *last = lower.clamp(0.0, upper);
                 lower.clamp(0.0, upper).min(cap)
             }
-            GJKResult::Proximity(_) | GJKResult::NoIntersection(_) => cap,
+            GJKResult::Proximity(dir) | GJKResult::NoIntersection(dir) => {
+                *axis = dir;
+                *last = f64::INFINITY;
+                cap
+            }
         }
     })
 }
+
+/// What the previous query of one shape pair left for the next: its
+/// separating axis (in the first shape's frame; zero when unknown) and its
+/// answer.
+#[derive(Debug, Clone, Copy)]
+pub struct WarmStart {
+    pub axis: Vector,
+    pub last: f64,
+}
+
+impl Default for WarmStart {
+    fn default() -> Self {
+        WarmStart {
+            axis: Vector::ZERO,
+            last: f64::INFINITY,
+        }
+    }
+}
+
+/// How far below the upper bound a cached axis's lower bound may be and
+/// still be used without GJK (a relative loss of step length, never of
+/// safety).
+const WARM_AXIS_SLACK: f64 = 0.02;
 
 /// The CSO (A − B) point nearest the origin is its support point along the
 /// direction from A to B, so start GJK there.
@@ -295,27 +356,27 @@ fn bounding_radius(p: &Primitive, pose: &Pose, c: Vector) -> f64 {
     (pose.translation - c).length() + own
 }
 
+/// The scratch split into the parts one query uses at once.
+pub(crate) struct ScratchParts<'a> {
+    pub poses: &'a [Pose],
+    pub aabbs: &'a [Aabb],
+    pub pairs: &'a mut Vec<u128>,
+    pub warm: &'a mut Vec<WarmStart>,
+    pub simplex: &'a mut VoronoiSimplex,
+}
+
 impl QueryScratch {
     pub(crate) fn aabbs(&self) -> &[Aabb] {
         &self.aabbs
     }
 
-    pub(crate) fn split(
-        &mut self,
-    ) -> (
-        &[Pose],
-        &[Aabb],
-        &mut Vec<u128>,
-        &mut Vec<u32>,
-        &mut VoronoiSimplex,
-    ) {
-        let simplex = self.simplex.get_or_insert_with(VoronoiSimplex::new);
-        (
-            &self.poses,
-            &self.aabbs,
-            &mut self.pairs,
-            &mut self.candidates,
-            simplex,
-        )
+    pub(crate) fn split(&mut self) -> ScratchParts<'_> {
+        ScratchParts {
+            poses: &self.poses,
+            aabbs: &self.aabbs,
+            pairs: &mut self.pairs,
+            warm: &mut self.warm,
+            simplex: self.simplex.get_or_insert_with(VoronoiSimplex::new),
+        }
     }
 }

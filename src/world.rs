@@ -8,7 +8,9 @@ use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::math::Pose;
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
-use crate::collision::{QueryScratch, RigidPart, aabb_distance, distance_capped, intersects};
+use crate::collision::{
+    QueryScratch, RigidPart, ScratchParts, WarmStart, aabb_distance, distance_capped, intersects,
+};
 use crate::error::LoadError;
 use crate::math::aabb_from_parry;
 use crate::robot::RigidBodyTree;
@@ -17,8 +19,6 @@ use crate::robot::RigidBodyTree;
 /// AABB pre-filter is faster (measured on the 26-shape SM-465 case).
 pub const BVH_MIN_SHAPES: usize = 64;
 
-pub static GJK_CALLS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-pub static PAIRS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 /// One world shape, placed.
 #[derive(Debug, Clone)]
 pub struct WorldShape {
@@ -126,7 +126,12 @@ impl World {
         scratch: &mut QueryScratch,
     ) -> bool {
         part.place(base, scratch);
-        let (poses, aabbs, _, _, simplex) = scratch.split();
+        let ScratchParts {
+            poses,
+            aabbs,
+            simplex,
+            ..
+        } = scratch.split();
         let shapes = part.shapes();
         (0..shapes.len()).any(|i| {
             aabbs[i].intersects(&self.aabb)
@@ -168,8 +173,19 @@ impl World {
         } else {
             reach
         };
-        let (poses, aabbs, pairs, _, simplex) = scratch.split();
+        let ScratchParts {
+            poses,
+            aabbs,
+            pairs,
+            warm,
+            simplex,
+        } = scratch.split();
         pairs.clear();
+        let n_world = self.shapes.len();
+        if warm.len() != aabbs.len() * n_world {
+            warm.clear();
+            warm.resize(aabbs.len() * n_world, WarmStart::default());
+        }
         // Keys sort by box distance: a non-negative f64's bits order like
         // the float, and the shape indices ride in the low bits.
         let key = |lb: f64, i: usize, j: usize| {
@@ -197,7 +213,6 @@ impl World {
             }
         }
         pairs.sort_unstable();
-        PAIRS.fetch_add(pairs.len() as u64, std::sync::atomic::Ordering::Relaxed);
         let shapes = part.shapes();
         let mut best = cap;
         for &k in pairs.iter() {
@@ -207,7 +222,6 @@ impl World {
             }
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
-            GJK_CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
             best = best.min(distance_capped(
                 &shapes[i].primitive,
                 &poses[i],
@@ -215,6 +229,7 @@ impl World {
                 &w.pose,
                 best,
                 simplex,
+                &mut warm[i * n_world + j],
             ));
             if best <= 0.0 {
                 return 0.0;
@@ -228,7 +243,7 @@ impl World {
     pub fn contacts(&self, part: &RigidPart, base: &Isometry3<f64>) -> Vec<(String, String)> {
         let mut scratch = QueryScratch::new();
         part.place(base, &mut scratch);
-        let (poses, _, _, _, simplex) = scratch.split();
+        let ScratchParts { poses, simplex, .. } = scratch.split();
         let mut out = Vec::new();
         for (i, s) in part.shapes().iter().enumerate() {
             for w in &self.shapes {
