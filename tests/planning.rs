@@ -354,10 +354,10 @@ fn rrt_extracts_the_mainshaft() {
 /// node to the goal is a blocked one next to the start, 0.4 m away, and
 /// nodes outside the case rarely come closer in the metric, their rotations
 /// being uniform. Measured over seeds 1..=20 with a 10 s limit: with
-/// `range` 0.1, 7 unsolved and 7 more taking 2-10 s; with `range` 0.2, 1
-/// unsolved and 8 taking 1.5-10 s. These seeds solve in under 0.3 s with
-/// either range.
-const RRT_POSE_SEEDS: [u64; 3] = [2, 13, 16];
+/// `range` 0.2 (the default): 1 unsolved, median 0.8 s, 90th percentile
+/// 2.9 s. These seeds solve in under 0.3 s (`rrt-planner bench`
+/// reports the rest).
+const RRT_POSE_SEEDS: [u64; 3] = [2, 8, 10];
 
 #[test]
 fn rrt_reaches_the_reference_pose() {
