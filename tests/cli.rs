@@ -337,3 +337,36 @@ fn an_empty_goal_region_is_an_input_error() {
         .code(2)
         .stderr(predicate::str::contains("extracted goal region"));
 }
+
+#[test]
+fn one_seed_writes_a_byte_identical_path_file() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let files: Vec<_> = (0..2)
+        .map(|i| dir.path().join(format!("p{i}.csv")))
+        .collect();
+    for f in &files {
+        bin()
+            .args([
+                "--robot", ROBOT, "--world", WORLD, "--seed", "11", "--quiet", "--path",
+            ])
+            .arg(f)
+            .assert()
+            .success();
+    }
+    let a = std::fs::read(&files[0]).expect("first");
+    let b = std::fs::read(&files[1]).expect("second");
+    assert!(!a.is_empty());
+    assert_eq!(a, b);
+}
+
+#[test]
+fn without_a_seed_one_is_chosen_and_printed() {
+    let out = bin()
+        .args(["--robot", ROBOT, "--world", WORLD, "--json", "--quiet"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    assert!(json_of(&out)["seed"].as_u64().is_some());
+}

@@ -102,3 +102,62 @@ fn capped_distance_never_exceeds_the_cap_and_agrees_below_it() {
         }
     }
 }
+
+/// A world of many small boxes gets the BVH broad phase, and its answers
+/// agree with checking every pair.
+#[test]
+fn a_large_world_uses_the_bvh_and_agrees_with_every_pair() {
+    use rrt_planner::collision::distance_capped;
+    let mut urdf = String::from("<robot name=\"grid\"><link name=\"root\"/>");
+    for i in 0..10 {
+        for k in 0..10 {
+            let (x, z) = (-0.45 + 0.1 * i as f64, 0.1 * k as f64);
+            urdf += &format!(
+                "<link name=\"b{i}_{k}\"><collision><geometry><box size=\"0.04 0.9 0.04\"/></geometry></collision></link>\
+                 <joint name=\"j{i}_{k}\" type=\"fixed\"><parent link=\"root\"/><child link=\"b{i}_{k}\"/>\
+                 <origin xyz=\"{x} 0.45 {z}\" rpy=\"0 0 0\"/></joint>"
+            );
+        }
+    }
+    urdf += "</robot>";
+    let tree = RigidBodyTree::from_urdf_str(&urdf, "grid.urdf").expect("grid loads");
+    let world = World::from_tree(tree).expect("grid has shapes");
+    assert_eq!(world.shapes().len(), 100);
+    assert!(world.uses_bvh());
+    let (part, _) = load();
+    let mut s = QueryScratch::new();
+    let mut simplex = parry3d_f64::query::gjk::VoronoiSimplex::new();
+    for (dx, dz) in [
+        (0.0, -0.3),
+        (0.02, -0.33),
+        (0.05, -0.25),
+        (0.5, 0.6),
+        (0.0, -0.39),
+    ] {
+        let pose = at(dx, 0.0, dz);
+        let hit = world.in_collision(&part, &pose, &mut s);
+        assert_eq!(
+            hit,
+            !world.contacts(&part, &pose).is_empty(),
+            "pose {dx} {dz}"
+        );
+        let d = world.distance(&part, &pose, 1.0, &mut s);
+        let b = rrt_planner::math::to_parry(&pose);
+        let mut brute = 1.0_f64;
+        for r in part.shapes() {
+            for w in world.shapes() {
+                let mut warm = rrt_planner::collision::WarmStart::default();
+                brute = brute.min(distance_capped(
+                    &r.primitive,
+                    &(b * r.pose),
+                    &w.primitive,
+                    &w.pose,
+                    1.0,
+                    &mut simplex,
+                    &mut warm,
+                ));
+            }
+        }
+        assert!((d - brute).abs() < 1e-9, "pose {dx} {dz}: {d} vs {brute}");
+    }
+}
