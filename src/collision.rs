@@ -151,11 +151,14 @@ pub fn distance_capped(
             if lower >= cap {
                 return cap;
             }
-            // Accepted when the bracket is tight, or when the bound has not
-            // dropped since this pair's last answer (a proven bound either
-            // way; only the step length is at stake).
+            // Accepted when the bracket is tight, or, away from contact,
+            // when the bound has not dropped since this pair's last answer.
+            // Both are proven bounds; a loose one only shortens steps, which
+            // near contact could stall an edge, hence GJK there.
             let slack = 1.0 - WARM_AXIS_SLACK;
-            if lower > 0.0 && (lower >= upper * slack || lower >= *last * slack) {
+            if lower > 0.0
+                && (lower >= upper * slack || (lower >= WARM_FAR && lower >= *last * slack))
+            {
                 *last = lower;
                 return lower;
             }
@@ -195,6 +198,10 @@ pub fn distance_capped(
         }
     })
 }
+
+/// Below this gap (metres) a cached axis is used only when its bracket is
+/// tight.
+const WARM_FAR: f64 = 1e-3;
 
 /// What the previous query of one shape pair left for the next: its
 /// separating axis (in the first shape's frame; zero when unknown) and its

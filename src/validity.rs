@@ -15,6 +15,9 @@ pub const GJK_RELATIVE_TOLERANCE: f64 = crate::collision::GJK_EPS_REL;
 /// queries run in f64).
 pub const DEFAULT_FLOOR: f64 = 1e-4;
 
+/// Clearance a kept prefix should end with, when the edge offers it (m).
+pub const PREFIX_ROOM: f64 = 0.005;
+
 /// How edges are validated.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum EdgeMode {
@@ -165,6 +168,9 @@ impl<'a> Checker<'a> {
             return report(EdgeCheck::Free, a_clearance);
         }
         let (mut t, mut last_good, mut last_d) = (0.0, 0.0, f64::NAN);
+        // The last checked state with some room, where a kept prefix ends:
+        // a node pressed against an obstacle can hardly be extended again.
+        let (mut roomy, mut roomy_d) = (0.0, f64::NAN);
         loop {
             // No need to know the clearance beyond what the rest of the edge
             // uses: the cap lets GJK and the pair loop stop early. (Asked
@@ -185,13 +191,18 @@ impl<'a> Checker<'a> {
                 return report(EdgeCheck::Free, d - (1.0 - t) * length);
             }
             if d < floor + min_step {
-                return if last_good > 0.0 {
+                return if roomy > 0.0 {
+                    report(EdgeCheck::Prefix(roomy), roomy_d)
+                } else if last_good > 0.0 {
                     report(EdgeCheck::Prefix(last_good), last_d)
                 } else {
                     report(EdgeCheck::Blocked, f64::NAN)
                 };
             }
             (last_good, last_d) = (t, d);
+            if d >= PREFIX_ROOM {
+                (roomy, roomy_d) = (t, d);
+            }
             // Every state within (d - floor) of s, in point displacement,
             // keeps at least `floor` of clearance.
             t += (d - floor) / length;

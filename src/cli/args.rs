@@ -213,9 +213,10 @@ pub struct SearchArgs {
     /// at the start's values.
     #[arg(long, value_name = "LIST", default_value = "x,y,z,roll,pitch,yaw")]
     pub dof: Dof,
-    /// Longest extension step, in the state-space metric (metres).
-    #[arg(long, value_name = "METRES", default_value = "0.2", value_parser = parse_positive)]
-    pub range: f64,
+    /// Longest extension step, in the state-space metric (metres) [default:
+    /// 0.2 for rrt-connect, 0.4 for rrt].
+    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    pub range: Option<f64>,
     /// Probability of steering towards the goal (rrt).
     #[arg(long, value_name = "P", default_value = "0.05", value_parser = parse_fraction)]
     pub goal_bias: f64,

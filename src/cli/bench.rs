@@ -49,8 +49,9 @@ pub fn run(a: &BenchArgs) -> Result<(), CliError> {
             GoalArg::Extracted => "extracted".to_string(),
             GoalArg::Pose(p) => format!("pose {:?}", p.0),
         };
-        let (problem, mode, settings) = setup::problem(&models, &a.search, Some(goal))?;
+        let (problem, mode, mut settings) = setup::problem(&models, &a.search, Some(goal))?;
         for &planner in &planners {
+            settings.range = a.search.range.unwrap_or_else(|| planner.default_range());
             for seed in 1..=a.runs {
                 let mut rng = ChaCha8Rng::seed_from_u64(seed);
                 let mut checker = Checker::new(&models.world, &models.part, &problem.space, mode);

@@ -91,7 +91,7 @@ pub fn problem(
         },
     };
     let settings = Settings {
-        range: s.range,
+        range: s.range.unwrap_or_else(|| s.planner.default_range()),
         goal_bias: s.goal_bias,
         time_limit: Duration::from_secs_f64(s.time_limit),
         max_iterations: s.max_iterations.unwrap_or(u64::MAX),

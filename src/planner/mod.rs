@@ -26,6 +26,15 @@ pub enum PlannerKind {
 }
 
 impl PlannerKind {
+    /// Extension step that benchmarked best on the SM-465 problem: RRT's
+    /// single tree gains from longer steps towards its goal bias.
+    pub fn default_range(self) -> f64 {
+        match self {
+            PlannerKind::Rrt => 0.4,
+            PlannerKind::RrtConnect => 0.2,
+        }
+    }
+
     pub fn name(self) -> &'static str {
         match self {
             PlannerKind::Rrt => "rrt",
