@@ -250,7 +250,12 @@ fn solve_and_verify(
     let label = format!("{} seed {seed}", kind.name());
     let step = dense_step(mode);
     let started = Instant::now();
-    let r = run(part, world, spec, kind, mode, &settings(), seed);
+    // The command line's default step for this planner.
+    let settings = Settings {
+        range: kind.default_range(),
+        ..settings()
+    };
+    let r = run(part, world, spec, kind, mode, &settings, seed);
     let Some(raw) = &r.outcome.path else {
         panic!(
             "{label}: no path after {} iterations, {:.2} s",
@@ -353,11 +358,11 @@ fn rrt_extracts_the_mainshaft() {
 /// Plain RRT reaches the reference pose slowly on many seeds: its nearest
 /// node to the goal is a blocked one next to the start, 0.4 m away, and
 /// nodes outside the case rarely come closer in the metric, their rotations
-/// being uniform. Measured over seeds 1..=20 with a 10 s limit: with
-/// `range` 0.2 (the default): 1 unsolved, median 0.8 s, 90th percentile
-/// 2.9 s. These seeds solve in under 0.3 s (`rrt-planner bench`
-/// reports the rest).
-const RRT_POSE_SEEDS: [u64; 3] = [2, 8, 10];
+/// being uniform. Measured with a 10 s limit and
+/// `range` 0.4 (rrt's default): all 50 of seeds 1..=50 solve, median
+/// 0.49 s, 90th percentile 2.0 s. These seeds solve in under 0.05 s
+/// (`rrt-planner bench` reports the rest).
+const RRT_POSE_SEEDS: [u64; 3] = [2, 17, 20];
 
 #[test]
 fn rrt_reaches_the_reference_pose() {
