@@ -45,6 +45,8 @@ struct Report {
     simplified: Option<PathSummary>,
     verified: bool,
     min_clearance_m: Option<f64>,
+    /// Spacing (point displacement) of the states the clearance was taken at.
+    clearance_sampling_m: f64,
     path_file: Option<String>,
     path_rows: Option<usize>,
     outputs: Vec<String>,
@@ -160,6 +162,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         simplified: None,
         verified: false,
         min_clearance_m: None,
+        clearance_sampling_m: a.path_resolution,
         path_file: None,
         path_rows: None,
         outputs: Vec::new(),
@@ -322,6 +325,8 @@ fn print_report(r: &Report, json: bool) {
     }
     if let (Some(f), Some(n)) = (&r.path_file, r.path_rows) {
         s += &format!("written     {f} ({n} poses)\n");
+    } else if r.verified {
+        s += "written     nothing (--path FILE.csv writes the path)\n";
     }
     for o in &r.outputs {
         s += &format!("written     {o}\n");
