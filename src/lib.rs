@@ -2,8 +2,10 @@
 //!
 //! The pieces, as OMPL separates them: a [`robot::RigidBodyTree`] and a
 //! [`world::World`] (the model, immutable and shareable), collision queries
-//! in [`collision`], and (in later modules) the state space, validity and
-//! motion checking, and the planners.
+//! in [`collision`], the SE(3) [`space`], state and edge checking in
+//! [`validity`], the [`problem`] (start, goal, bounds), the [`planner`]s,
+//! and [`path`] post-processing; [`viz`] draws the results and [`cli`] is
+//! the command line. `examples/sm465.rs` shows them working together.
 
 pub mod cli;
 pub mod collision;

@@ -215,7 +215,6 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         &problem,
         &outcome,
         &dense,
-        seed,
         &report_title(&report),
     )?;
     report.outputs.extend(written);

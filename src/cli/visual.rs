@@ -59,8 +59,7 @@ pub fn scene(models: &Models, q: &[f64]) -> Scene {
     }
 }
 
-fn search_view(problem: &Problem, o: &Outcome) -> SearchView {
-    let _ = problem;
+fn search_view(o: &Outcome) -> SearchView {
     SearchView {
         trees: o
             .trees
@@ -81,7 +80,6 @@ pub fn write_all(
     problem: &Problem,
     outcome: &Outcome,
     dense: &[State],
-    _seed: u64,
     title: &str,
 ) -> Result<Vec<String>, CliError> {
     if a.plot.is_none() && a.animate.is_none() && a.gltf.is_none() {
@@ -101,9 +99,8 @@ pub fn write_all(
     let viz_err = |e: viz::VizError| CliError::Input(e.to_string());
     let mut written = Vec::new();
     if let Some(dir) = &a.plot {
-        let files =
-            viz::plot::write_figures(dir, &scene, &path, &search_view(problem, outcome), &info)
-                .map_err(viz_err)?;
+        let files = viz::plot::write_figures(dir, &scene, &path, &search_view(outcome), &info)
+            .map_err(viz_err)?;
         written.extend(files.iter().map(|f| f.display().to_string()));
     }
     if let Some(file) = &a.animate {
