@@ -212,25 +212,30 @@ impl World {
                 }
             }
         }
-        pairs.sort_unstable();
         let shapes = part.shapes();
         let mut best = cap;
-        for &k in pairs.iter() {
-            let lb = f64::from_bits((k >> 64) as u64);
-            if lb >= best {
-                break;
-            }
+        let mut eval = |k: u128, best: f64, simplex: &mut _| {
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
-            best = best.min(distance_capped(
-                &shapes[i].primitive,
-                &poses[i],
-                &w.primitive,
-                &w.pose,
-                best,
-                simplex,
-                &mut warm[i * n_world + j],
-            ));
+            distance_capped(&shapes[i].primitive, &poses[i], &w.primitive, &w.pose, best, simplex, &mut warm[i * n_world + j])
+        };
+        // The nearest box first: its distance usually rules out most other
+        // pairs, so only the few left need sorting.
+        let Some(first) = pairs.iter().copied().min() else {
+            return best;
+        };
+        best = best.min(eval(first, best, simplex));
+        if best <= 0.0 {
+            return 0.0;
+        }
+        let lb_of = |k: u128| f64::from_bits((k >> 64) as u64);
+        pairs.retain(|&k| k != first && lb_of(k) < best);
+        pairs.sort_unstable();
+        for &k in pairs.iter() {
+            if lb_of(k) >= best {
+                break;
+            }
+            best = best.min(eval(k, best, simplex));
             if best <= 0.0 {
                 return 0.0;
             }
