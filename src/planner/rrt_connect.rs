@@ -14,6 +14,8 @@ use crate::validity::Checker;
 
 /// Goal roots kept at most (a region goal adds them as the search goes).
 const MAX_GOAL_ROOTS: usize = 8;
+/// Goal states drawn per new root (the nearest to the start is kept).
+const ROOT_CANDIDATES: usize = 8;
 /// Chance per round of adding another goal root while below the maximum.
 const NEW_ROOT_CHANCE: f64 = 0.05;
 
@@ -40,7 +42,13 @@ pub(crate) fn solve<R: Rng>(
         }
         if roots == 0 || (region && roots < MAX_GOAL_ROOTS && rng.random::<f64>() < NEW_ROOT_CHANCE)
         {
-            if let Some(g) = problem.sample_goal(checker, rng, 100) {
+            // Of a few valid goal states, root the one nearest the start:
+            // for a region goal far roots only lengthen every CONNECT.
+            let best = (0..ROOT_CANDIDATES)
+                .filter_map(|_| problem.sample_goal(checker, rng, 100))
+                .map(|g| (problem.space.distance(&problem.start, &g), g))
+                .min_by(|a, b| a.0.total_cmp(&b.0));
+            if let Some((_, g)) = best {
                 trees[1].add(g, None, f64::NAN);
                 roots += 1;
             }
