@@ -3,5 +3,5 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo run --release --quiet -- --robot urdf/mainshaft.urdf --world urdf/case.urdf \
-  --seed 1 --quiet --plot docs/figures --animate docs/extraction.gif --animate-frames 90 \
+  --seed 6 --quiet --plot docs/figures --animate docs/extraction.gif --animate-frames 90 \
   --gltf docs/sm465.glb

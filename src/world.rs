@@ -217,7 +217,15 @@ impl World {
         let mut eval = |k: u128, best: f64, simplex: &mut _| {
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
-            distance_capped(&shapes[i].primitive, &poses[i], &w.primitive, &w.pose, best, simplex, &mut warm[i * n_world + j])
+            distance_capped(
+                &shapes[i].primitive,
+                &poses[i],
+                &w.primitive,
+                &w.pose,
+                best,
+                simplex,
+                &mut warm[i * n_world + j],
+            )
         };
         // The nearest box first: its distance usually rules out most other
         // pairs, so only the few left need sorting.

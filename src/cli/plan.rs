@@ -318,8 +318,9 @@ fn print_report(r: &Report, json: bool) {
     }
     if let Some(c) = r.min_clearance_m {
         s += &format!(
-            "clearance   smallest {:.4} mm over the written poses\n",
-            c * 1e3
+            "clearance   smallest {:.4} mm along the path (sampled every {} m)\n",
+            c * 1e3,
+            r.clearance_sampling_m
         );
     }
     if let (Some(f), Some(n)) = (&r.path_file, r.path_rows) {
