@@ -1,7 +1,8 @@
-//! The one place where nalgebra (f64, used by `k`, the kinematics and the
-//! planner) meets parry3d's glam types (f64, used by the collision queries).
+//! The one place where nalgebra (used by `k`, the kinematics and the
+//! planner) meets parry's glam types (used by the collision queries). Both
+//! are f64: the collision backend is parry3d built in double precision.
 
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion};
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Rotation, Vector};
 
@@ -22,11 +23,6 @@ pub fn to_parry(pose: &Isometry3<f64>) -> Pose {
         Vector::new(t.x, t.y, t.z),
         Rotation::from_xyzw(q.x, q.y, q.z, q.w).normalize(),
     )
-}
-
-/// nalgebra vector to parry vector.
-pub fn vec_to_parry(v: &Vector3<f64>) -> Vector {
-    Vector::new(v.x, v.y, v.z)
 }
 
 /// A parry box as (min corner, max corner) in nalgebra points.
