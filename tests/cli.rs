@@ -272,6 +272,13 @@ fn contradictory_flags_are_rejected() {
         .stderr(predicate::str::contains("--resolution"));
     bin()
         .args([
+            "--robot", ROBOT, "--world", WORLD, "--edges", "discrete", "--floor", "0.001",
+        ])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--floor"));
+    bin()
+        .args([
             "--robot",
             ROBOT,
             "--world",

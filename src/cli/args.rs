@@ -232,9 +232,9 @@ pub struct SearchArgs {
     /// Discrete edges: largest point displacement between checked states (metres) [default: 0.001].
     #[arg(long, value_name = "METRES", value_parser = parse_positive)]
     pub resolution: Option<f64>,
-    /// Certified edges: clearance every state keeps (metres).
-    #[arg(long, value_name = "METRES", default_value = "0.0001", value_parser = parse_positive)]
-    pub floor: f64,
+    /// Certified edges: clearance every state keeps (metres) [default: 0.0001].
+    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    pub floor: Option<f64>,
     /// Skip path shortcutting.
     #[arg(long)]
     pub no_simplify: bool,

@@ -84,11 +84,20 @@ pub fn problem(
                     "--resolution applies to --edges discrete only".into(),
                 ));
             }
-            EdgeMode::Certified { floor: s.floor }
+            EdgeMode::Certified {
+                floor: s.floor.unwrap_or(crate::validity::DEFAULT_FLOOR),
+            }
         }
-        EdgesArg::Discrete => EdgeMode::Discrete {
-            resolution: s.resolution.unwrap_or(DEFAULT_RESOLUTION),
-        },
+        EdgesArg::Discrete => {
+            if s.floor.is_some() {
+                return Err(CliError::Input(
+                    "--floor applies to --edges certified only".into(),
+                ));
+            }
+            EdgeMode::Discrete {
+                resolution: s.resolution.unwrap_or(DEFAULT_RESOLUTION),
+            }
+        }
     };
     let settings = Settings {
         range: s.range.unwrap_or_else(|| s.planner.default_range()),
