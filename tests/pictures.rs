@@ -37,8 +37,27 @@ fn plot_animate_gltf_and_tree_outputs_are_written_and_well_formed() {
             .expect("png decodes")
             .to_rgb8();
         assert_eq!(png.dimensions(), (1200, 900));
-        let distinct: std::collections::HashSet<[u8; 3]> = png.pixels().map(|p| p.0).collect();
-        assert!(distinct.len() > 50, "{name}.png looks blank");
+        let count = |pred: &dyn Fn(i32, i32, i32) -> bool| {
+            png.pixels()
+                .filter(|p| pred(i32::from(p[0]), i32::from(p[1]), i32::from(p[2])))
+                .count()
+        };
+        // The translucent grey case, the amber countershaft, the blue part.
+        let grey =
+            count(&|r, g, b| (r.max(g).max(b) - r.min(g).min(b)) <= 8 && (70..=215).contains(&r));
+        let amber = count(&|r, g, b| r >= g && g > b + 5 && r - b > 40);
+        let blue = count(&|r, _, b| b > r + 30 && b > 100);
+        assert!(
+            grey > 10_000 && amber > 1_000 && blue > 1_000,
+            "{name}: grey {grey}, amber {amber}, blue {blue}"
+        );
+        if name.starts_with("path") {
+            let red = count(&|r, g, b| r > 170 && g < 80 && b < 110 && r - b > 100);
+            assert!(red > 300, "{name}: {red} path pixels");
+        } else {
+            let green = count(&|r, g, b| g > 130 && r < 60 && b < 60);
+            assert!(green > 100, "{name}: {green} sample pixels");
+        }
         let svg = std::fs::read_to_string(figs.join(format!("{name}.svg"))).expect("svg");
         assert!(
             svg.starts_with("<svg") || svg.contains("<svg"),
