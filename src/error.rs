@@ -97,7 +97,7 @@ pub enum UrdfError {
 /// Errors of joint configurations and collision-geometry building.
 #[derive(Debug, Error)]
 pub enum ModelError {
-    #[error("unknown joint '{name}' (movable joints: {})", .known.join(", "))]
+    #[error("unknown joint '{name}' ({})", known_joints(.known))]
     UnknownJoint { name: String, known: Vec<String> },
     #[error("joint '{name}' is a mimic joint; set the joint it follows instead")]
     MimicJointSet { name: String },
@@ -120,6 +120,14 @@ pub enum ModelError {
     },
     #[error("{path}: the robot has no collision geometry", path = .path.display())]
     NoCollisionGeometry { path: PathBuf },
+}
+
+fn known_joints(known: &[String]) -> String {
+    if known.is_empty() {
+        "the robot has no movable joints".into()
+    } else {
+        format!("movable joints: {}", known.join(", "))
+    }
 }
 
 /// Any error of loading a model for collision queries.
