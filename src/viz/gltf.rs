@@ -351,38 +351,12 @@ fn build(scene: &Scene, path: &PathView) -> Result<(Root, Vec<u8>), VizError> {
         Some((vec![tmin], vec![tmax])),
         "path times",
     );
-    let trans_out = {
-        let bytes: Vec<u8> = translations
-            .iter()
-            .flatten()
-            .flat_map(|f| f.to_le_bytes())
-            .collect();
-        b.accessor(
-            &bytes,
-            None,
-            n,
-            ComponentType::F32,
-            Type::Vec3,
-            None,
-            "path translations",
-        )
+    // Both outputs are f32 arrays, one item per path pose.
+    let mut output = |items: Vec<u8>, kind: Type, name: &str| {
+        b.accessor(&items, None, n, ComponentType::F32, kind, None, name)
     };
-    let rot_out = {
-        let bytes: Vec<u8> = rotations
-            .iter()
-            .flatten()
-            .flat_map(|f| f.to_le_bytes())
-            .collect();
-        b.accessor(
-            &bytes,
-            None,
-            n,
-            ComponentType::F32,
-            Type::Vec4,
-            None,
-            "path rotations",
-        )
-    };
+    let trans_out = output(f32_bytes(&translations), Type::Vec3, "path translations");
+    let rot_out = output(f32_bytes(&rotations), Type::Vec4, "path rotations");
     let sampler = |input, output| json::animation::Sampler {
         extensions: None,
         extras: Default::default(),
@@ -496,6 +470,14 @@ pub fn write_glb(file: &Path, scene: &Scene, path: &PathView) -> Result<(), VizE
         path: file.to_path_buf(),
         source,
     })
+}
+
+/// Little-endian bytes of rows of f32, as glTF buffers hold them.
+fn f32_bytes<const N: usize>(rows: &[[f32; N]]) -> Vec<u8> {
+    rows.iter()
+        .flatten()
+        .flat_map(|f| f.to_le_bytes())
+        .collect()
 }
 
 #[cfg(test)]
