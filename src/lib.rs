@@ -12,6 +12,7 @@ pub mod collision;
 pub mod error;
 pub mod geometry;
 pub mod math;
+pub mod mesh;
 pub mod path;
 pub mod planner;
 pub mod problem;
