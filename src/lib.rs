@@ -11,6 +11,7 @@ pub mod cli;
 pub mod collision;
 pub mod error;
 pub mod geometry;
+pub mod goal;
 pub mod math;
 pub mod mesh;
 pub mod path;

@@ -2,10 +2,12 @@
 //! start and goal, checked for consistency before any search starts.
 
 use nalgebra::{Isometry3, Vector3};
-use rand::Rng;
+use std::sync::Arc;
+
 use thiserror::Error;
 
 use crate::collision::RigidPart;
+use crate::goal::{ExtractedGoal, Goal, PoseGoal};
 use crate::space::{Rotations, State, StateSpace};
 use crate::validity::Checker;
 use crate::world::World;
@@ -18,19 +20,6 @@ pub const DEFAULT_GOAL_ANGLE_TOLERANCE: f64 = 1e-2;
 
 /// Samples tried before the `extracted` region is declared empty.
 const GOAL_PROBES: usize = 20_000;
-
-/// Where the part must end.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Goal {
-    /// The part's world box is clear of the world's box grown by `margin`.
-    Extracted { margin: f64 },
-    /// Within `position` metres (centre) and `angle` radians of `state`.
-    Pose {
-        state: State,
-        position: f64,
-        angle: f64,
-    },
-}
 
 /// Which of the six coordinates the search may change.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -129,7 +118,7 @@ fn contacts_text(contacts: &[(String, String)]) -> String {
 pub struct Problem {
     pub space: StateSpace,
     pub start: State,
-    pub goal: Goal,
+    pub goal: Arc<dyn Goal>,
 }
 
 impl Problem {
@@ -194,12 +183,12 @@ impl Problem {
             start,
         );
 
-        let goal = match &spec.goal {
+        let goal: Arc<dyn Goal> = match &spec.goal {
             GoalSpec::Extracted { margin } => {
                 if !(margin.is_finite() && *margin >= 0.0) {
                     return Err(ProblemError::BadTolerance);
                 }
-                Goal::Extracted { margin: *margin }
+                Arc::new(ExtractedGoal { margin: *margin })
             }
             GoalSpec::Pose {
                 pose,
@@ -212,11 +201,11 @@ impl Problem {
                 }
                 let state = space.state_from_root_pose(pose);
                 check_locked_axes(&space, &spec.dof, &start, &state)?;
-                Goal::Pose {
+                Arc::new(PoseGoal {
                     state,
                     position: *position,
                     angle: *angle,
-                }
+                })
             }
         };
         let problem = Problem { space, start, goal };
@@ -239,23 +228,24 @@ impl Problem {
         if !checker.is_valid(&start) {
             return Err(ProblemError::StartInCollision(checker.contacts(&start)));
         }
-        if let Goal::Pose { state, .. } = &problem.goal {
-            if !problem.space.in_bounds(state) {
-                return Err(oob("--goal", state));
+        if let Some(state) = problem.goal.target() {
+            if !problem.space.in_bounds(&state) {
+                return Err(oob("--goal", &state));
             }
-            if !checker.is_valid(state) {
-                return Err(ProblemError::GoalInCollision(checker.contacts(state)));
+            if !checker.is_valid(&state) {
+                return Err(ProblemError::GoalInCollision(checker.contacts(&state)));
             }
         }
         if problem.is_goal(&mut checker, &start) {
             return Err(ProblemError::StartIsGoal);
         }
-        if matches!(problem.goal, Goal::Extracted { .. }) {
+        if problem.goal.is_region() {
             // A fixed seed: this only asks whether the region is empty, and
             // must not disturb the planner's random stream.
             let mut rng = <rand_chacha::ChaCha8Rng as rand::SeedableRng>::seed_from_u64(0);
             if problem
-                .sample_goal(&mut checker, &mut rng, GOAL_PROBES)
+                .goal
+                .sample(&mut checker, &mut rng, Some(&start), GOAL_PROBES)
                 .is_none()
             {
                 return Err(ProblemError::NoGoalStates(GOAL_PROBES));
@@ -266,34 +256,7 @@ impl Problem {
 
     /// Does `s` satisfy the goal? (Validity is checked separately.)
     pub fn is_goal(&self, checker: &mut Checker<'_>, s: &State) -> bool {
-        match &self.goal {
-            Goal::Extracted { margin } => checker.outside_world(s, *margin),
-            Goal::Pose {
-                state,
-                position,
-                angle,
-            } => {
-                (s.centre - state.centre).norm() <= *position
-                    && self.space.angle_between(s, state) <= *angle
-            }
-        }
-    }
-
-    /// A valid state in the goal (the goal pose itself for a pose goal; a
-    /// random valid state of the region for `extracted`).
-    pub fn sample_goal<R: Rng + ?Sized>(
-        &self,
-        checker: &mut Checker<'_>,
-        rng: &mut R,
-        tries: usize,
-    ) -> Option<State> {
-        match &self.goal {
-            Goal::Pose { state, .. } => Some(*state),
-            Goal::Extracted { .. } => (0..tries).find_map(|_| {
-                let s = self.space.sample(rng);
-                (self.is_goal(checker, &s) && checker.is_valid(&s)).then_some(s)
-            }),
-        }
+        self.goal.is_satisfied(checker, s)
     }
 }
 

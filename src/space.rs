@@ -187,6 +187,15 @@ impl StateSpace {
         }
     }
 
+    /// `s` with the orientation of `n` (both states of this space).
+    pub fn with_orientation_of(&self, s: &State, n: &State) -> State {
+        State {
+            centre: s.centre,
+            rotation: n.rotation,
+            angles: n.angles,
+        }
+    }
+
     /// Moves at most `step` (in the metric) from `a` towards `b`.
     pub fn steer(&self, a: &State, b: &State, step: f64) -> State {
         let d = self.distance(a, b);

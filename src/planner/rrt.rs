@@ -28,7 +28,7 @@ pub(crate) fn solve<R: Rng>(
             progress(iterations, tree.len());
         }
         let target = if rng.random::<f64>() < settings.goal_bias {
-            match problem.sample_goal(checker, rng, 1) {
+            match problem.goal.sample(checker, rng, None, 1) {
                 Some(g) => g,
                 None => continue,
             }

@@ -8,7 +8,7 @@ use std::time::Instant;
 use rand::Rng;
 
 use super::{Outcome, Progress, Settings, Stats, Tree, extend, out_of_budget};
-use crate::problem::{Goal, Problem};
+use crate::problem::Problem;
 use crate::space::State;
 use crate::validity::Checker;
 
@@ -32,7 +32,7 @@ pub(crate) fn solve<R: Rng>(
     let mut samples = Vec::new();
     let mut iterations = 0;
     let mut solution = None;
-    let region = matches!(problem.goal, Goal::Extracted { .. });
+    let region = problem.goal.is_region();
     // Tree 0 grows from the start; `a` is the tree that extends this round.
     let mut a = 0;
     while !out_of_budget(settings, started, iterations) {
@@ -45,7 +45,7 @@ pub(crate) fn solve<R: Rng>(
             // Of a few valid goal states, root the one nearest the start:
             // for a region goal far roots only lengthen every CONNECT.
             let best = (0..ROOT_CANDIDATES)
-                .filter_map(|_| problem.sample_goal(checker, rng, 100))
+                .filter_map(|_| problem.goal.sample(checker, rng, Some(&problem.start), 100))
                 .map(|g| (problem.space.distance(&problem.start, &g), g))
                 .min_by(|a, b| a.0.total_cmp(&b.0));
             if let Some((_, g)) = best {
