@@ -1,69 +1,36 @@
-//! The SM-465 extraction through the library API: load, plan, verify.
+//! The SM-465 extraction through the library pipeline: load, plan, verify.
 //!
 //! cargo run --release --example sm465
 
-use nalgebra::Isometry3;
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
-use rrt_planner::collision::RigidPart;
-use rrt_planner::planner::{self, PlannerKind, Settings};
-use rrt_planner::problem::{DEFAULT_GOAL_MARGIN, Dof, GoalSpec, Problem, ProblemSpec};
-use rrt_planner::robot::RigidBodyTree;
-use rrt_planner::validity::{Checker, DEFAULT_FLOOR, EdgeMode};
-use rrt_planner::world::World;
+use rrt_planner::setup::{Models, Options, Setup};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let robot = RigidBodyTree::from_urdf_file("urdf/mainshaft.urdf")?;
-    let part = RigidPart::new(&robot, &robot.home())?;
-    let world = World::from_urdf_file("urdf/case.urdf")?;
-
-    let spec = ProblemSpec {
-        start: Isometry3::identity(), // as installed
-        goal: GoalSpec::Extracted {
-            margin: DEFAULT_GOAL_MARGIN,
-        },
-        bounds: None, // the world's box grown by the part's length
-        dof: Dof::ALL,
-    };
-    let problem = Problem::new(&world, &part, &spec)?;
-    let mut checker = Checker::new(
-        &world,
-        &part,
-        &problem.space,
-        EdgeMode::Certified {
-            floor: DEFAULT_FLOOR,
-        },
-    );
-    let mut rng = ChaCha8Rng::seed_from_u64(1);
-
-    let outcome = planner::plan(
-        PlannerKind::RrtConnect,
-        &problem,
-        &mut checker,
-        &Settings::default(),
-        &mut rng,
-        &mut |_, _| {},
-    );
-    let Some(path) = outcome.path else {
-        println!("no path after {} iterations", outcome.stats.iterations);
+    let models = Models::load(
+        "urdf/mainshaft.urdf".as_ref(),
+        "urdf/case.urdf".as_ref(),
+        &[],
+    )?;
+    // Defaults: start as installed, goal `extracted`, RRT-Connect,
+    // certified edges, bounds the world's box grown by the part's length.
+    let setup = Setup::new(&models, Options::default())?;
+    let solution = setup.solve(1, &mut |_, _| {})?;
+    let Some(path) = &solution.simplified else {
+        println!("no path after {} iterations", solution.stats().iterations);
         return Ok(());
     };
-    let path = rrt_planner::path::simplify(&mut checker, &path, 200, &mut rng);
-    assert!(
-        rrt_planner::path::validate(&mut checker, &path),
-        "every edge is certified"
-    );
-    let length = rrt_planner::path::length(&problem.space, &path);
+    assert!(solution.verified, "every edge is certified");
+    let space = &setup.problem().space;
+    let length = rrt_planner::path::length(space, path);
     println!(
         "solved in {:.1} ms, {} waypoints, centre travel {:.3} m, rotation {:.3} rad, {} distance queries",
-        outcome.stats.seconds * 1e3,
+        solution.planning_seconds * 1e3,
         path.len(),
         length.centre_m,
         length.rotation_rad,
-        outcome.stats.queries.distance
+        solution.stats().queries.distance
     );
-    for s in &path {
-        let p = problem.space.root_pose(s);
+    for s in path {
+        let p = space.root_pose(s);
         println!(
             "  {:.4?} {:.4?}",
             p.translation.vector.as_slice(),

@@ -7,7 +7,6 @@
 //! and [`path`] post-processing; [`viz`] draws the results and [`cli`] is
 //! the command line. `examples/sm465.rs` shows them working together.
 
-pub mod cli;
 pub mod collision;
 pub mod error;
 pub mod geometry;
@@ -18,6 +17,7 @@ pub mod path;
 pub mod planner;
 pub mod problem;
 pub mod robot;
+pub mod setup;
 pub mod space;
 pub mod validity;
 pub mod viz;

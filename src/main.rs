@@ -1,3 +1,8 @@
+//! The `rrt-planner` binary: the command line lives here, not in the
+//! library.
+
+mod cli;
+
 fn main() -> std::process::ExitCode {
-    rrt_planner::cli::main()
+    cli::main()
 }

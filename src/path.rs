@@ -1,7 +1,8 @@
 //! Paths: shortcutting, whole-path re-validation, resampling and export.
 
 use std::io::Write;
-use std::path::Path;
+
+use std::time::Instant;
 
 use rand::Rng;
 
@@ -33,16 +34,18 @@ fn metric_length(space: &StateSpace, path: &[State]) -> f64 {
 
 /// Random shortcuts (each new edge checked by the checker's edge mode),
 /// then removal of waypoints whose neighbours see each other.
+/// Stops at `deadline` (the run's time limit covers post-processing).
 pub fn simplify<R: Rng>(
     checker: &mut Checker<'_>,
     path: &[State],
     attempts: usize,
     rng: &mut R,
+    deadline: Instant,
 ) -> Vec<State> {
     let space = checker.space();
     let mut path = path.to_vec();
     for _ in 0..attempts {
-        if path.len() < 3 {
+        if path.len() < 3 || Instant::now() >= deadline {
             break;
         }
         // Pick two points on the path (by edge and fraction), and try to
@@ -75,12 +78,16 @@ pub fn simplify<R: Rng>(
             path = next;
         }
     }
-    remove_redundant(checker, path)
+    remove_redundant(checker, path, deadline)
 }
 
-fn remove_redundant(checker: &mut Checker<'_>, mut path: Vec<State>) -> Vec<State> {
+fn remove_redundant(
+    checker: &mut Checker<'_>,
+    mut path: Vec<State>,
+    deadline: Instant,
+) -> Vec<State> {
     let mut i = 0;
-    while i + 2 < path.len() {
+    while i + 2 < path.len() && Instant::now() < deadline {
         if checker.check_edge(&path[i], &path[i + 2]) == EdgeCheck::Free {
             path.remove(i + 1);
         } else {
@@ -96,12 +103,45 @@ pub fn validate(checker: &mut Checker<'_>, path: &[State]) -> bool {
         && path.windows(2).all(|w| checker.verify_edge(&w[0], &w[1]))
 }
 
+/// Why a path could not be resampled.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PathError {
+    #[error("the path resolution {0} m must be positive and finite")]
+    BadResolution(f64),
+    #[error(
+        "a path resolution of {resolution} m would need {rows:.3e} rows (at most {max}): use a coarser resolution"
+    )]
+    TooManyRows {
+        resolution: f64,
+        rows: f64,
+        max: usize,
+    },
+}
+
 /// Subdivides each edge so no point of the part moves more than
-/// `resolution` between consecutive states.
-pub fn resample(space: &StateSpace, path: &[State], resolution: f64) -> Vec<State> {
-    let mut out = Vec::new();
+/// `resolution` between consecutive states; refuses to make more than
+/// `max_rows` states.
+pub fn resample(
+    space: &StateSpace,
+    path: &[State],
+    resolution: f64,
+    max_rows: usize,
+) -> Result<Vec<State>, PathError> {
+    if !(resolution.is_finite() && resolution > 0.0) {
+        return Err(PathError::BadResolution(resolution));
+    }
+    let pieces = |w: &[State]| (space.distance(&w[0], &w[1]) / resolution).ceil().max(1.0);
+    let rows = path.windows(2).map(pieces).sum::<f64>() + 1.0;
+    if rows > max_rows as f64 {
+        return Err(PathError::TooManyRows {
+            resolution,
+            rows,
+            max: max_rows,
+        });
+    }
+    let mut out = Vec::with_capacity(rows as usize);
     for w in path.windows(2) {
-        let n = (space.distance(&w[0], &w[1]) / resolution).ceil().max(1.0) as usize;
+        let n = pieces(w) as usize;
         for k in 0..n {
             out.push(space.interpolate(&w[0], &w[1], k as f64 / n as f64));
         }
@@ -109,7 +149,7 @@ pub fn resample(space: &StateSpace, path: &[State], resolution: f64) -> Vec<Stat
     if let Some(last) = path.last() {
         out.push(*last);
     }
-    out
+    Ok(out)
 }
 
 /// Smallest clearance over the given states.
@@ -121,8 +161,7 @@ pub fn min_clearance(checker: &mut Checker<'_>, states: &[State]) -> f64 {
 }
 
 /// Writes `x,y,z,qx,qy,qz,qw` rows: the world pose of the robot's root link.
-pub fn write_csv(file: &Path, space: &StateSpace, states: &[State]) -> std::io::Result<()> {
-    let mut out = std::io::BufWriter::new(std::fs::File::create(file)?);
+pub fn write_csv(out: &mut dyn Write, space: &StateSpace, states: &[State]) -> std::io::Result<()> {
     writeln!(out, "x,y,z,qx,qy,qz,qw")?;
     for s in states {
         let pose = space.root_pose(s);
@@ -135,5 +174,5 @@ pub fn write_csv(file: &Path, space: &StateSpace, states: &[State]) -> std::io::
             t.x, t.y, t.z, q.x, q.y, q.z, q.w
         )?;
     }
-    out.flush()
+    Ok(())
 }

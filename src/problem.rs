@@ -12,10 +12,12 @@ use crate::space::{Rotations, State, StateSpace};
 use crate::validity::Checker;
 use crate::world::World;
 
-/// Default growth of the world's box for the `extracted` goal (metres).
-pub const DEFAULT_GOAL_MARGIN: f64 = 0.01;
-/// Default tolerances for an explicit goal pose.
-pub const DEFAULT_GOAL_POSITION_TOLERANCE: f64 = 1e-3;
+/// Default growth of the world's box for the `extracted` goal, as a
+/// fraction of the part's radius (1 cm for the SM-465 mainshaft).
+pub const GOAL_MARGIN_PER_RADIUS: f64 = 0.026;
+/// Default position tolerance of a goal pose, as a fraction of the part's
+/// radius (1 mm for the SM-465 mainshaft), and its angle tolerance.
+pub const GOAL_POSITION_TOLERANCE_PER_RADIUS: f64 = 2.6e-3;
 pub const DEFAULT_GOAL_ANGLE_TOLERANCE: f64 = 1e-2;
 
 /// Samples tried before the `extracted` region is declared empty.
@@ -75,29 +77,29 @@ pub enum GoalSpec {
 
 #[derive(Debug, Error)]
 pub enum ProblemError {
-    #[error("--start is in collision: {}", contacts_text(.0))]
+    #[error("the start pose is in collision: {}", contacts_text(.0))]
     StartInCollision(Vec<(String, String)>),
-    #[error("--goal is in collision: {}", contacts_text(.0))]
+    #[error("the goal pose is in collision: {}", contacts_text(.0))]
     GoalInCollision(Vec<(String, String)>),
-    #[error("{which}: the part's centre ({x:.4}, {y:.4}, {z:.4}) is outside --bounds")]
+    #[error("the {which} pose puts the part's centre ({x:.4}, {y:.4}, {z:.4}) outside the bounds")]
     OutOfBounds {
         which: &'static str,
         x: f64,
         y: f64,
         z: f64,
     },
-    #[error("--bounds: minimum {axis} {min} is not below maximum {max}")]
+    #[error("the bounds' minimum {axis} {min} is not below its maximum {max}")]
     EmptyBounds { axis: char, min: f64, max: f64 },
-    #[error("--dof: at least one degree of freedom must be free")]
+    #[error("at least one degree of freedom must be free")]
     NoDof,
-    #[error("--goal differs from --start in {0}, which --dof locks")]
+    #[error("the goal pose differs from the start in {0}, which the free degrees of freedom lock")]
     GoalOnLockedAxis(String),
-    #[error("--goal-margin/--goal-tolerance must be non-negative and finite")]
+    #[error("goal margins and tolerances must be finite and not negative")]
     BadTolerance,
     #[error("the start already satisfies the goal")]
     StartIsGoal,
     #[error(
-        "the extracted goal region has no collision-free state inside --bounds (tried {0} samples)"
+        "the extracted goal region has no collision-free state inside the bounds (tried {0} samples)"
     )]
     NoGoalStates(usize),
 }
@@ -223,14 +225,14 @@ impl Problem {
             z: s.centre.z,
         };
         if !problem.space.in_bounds(&start) {
-            return Err(oob("--start", &start));
+            return Err(oob("start", &start));
         }
         if !checker.is_valid(&start) {
             return Err(ProblemError::StartInCollision(checker.contacts(&start)));
         }
         if let Some(state) = problem.goal.target() {
             if !problem.space.in_bounds(&state) {
-                return Err(oob("--goal", &state));
+                return Err(oob("goal", &state));
             }
             if !checker.is_valid(&state) {
                 return Err(ProblemError::GoalInCollision(checker.contacts(&state)));

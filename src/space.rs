@@ -143,6 +143,23 @@ impl StateSpace {
         }
     }
 
+    /// The largest distance between two states of the space, about: the
+    /// bounds' diagonal (free axes) plus the radius times the largest
+    /// rotation. Size-dependent defaults (planner ranges) scale with it.
+    pub fn extent(&self) -> f64 {
+        let mut d2 = 0.0;
+        for i in 0..3 {
+            if self.free_position[i] {
+                d2 += (self.upper[i] - self.lower[i]).powi(2);
+            }
+        }
+        let turn = match &self.rotations {
+            Rotations::Full => PI,
+            Rotations::Euler { free } => free.iter().filter(|f| **f).count() as f64 * PI,
+        };
+        d2.sqrt() + self.radius * turn
+    }
+
     /// Rotation part of the distance, in radians.
     pub fn angle_between(&self, a: &State, b: &State) -> f64 {
         match &self.rotations {

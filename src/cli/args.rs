@@ -5,9 +5,8 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use nalgebra::{Isometry3, Vector3};
 
-use crate::math::pose_from_xyz_rpy;
-use crate::planner::PlannerKind;
-use crate::problem::Dof;
+use rrt_planner::math::pose_from_xyz_rpy;
+use rrt_planner::problem::Dof;
 
 /// Plan a collision-free path for a rigid part (robot URDF) out of, or
 /// through, a static world (world URDF). Without a subcommand: plan.
@@ -142,6 +141,22 @@ pub fn parse_non_negative(s: &str) -> Result<f64, String> {
     }
 }
 
+/// A registered planner's name.
+pub fn parse_planner(s: &str) -> Result<String, String> {
+    let names: Vec<&str> = rrt_planner::planner::registry()
+        .iter()
+        .map(|e| e.name)
+        .collect();
+    if names.contains(&s) {
+        Ok(s.to_string())
+    } else {
+        Err(format!(
+            "unknown planner '{s}' (planners: {})",
+            names.join(", ")
+        ))
+    }
+}
+
 /// NAME=VALUE
 pub fn parse_joint(s: &str) -> Result<(String, f64), String> {
     let (name, value) = s
@@ -189,9 +204,10 @@ pub struct ModelArgs {
 /// Search flags shared by planning and the benchmark.
 #[derive(Debug, Args, Clone)]
 pub struct SearchArgs {
-    /// Planner.
-    #[arg(long, value_enum, default_value = "rrt-connect")]
-    pub planner: PlannerKind,
+    /// Planner: rrt-connect (bidirectional, the default) or rrt (single
+    /// tree with goal bias).
+    #[arg(long, value_name = "PLANNER", value_parser = parse_planner)]
+    pub planner: Option<String>,
     /// Start: root-link pose X,Y,Z,ROLL,PITCH,YAW [default: 0,0,0,0,0,0, as modelled].
     #[arg(long, value_name = "POSE", value_parser = parse_pose, allow_hyphen_values = true)]
     pub start: Option<PoseArg>,
@@ -199,10 +215,12 @@ pub struct SearchArgs {
     /// --goal-margin) or a root-link pose X,Y,Z,ROLL,PITCH,YAW.
     #[arg(long, value_name = "extracted|POSE", value_parser = parse_goal, allow_hyphen_values = true)]
     pub goal: Option<GoalArg>,
-    /// Growth of the world's box for the `extracted` goal (metres) [default: 0.01].
+    /// Growth of the world's box for the `extracted` goal (metres) [default:
+    /// 0.026 × the part's radius, 1 cm for the SM-465].
     #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
     pub goal_margin: Option<f64>,
-    /// Pose-goal tolerance: POSITION (metres) [,ANGLE (radians)] [default: 0.001,0.01].
+    /// Pose-goal tolerance: POSITION (metres) [,ANGLE (radians)] [default:
+    /// 0.0026 × the part's radius (1 mm for the SM-465), 0.01 rad].
     #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance)]
     pub goal_tolerance: Option<(f64, Option<f64>)>,
     /// Bounds of the part's centre XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX [default:
@@ -214,13 +232,14 @@ pub struct SearchArgs {
     #[arg(long, value_name = "LIST", default_value = "x,y,z,roll,pitch,yaw")]
     pub dof: Dof,
     /// Longest extension step, in the state-space metric (metres) [default:
-    /// 0.2 for rrt-connect, 0.4 for rrt].
+    /// 4.5% (rrt-connect) or 9% (rrt) of the space's extent: its bounds'
+    /// diagonal plus π × the part's radius; 0.2 m and 0.4 m for the SM-465].
     #[arg(long, value_name = "METRES", value_parser = parse_positive)]
     pub range: Option<f64>,
-    /// Probability of steering towards the goal (rrt).
-    #[arg(long, value_name = "P", default_value = "0.05", value_parser = parse_fraction)]
-    pub goal_bias: f64,
-    /// Time limit of one plan (seconds).
+    /// Probability of steering towards the goal (rrt only) [default: 0.05].
+    #[arg(long, value_name = "P", value_parser = parse_fraction)]
+    pub goal_bias: Option<f64>,
+    /// Time limit of one run: search and post-processing (seconds).
     #[arg(long, value_name = "SECONDS", default_value = "10", value_parser = parse_positive)]
     pub time_limit: f64,
     /// Iteration limit of one plan.
@@ -229,11 +248,13 @@ pub struct SearchArgs {
     /// Edge validation.
     #[arg(long, value_enum, default_value = "certified")]
     pub edges: EdgesArg,
-    /// Discrete edges: largest point displacement between checked states (metres) [default: 0.001].
+    /// Discrete edges: largest point displacement between checked states
+    /// (metres) [default: 0.0026 × the part's radius, 1 mm for the SM-465].
     #[arg(long, value_name = "METRES", value_parser = parse_positive)]
     pub resolution: Option<f64>,
-    /// Certified edges: clearance every state keeps (metres) [default: 0.0001].
-    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    /// Certified edges: clearance every state keeps (metres) [default:
+    /// 0.00026 × the part's radius, 0.1 mm for the SM-465].
+    #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
     pub floor: Option<f64>,
     /// Skip path shortcutting.
     #[arg(long)]
@@ -262,9 +283,14 @@ pub struct PlanArgs {
     /// Write the path as CSV (x,y,z,qx,qy,qz,qw per row; root-link poses).
     #[arg(long, value_name = "FILE.csv")]
     pub path: Option<PathBuf>,
-    /// Largest point displacement between rows of --path (metres).
-    #[arg(long, value_name = "METRES", default_value = "0.001", value_parser = parse_positive)]
-    pub path_resolution: f64,
+    /// Largest point displacement between rows of --path (metres) [default:
+    /// 0.0026 × the part's radius, 1 mm for the SM-465].
+    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    pub path_resolution: Option<f64>,
+    /// Write --path even when the final path could not be certified (it is
+    /// then reported as not verified, exit code 1).
+    #[arg(long)]
+    pub write_unverified: bool,
     /// Write the search tree(s) as CSV (id,parent,tree,x,y,z,qx,qy,qz,qw).
     #[arg(long, value_name = "FILE.csv")]
     pub tree: Option<PathBuf>,
@@ -274,12 +300,12 @@ pub struct PlanArgs {
     /// Write an animated GIF of the part moving along the path.
     #[arg(long, value_name = "FILE.gif")]
     pub animate: Option<PathBuf>,
-    /// Camera of --animate.
-    #[arg(long, value_enum, default_value = "iso")]
-    pub animate_view: ViewArg,
-    /// Frames of --animate (60-150).
-    #[arg(long, value_name = "N", default_value = "90", value_parser = clap::value_parser!(u32).range(60..=150))]
-    pub animate_frames: u32,
+    /// Camera of --animate [default: iso].
+    #[arg(long, value_enum, value_name = "VIEW")]
+    pub animate_view: Option<ViewArg>,
+    /// Frames of --animate (60-150) [default: 90].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(60..=150))]
+    pub animate_frames: Option<u32>,
     /// Write a binary glTF 2.0 scene with the path as an animation.
     #[arg(long, value_name = "FILE.glb")]
     pub gltf: Option<PathBuf>,
@@ -319,17 +345,36 @@ pub struct BenchArgs {
     pub model: ModelArgs,
     #[command(flatten)]
     pub search: SearchArgs,
-    /// Seeded runs per planner and goal (seeds 1..=N).
-    #[arg(long, value_name = "N", default_value = "50")]
+    /// Seeded runs per planner and goal (seeds 1..=N); run with seed N is
+    /// the plan `--seed N` gives.
+    #[arg(long, value_name = "N", default_value = "50", value_parser = clap::value_parser!(u64).range(1..))]
     pub runs: u64,
-    /// Planners to compare (repeatable) [default: rrt-connect and rrt].
-    #[arg(long = "bench-planner", value_enum, value_name = "PLANNER")]
-    pub planners: Vec<PlannerKind>,
-    /// Goals to bench (repeatable), `extracted` or a pose [default:
-    /// extracted and the SM-465 reference pose 0,-0.160,0.370,0,0,0].
+    /// More planners to compare (repeatable), besides --planner [default:
+    /// every planner].
+    #[arg(long = "bench-planner", value_name = "PLANNER", value_parser = parse_planner)]
+    pub planners: Vec<String>,
+    /// More goals to bench (repeatable), besides --goal, `extracted` or a
+    /// pose [default: the problem's own goal, `extracted`].
     #[arg(long = "bench-goal", value_name = "extracted|POSE", value_parser = parse_goal, allow_hyphen_values = true)]
     pub goals: Vec<GoalArg>,
     /// Also write the per-run results as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub csv: Option<PathBuf>,
+}
+
+impl PlanArgs {
+    /// Whether an option of --animate was given.
+    pub fn animate_frames_given(&self) -> bool {
+        self.animate_frames.is_some() || self.animate_view.is_some()
+    }
+
+    /// Frames of the animation.
+    pub fn frames(&self) -> u32 {
+        self.animate_frames.unwrap_or(90)
+    }
+
+    /// Camera of the animation.
+    pub fn view(&self) -> ViewArg {
+        self.animate_view.unwrap_or(ViewArg::Iso)
+    }
 }

@@ -4,8 +4,8 @@ use std::io::Write;
 
 use serde_json::{Map, Value, json};
 
-use crate::collision::QueryScratch;
-use crate::robot::RigidBodyTree;
+use rrt_planner::collision::QueryScratch;
+use rrt_planner::robot::RigidBodyTree;
 
 use super::CliError;
 use super::args::{CheckArgs, FkArgs};

@@ -1,5 +1,7 @@
 //! The `rrt-planner` command line: planning (the default), `fk`, `check`
-//! and `bench`. Input errors exit with 2, a plan without a path with 1.
+//! and `bench`. Binary-only: the library speaks no flags. Exit codes, in
+//! one place ([`CliError::code`]): 0 done, 1 no path or not verified, 2 bad
+//! input, 3 an output could not be written.
 
 mod args;
 mod bench;
@@ -21,6 +23,26 @@ pub enum CliError {
     Input(String),
     /// The search ran but found nothing (or could not be verified): 1.
     Failed(String),
+    /// The run succeeded but an output file could not be written: 3.
+    Output(String),
+}
+
+impl CliError {
+    /// A library error, with the flag it came from where there is one.
+    pub fn from_setup(e: rrt_planner::setup::SetupError) -> CliError {
+        match setup::flag_of(&e) {
+            Some(flag) => CliError::Input(format!("{flag}: {e}")),
+            None => CliError::Input(e.to_string()),
+        }
+    }
+
+    pub fn code(&self) -> u8 {
+        match self {
+            CliError::Failed(_) => 1,
+            CliError::Input(_) => 2,
+            CliError::Output(_) => 3,
+        }
+    }
 }
 
 impl<E: std::error::Error> From<E> for CliError {
@@ -54,13 +76,12 @@ pub fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
-        Err(CliError::Input(msg)) => {
-            eprintln!("error: {msg}");
-            ExitCode::from(2)
-        }
-        Err(CliError::Failed(msg)) => {
-            eprintln!("{msg}");
-            ExitCode::from(1)
+        Err(e) => {
+            match &e {
+                CliError::Failed(msg) => eprintln!("{msg}"),
+                CliError::Input(msg) | CliError::Output(msg) => eprintln!("error: {msg}"),
+            }
+            ExitCode::from(e.code())
         }
     }
 }

@@ -1,21 +1,20 @@
-//! The planning command: load, plan, simplify, re-validate, write, report.
+//! The planning command: flags to a library `Setup`, its solution to a
+//! report and output files.
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
+use rrt_planner::path::{self, PathLength};
+use rrt_planner::planner::{Outcome, Stats};
+use rrt_planner::setup::Setup;
+use rrt_planner::validity::QueryCounts;
 use serde::Serialize;
-
-use crate::path::{self, PathLength};
-use crate::planner::{self, Outcome, PlannerKind, Stats};
-use crate::validity::{Checker, EdgeMode, QueryCounts};
 
 use super::CliError;
 use super::args::PlanArgs;
-use super::setup::{self, Models};
+use super::setup;
 use super::visual;
 
 #[derive(Debug, Serialize)]
@@ -33,11 +32,12 @@ struct Report {
     world: ModelSummary,
     start_free: bool,
     start_clearance_m: f64,
-    planner: PlannerKind,
+    planner: String,
     seed: u64,
     edges: String,
     solved: bool,
     planning_time_s: f64,
+    post_time_s: f64,
     iterations: u64,
     tree_sizes: Vec<usize>,
     planning_queries: QueryCounts,
@@ -73,19 +73,93 @@ fn model_summary(
     }
 }
 
-/// Fails now, before planning, if `file` cannot be written.
+/// Fails now, before planning, if `file` could not be written: probes its
+/// directory only, so a failed run leaves no empty file behind.
 pub(super) fn ensure_writable(flag: &str, file: &Path) -> Result<(), CliError> {
     let err = |e: std::io::Error| {
         CliError::Input(format!("{flag} {}: cannot write: {e}", file.display()))
     };
-    if let Some(dir) = file.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(err)?;
+    if file.is_dir() {
+        return Err(CliError::Input(format!(
+            "{flag} {}: is a directory",
+            file.display()
+        )));
     }
-    std::fs::OpenOptions::new()
-        .append(true)
-        .create(true)
-        .open(file)
-        .map_err(err)?;
+    let dir = match file.parent().filter(|d| !d.as_os_str().is_empty()) {
+        Some(d) => d.to_path_buf(),
+        None => PathBuf::from("."),
+    };
+    std::fs::create_dir_all(&dir).map_err(err)?;
+    tempfile::NamedTempFile::new_in(&dir).map_err(err)?;
+    Ok(())
+}
+
+/// Writes `file` through a temporary file renamed into place, so readers
+/// never see a partial file and a failure leaves any old file untouched.
+pub(super) fn write_atomic(
+    flag: &str,
+    file: &Path,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), CliError> {
+    let err = |e: std::io::Error| CliError::Output(format!("{flag} {}: {e}", file.display()));
+    let dir = match file.parent().filter(|d| !d.as_os_str().is_empty()) {
+        Some(d) => d.to_path_buf(),
+        None => PathBuf::from("."),
+    };
+    let mut tmp = tempfile::NamedTempFile::new_in(&dir).map_err(err)?;
+    {
+        let mut out = std::io::BufWriter::new(tmp.as_file_mut());
+        write(&mut out).map_err(err)?;
+        out.flush().map_err(err)?;
+    }
+    tmp.persist(file).map_err(|e| err(e.error))?;
+    Ok(())
+}
+
+/// Flags that only mean something together with another one.
+fn check_flag_combinations(a: &PlanArgs) -> Result<(), CliError> {
+    let outputs = [
+        ("--path", &a.path),
+        ("--tree", &a.tree),
+        ("--animate", &a.animate),
+        ("--gltf", &a.gltf),
+    ];
+    for (i, (fa, a_file)) in outputs.iter().enumerate() {
+        for (fb, b_file) in &outputs[i + 1..] {
+            if let (Some(x), Some(y)) = (a_file, b_file)
+                && x == y
+            {
+                return Err(CliError::Input(format!(
+                    "{fa} and {fb} name the same file {}",
+                    x.display()
+                )));
+            }
+        }
+    }
+    if a.search.goal_bias.is_some() && super::setup::planner_name(&a.search) != "rrt" {
+        return Err(CliError::Input(format!(
+            "--goal-bias applies to --planner rrt only, not to {}",
+            super::setup::planner_name(&a.search)
+        )));
+    }
+    if a.animate.is_none() && a.animate_frames_given() {
+        return Err(CliError::Input(
+            "--animate-frames/--animate-view apply only with --animate FILE.gif".into(),
+        ));
+    }
+    if let Some(f) = &a.animate
+        && !f.extension().is_some_and(|e| e.eq_ignore_ascii_case("gif"))
+    {
+        return Err(CliError::Input(format!(
+            "--animate {}: the animation is a GIF; name the file .gif",
+            f.display()
+        )));
+    }
+    if a.path.is_none() && (a.path_resolution.is_some() || a.write_unverified) {
+        return Err(CliError::Input(
+            "--path-resolution/--write-unverified apply only with --path FILE.csv".into(),
+        ));
+    }
     Ok(())
 }
 
@@ -95,6 +169,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
             "--robot FILE and --world FILE are required (see --help)".into(),
         ));
     };
+    check_flag_combinations(a)?;
     let models = setup::load(robot, world, &a.joints)?;
     for (flag, file) in [
         ("--path", &a.path),
@@ -109,114 +184,111 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     if let Some(dir) = &a.plot {
         visual::ensure_dir("--plot", dir)?;
     }
-    let (problem, mode, mut settings) = setup::problem(&models, &a.search, a.search.goal)?;
-    settings.record_samples = a.plot.is_some();
+    let planner = setup::planner_name(&a.search);
+    let mut options = setup::options(&a.search, a.search.goal, &planner)?;
+    options.record_samples = a.plot.is_some();
+    options.path_resolution = a.path_resolution;
+    let setup = Setup::new(&models, options).map_err(CliError::from_setup)?;
     let seed = a.seed.unwrap_or_else(|| {
         std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
             .map(|d| d.as_nanos() as u64)
             .unwrap_or(0)
     });
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let Models { tree, part, world } = &models;
-    let mut checker = Checker::new(world, part, &problem.space, mode);
-    let start_clearance = checker.clearance(&problem.start, f64::INFINITY);
-    checker.counts = QueryCounts::default();
-
     let spinner = Spinner::new(a.quiet);
-    let outcome = planner::plan(
-        a.search.planner,
-        &problem,
-        &mut checker,
-        &settings,
-        &mut rng,
-        &mut |it, nodes| spinner.tick(it, nodes),
-    );
+    let solution = setup
+        .solve(seed, &mut |it, nodes| spinner.tick(it, nodes))
+        .map_err(CliError::from_setup)?;
     spinner.finish();
-
+    let problem = setup.problem();
+    let outcome = &solution.outcome;
+    let tree = &models.tree;
     let mut report = Report {
-        robot: model_summary(robot, tree.bodies().len(), part.shapes().len(), {
-            let b = part.world_aabb(&problem.space.root_pose(&problem.start));
-            crate::math::aabb_from_parry(&b)
+        robot: model_summary(robot, tree.bodies().len(), models.part.shapes().len(), {
+            let b = models
+                .part
+                .world_aabb(&problem.space.root_pose(&problem.start));
+            rrt_planner::math::aabb_from_parry(&b)
         }),
         world: model_summary(
-            world.tree().source(),
-            world.tree().bodies().len(),
-            world.shapes().len(),
-            world.bounds(),
+            models.world.tree().source(),
+            models.world.tree().bodies().len(),
+            models.world.shapes().len(),
+            models.world.bounds(),
         ),
         start_free: true,
-        start_clearance_m: start_clearance,
-        planner: a.search.planner,
+        start_clearance_m: setup.start_clearance(),
+        planner: solution.planner.to_string(),
         seed,
-        edges: match mode {
-            EdgeMode::Certified { floor } => format!("certified (floor {floor} m)"),
-            EdgeMode::Discrete { resolution } => format!("discrete (resolution {resolution} m)"),
-        },
-        solved: outcome.path.is_some(),
-        planning_time_s: outcome.stats.seconds,
+        edges: setup.edges(),
+        solved: solution.solved(),
+        planning_time_s: solution.planning_seconds,
+        post_time_s: solution.post_seconds,
         iterations: outcome.stats.iterations,
         tree_sizes: outcome.stats.tree_sizes.clone(),
         planning_queries: outcome.stats.queries,
         raw: None,
         simplified: None,
-        verified: false,
-        min_clearance_m: None,
-        clearance_sampling_m: a.path_resolution,
+        verified: solution.verified,
+        min_clearance_m: solution.min_clearance,
+        clearance_sampling_m: setup.path_resolution(),
         path_file: None,
         path_rows: None,
         outputs: Vec::new(),
     };
 
     if let Some(file) = &a.tree {
-        write_tree(file, &problem.space, &outcome)
-            .map_err(|e| CliError::Input(format!("--tree {}: {e}", file.display())))?;
+        write_atomic("--tree", file, |out| {
+            write_tree(out, &problem.space, outcome)
+        })?;
         report.outputs.push(file.display().to_string());
     }
-    let Some(raw) = &outcome.path else {
+    let (Some(raw), Some(simplified)) = (&outcome.path, &solution.simplified) else {
         print_report(&report, a.json);
         return Err(CliError::Failed(no_path_message(
             &outcome.stats,
-            &settings.time_limit,
+            a.search.time_limit,
         )));
     };
     report.raw = Some(PathSummary {
         waypoints: raw.len(),
         length: path::length(&problem.space, raw),
     });
-    let final_path = if a.search.no_simplify {
-        raw.clone()
-    } else {
-        let p = path::simplify(&mut checker, raw, a.search.shortcuts, &mut rng);
+    if !a.search.no_simplify {
         report.simplified = Some(PathSummary {
-            waypoints: p.len(),
-            length: path::length(&problem.space, &p),
+            waypoints: simplified.len(),
+            length: path::length(&problem.space, simplified),
         });
-        p
-    };
-    report.verified = path::validate(&mut checker, &final_path);
-    let dense = path::resample(&problem.space, &final_path, a.path_resolution);
-    report.min_clearance_m = Some(path::min_clearance(&mut checker, &dense));
+    }
     if !report.verified {
+        if let (Some(file), true) = (&a.path, a.write_unverified) {
+            let dense = path::resample(
+                &problem.space,
+                simplified,
+                setup.path_resolution(),
+                rrt_planner::setup::MAX_PATH_ROWS,
+            )
+            .map_err(|e| CliError::Input(format!("--path-resolution: {e}")))?;
+            write_atomic("--path", file, |out| {
+                path::write_csv(out, &problem.space, &dense)
+            })?;
+            report.path_file = Some(file.display().to_string());
+            report.path_rows = Some(dense.len());
+        }
         print_report(&report, a.json);
         return Err(CliError::Failed(
-            "the final path failed re-validation; nothing written".into(),
+            "the final path could not be certified collision-free (not verified)".into(),
         ));
     }
+    let dense = &solution.dense;
     if let Some(file) = &a.path {
-        path::write_csv(file, &problem.space, &dense)
-            .map_err(|e| CliError::Input(format!("--path {}: {e}", file.display())))?;
+        write_atomic("--path", file, |out| {
+            path::write_csv(out, &problem.space, dense)
+        })?;
         report.path_file = Some(file.display().to_string());
         report.path_rows = Some(dense.len());
     }
-    let written = visual::write_all(
-        a,
-        &models,
-        &problem,
-        &outcome,
-        &dense,
-        &report_title(&report),
-    )?;
+    let written = visual::write_all(a, &models, problem, outcome, dense, &report_title(&report))?;
     report.outputs.extend(written);
     print_report(&report, a.json);
     Ok(())
@@ -229,20 +301,14 @@ fn report_title(r: &Report) -> String {
         .or(r.raw.as_ref())
         .map(|p| p.length.centre_m)
         .unwrap_or(0.0);
-    format!(
-        "{}, seed {}, {:.0} ms, path {:.3} m",
-        r.planner.name(),
-        r.seed,
-        r.planning_time_s * 1e3,
-        len
-    )
+    format!("{}, seed {}, path {:.3} m", r.planner, r.seed, len)
 }
 
-fn no_path_message(stats: &Stats, limit: &Duration) -> String {
+fn no_path_message(stats: &Stats, limit: f64) -> String {
     format!(
         "no path found within {:.1} s (limit {:.1} s): {} iterations, tree sizes {:?}, {} collision and {} distance queries",
         stats.seconds,
-        limit.as_secs_f64(),
+        limit,
         stats.iterations,
         stats.tree_sizes,
         stats.queries.collision,
@@ -279,9 +345,7 @@ fn print_report(r: &Report, json: bool) {
     );
     s += &format!(
         "planner     {}, seed {}, edges {}\n",
-        r.planner.name(),
-        r.seed,
-        r.edges
+        r.planner, r.seed, r.edges
     );
     s += &format!(
         "result      {} in {:.1} ms, {} iterations, tree sizes {:?}\n",
@@ -310,17 +374,17 @@ fn print_report(r: &Report, json: bool) {
         s += &format!(
             "verified    {}\n",
             if r.verified {
-                "yes, every edge re-validated"
+                "yes, every edge certified collision-free"
             } else {
-                "NO"
+                "NO: an edge could not be certified"
             }
         );
     }
     if let Some(c) = r.min_clearance_m {
         s += &format!(
-            "clearance   smallest {:.4} mm along the path (sampled every {} m)\n",
+            "clearance   smallest {:.4} mm along the path (sampled every {:.4} mm)\n",
             c * 1e3,
-            r.clearance_sampling_m
+            r.clearance_sampling_m * 1e3
         );
     }
     if let (Some(f), Some(n)) = (&r.path_file, r.path_rows) {
@@ -337,11 +401,10 @@ fn print_report(r: &Report, json: bool) {
 /// `id,parent,tree,x,y,z,qx,qy,qz,qw`, parent -1 for roots; poses as in the
 /// path file (root-link world poses).
 fn write_tree(
-    file: &PathBuf,
-    space: &crate::space::StateSpace,
+    out: &mut dyn Write,
+    space: &rrt_planner::space::StateSpace,
     o: &Outcome,
 ) -> std::io::Result<()> {
-    let mut out = std::io::BufWriter::new(std::fs::File::create(file)?);
     writeln!(out, "id,parent,tree,x,y,z,qx,qy,qz,qw")?;
     let mut offset = 0usize;
     for (tree_id, tree) in o.trees.iter().enumerate() {
@@ -367,7 +430,7 @@ fn write_tree(
         }
         offset += tree.len();
     }
-    out.flush()
+    Ok(())
 }
 
 /// Progress on stderr for plans longer than a second, when stderr is a

@@ -6,13 +6,13 @@ use std::path::Path;
 use indicatif::{ProgressBar, ProgressStyle};
 use nalgebra::{Isometry3, Point3};
 
-use crate::collision::Primitive;
-use crate::planner::Outcome;
-use crate::problem::Problem;
-use crate::robot::RigidBodyTree;
-use crate::space::State;
-use crate::viz::scene::{PathView, Scene, SceneShape, SearchView, TreeView};
-use crate::viz::{self, FigureInfo, View};
+use rrt_planner::collision::Primitive;
+use rrt_planner::planner::Outcome;
+use rrt_planner::problem::Problem;
+use rrt_planner::robot::RigidBodyTree;
+use rrt_planner::space::State;
+use rrt_planner::viz::scene::{PathView, Scene, SceneShape, SearchView, TreeView};
+use rrt_planner::viz::{self, FigureInfo, View};
 
 use super::CliError;
 use super::args::{PlanArgs, ViewArg};
@@ -104,7 +104,7 @@ pub fn write_all(
         written.extend(files.iter().map(|f| f.display().to_string()));
     }
     if let Some(file) = &a.animate {
-        let view = match a.animate_view {
+        let view = match a.view() {
             ViewArg::Iso => View::Iso,
             ViewArg::Yz => View::Yz,
             ViewArg::Xy => View::Xy,
@@ -112,7 +112,7 @@ pub fn write_all(
         let bar = if a.quiet || !std::io::IsTerminal::is_terminal(&std::io::stderr()) {
             ProgressBar::hidden()
         } else {
-            let bar = ProgressBar::new(a.animate_frames as u64);
+            let bar = ProgressBar::new(a.frames() as u64);
             if let Ok(style) = ProgressStyle::with_template("rendering frames {bar:30} {pos}/{len}")
             {
                 bar.set_style(style);
@@ -124,7 +124,7 @@ pub fn write_all(
             &scene,
             &path,
             view,
-            a.animate_frames as usize,
+            a.frames() as usize,
             &info,
             &|| bar.inc(1),
         )

@@ -2,57 +2,101 @@
 //! the nearest node, extend a bounded step towards the sample, keep it when
 //! the edge is free; with goal bias; stop when a node reaches the goal.
 
-use std::time::Instant;
-
 use rand::Rng;
 
-use super::{Outcome, Progress, Settings, Stats, Tree, extend, out_of_budget};
-use crate::problem::Problem;
-use crate::validity::Checker;
+use super::{Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, extend, param};
 
-pub(crate) fn solve<R: Rng>(
-    problem: &Problem,
-    checker: &mut Checker<'_>,
-    settings: &Settings,
-    rng: &mut R,
-    started: Instant,
-    progress: Progress<'_>,
-) -> Outcome {
-    let mut tree = Tree::with_root(problem.start);
-    let mut samples = Vec::new();
-    let mut iterations = 0;
-    let mut solution = None;
-    while !out_of_budget(settings, started, iterations) {
-        iterations += 1;
-        if iterations % 256 == 0 {
-            progress(iterations, tree.len());
-        }
-        let target = if rng.random::<f64>() < settings.goal_bias {
-            match problem.goal.sample(checker, rng, None, 1) {
-                Some(g) => g,
-                None => continue,
-            }
-        } else {
-            problem.space.sample(rng)
-        };
-        if settings.record_samples {
-            samples.push(target.centre);
-        }
-        let (near, _) = tree.nearest(problem, &target);
-        if let Some((id, _)) = extend(problem, checker, &mut tree, near, &target, settings.range)
-            && problem.is_goal(checker, &tree.states[id])
-        {
-            solution = Some(tree.branch(id));
-            break;
+/// Registration: `rrt`, settings `range` and `goal-bias`.
+pub const ENTRY: Entry = Entry {
+    name: "rrt",
+    about: "classic single-tree RRT with goal bias",
+    params: &["range", "goal-bias"],
+    build: |p| Ok(Box::new(Rrt::from_params(p)?)),
+};
+
+/// Default goal bias: the probability of steering towards a goal sample.
+pub const DEFAULT_GOAL_BIAS: f64 = 0.05;
+/// Default range as a fraction of the space's extent (about 0.4 m on the
+/// SM-465; a single tree gains from longer steps towards its goal bias).
+pub const RANGE_FRACTION: f64 = 0.09;
+
+/// RRT's own settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rrt {
+    /// Longest extension in the state-space metric; `None`: scaled to the
+    /// problem ([`RANGE_FRACTION`] of the space's extent).
+    pub range: Option<f64>,
+    pub goal_bias: f64,
+}
+
+impl Default for Rrt {
+    fn default() -> Self {
+        Rrt {
+            range: None,
+            goal_bias: DEFAULT_GOAL_BIAS,
         }
     }
-    Outcome {
-        path: solution,
-        stats: Stats {
-            iterations,
-            ..Stats::default()
-        },
-        trees: vec![tree],
-        samples,
+}
+
+impl Rrt {
+    pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
+        let positive = |v: f64| v.is_finite() && v > 0.0;
+        Ok(Rrt {
+            range: param(p, "rrt", "range", "positive and finite", positive)?,
+            goal_bias: param(p, "rrt", "goal-bias", "between 0 and 1", |v| {
+                (0.0..=1.0).contains(&v)
+            })?
+            .unwrap_or(DEFAULT_GOAL_BIAS),
+        })
+    }
+}
+
+impl Planner for Rrt {
+    fn name(&self) -> &'static str {
+        "rrt"
+    }
+
+    fn solve(&mut self, ctx: &mut Context<'_, '_>) -> Outcome {
+        let problem = ctx.problem;
+        let range = super::effective_range(&problem.space, self.range, RANGE_FRACTION);
+        let checker = &mut *ctx.checker;
+        let rng = &mut *ctx.rng;
+        let mut tree = Tree::with_root(problem.start);
+        let mut samples = Vec::new();
+        let mut iterations = 0;
+        let mut solution = None;
+        while !ctx.budget.exhausted(iterations) {
+            iterations += 1;
+            if iterations % 256 == 0 {
+                (ctx.progress)(iterations, tree.len());
+            }
+            let target = if rng.random::<f64>() < self.goal_bias {
+                match problem.goal.sample(checker, rng, None, 1) {
+                    Some(g) => g,
+                    None => continue,
+                }
+            } else {
+                problem.space.sample(rng)
+            };
+            if ctx.record_samples {
+                samples.push(target.centre);
+            }
+            let (near, _) = tree.nearest(problem, &target);
+            if let Some((id, _)) = extend(problem, checker, &mut tree, near, &target, range)
+                && problem.is_goal(checker, &tree.states[id])
+            {
+                solution = Some(tree.branch(id));
+                break;
+            }
+        }
+        Outcome {
+            path: solution,
+            stats: Stats {
+                iterations,
+                ..Stats::default()
+            },
+            trees: vec![tree],
+            samples,
+        }
     }
 }

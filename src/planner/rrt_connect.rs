@@ -3,14 +3,26 @@
 //! other CONNECTs (extends repeatedly) towards the new node. For a goal
 //! region the goal tree has several roots, valid states sampled from it.
 
-use std::time::Instant;
-
 use rand::Rng;
 
-use super::{Outcome, Progress, Settings, Stats, Tree, extend, out_of_budget};
+use super::{
+    Budget, Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, extend, param,
+};
 use crate::problem::Problem;
 use crate::space::State;
 use crate::validity::Checker;
+
+/// Registration: `rrt-connect`, setting `range`.
+pub const ENTRY: Entry = Entry {
+    name: "rrt-connect",
+    about: "bidirectional RRT with the CONNECT heuristic (the default)",
+    params: &["range"],
+    build: |p| Ok(Box::new(RrtConnect::from_params(p)?)),
+};
+
+/// Default range as a fraction of the space's extent (about 0.2 m on the
+/// SM-465).
+pub const RANGE_FRACTION: f64 = 0.045;
 
 /// Goal roots kept at most (a region goal adds them as the search goes).
 const MAX_GOAL_ROOTS: usize = 8;
@@ -19,93 +31,115 @@ const ROOT_CANDIDATES: usize = 8;
 /// Chance per round of adding another goal root while below the maximum.
 const NEW_ROOT_CHANCE: f64 = 0.05;
 
-pub(crate) fn solve<R: Rng>(
-    problem: &Problem,
-    checker: &mut Checker<'_>,
-    settings: &Settings,
-    rng: &mut R,
-    started: Instant,
-    progress: Progress<'_>,
-) -> Outcome {
-    let mut trees = [Tree::with_root(problem.start), Tree::default()];
-    let mut roots = 0;
-    let mut samples = Vec::new();
-    let mut iterations = 0;
-    let mut solution = None;
-    let region = problem.goal.is_region();
-    // Tree 0 grows from the start; `a` is the tree that extends this round.
-    let mut a = 0;
-    while !out_of_budget(settings, started, iterations) {
-        iterations += 1;
-        if iterations % 256 == 0 {
-            progress(iterations, trees[0].len() + trees[1].len());
-        }
-        if roots == 0 || (region && roots < MAX_GOAL_ROOTS && rng.random::<f64>() < NEW_ROOT_CHANCE)
-        {
-            // Of a few valid goal states, root the one nearest the start:
-            // for a region goal far roots only lengthen every CONNECT.
-            let best = (0..ROOT_CANDIDATES)
-                .filter_map(|_| problem.goal.sample(checker, rng, Some(&problem.start), 100))
-                .map(|g| (problem.space.distance(&problem.start, &g), g))
-                .min_by(|a, b| a.0.total_cmp(&b.0));
-            if let Some((_, g)) = best {
-                trees[1].add(g, None, f64::NAN);
-                roots += 1;
-            }
-            if roots == 0 {
-                continue;
-            }
-        }
-        let target = problem.space.sample(rng);
-        if settings.record_samples {
-            samples.push(target.centre);
-        }
-        let (near, _) = trees[a].nearest(problem, &target);
-        if let Some((new, _)) = extend(
-            problem,
-            checker,
-            &mut trees[a],
-            near,
-            &target,
-            settings.range,
-        ) {
-            let q = trees[a].states[new];
-            let b = 1 - a;
-            if let Some(other) = connect(problem, checker, &mut trees[b], &q, settings.range) {
-                let (from_start, from_goal) = if a == 0 { (new, other) } else { (other, new) };
-                solution = Some(join(&trees[0], from_start, &trees[1], from_goal));
-                break;
-            }
-            // A start-tree node may already lie in the goal region.
-            if a == 0 && region && problem.is_goal(checker, &q) {
-                solution = Some(trees[0].branch(new));
-                break;
-            }
-        }
-        a = 1 - a;
+/// RRT-Connect's own settings.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct RrtConnect {
+    /// Longest extension in the state-space metric; `None`: scaled to the
+    /// problem ([`RANGE_FRACTION`] of the space's extent).
+    pub range: Option<f64>,
+}
+
+impl RrtConnect {
+    pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
+        Ok(RrtConnect {
+            range: param(p, "rrt-connect", "range", "positive and finite", |v| {
+                v.is_finite() && v > 0.0
+            })?,
+        })
     }
-    Outcome {
-        path: solution,
-        stats: Stats {
-            iterations,
-            ..Stats::default()
-        },
-        trees: trees.into(),
-        samples,
+}
+
+impl Planner for RrtConnect {
+    fn name(&self) -> &'static str {
+        "rrt-connect"
+    }
+
+    fn solve(&mut self, ctx: &mut Context<'_, '_>) -> Outcome {
+        let problem = ctx.problem;
+        let range = super::effective_range(&problem.space, self.range, RANGE_FRACTION);
+        let checker = &mut *ctx.checker;
+        let rng = &mut *ctx.rng;
+        let budget = ctx.budget;
+        let mut trees = [Tree::with_root(problem.start), Tree::default()];
+        let mut roots = 0;
+        let mut samples = Vec::new();
+        let mut iterations = 0;
+        let mut solution = None;
+        let region = problem.goal.is_region();
+        // Tree 0 grows from the start; `a` is the tree that extends this round.
+        let mut a = 0;
+        while !budget.exhausted(iterations) {
+            iterations += 1;
+            if iterations % 256 == 0 {
+                (ctx.progress)(iterations, trees[0].len() + trees[1].len());
+            }
+            if roots == 0
+                || (region && roots < MAX_GOAL_ROOTS && rng.random::<f64>() < NEW_ROOT_CHANCE)
+            {
+                // Of a few valid goal states, root the one nearest the start:
+                // for a region goal far roots only lengthen every CONNECT.
+                let best = (0..ROOT_CANDIDATES)
+                    .filter_map(|_| problem.goal.sample(checker, rng, Some(&problem.start), 100))
+                    .map(|g| (problem.space.distance(&problem.start, &g), g))
+                    .min_by(|a, b| a.0.total_cmp(&b.0));
+                if let Some((_, g)) = best {
+                    trees[1].add(g, None, f64::NAN);
+                    roots += 1;
+                }
+                if roots == 0 {
+                    continue;
+                }
+            }
+            let target = problem.space.sample(rng);
+            if ctx.record_samples {
+                samples.push(target.centre);
+            }
+            let (near, _) = trees[a].nearest(problem, &target);
+            if let Some((new, _)) = extend(problem, checker, &mut trees[a], near, &target, range) {
+                let q = trees[a].states[new];
+                let b = 1 - a;
+                if let Some(other) = connect(problem, checker, &mut trees[b], &q, range, &budget) {
+                    let (from_start, from_goal) = if a == 0 { (new, other) } else { (other, new) };
+                    solution = Some(join(&trees[0], from_start, &trees[1], from_goal));
+                    break;
+                }
+                // A start-tree node may already lie in the goal region.
+                if a == 0 && region && problem.is_goal(checker, &q) {
+                    solution = Some(trees[0].branch(new));
+                    break;
+                }
+            }
+            a = 1 - a;
+        }
+        Outcome {
+            path: solution,
+            stats: Stats {
+                iterations,
+                ..Stats::default()
+            },
+            trees: trees.into(),
+            samples,
+        }
     }
 }
 
 /// Extends `tree` towards `target` until it reaches it (returns the node
-/// that coincides with it) or is blocked.
+/// that coincides with it), is blocked, or the budget runs out.
 fn connect(
     problem: &Problem,
     checker: &mut Checker<'_>,
     tree: &mut Tree,
     target: &State,
     range: f64,
+    budget: &Budget,
 ) -> Option<usize> {
     let (mut from, _) = tree.nearest(problem, target);
     loop {
+        // Each step is bounded, but their number is not (a tiny range in a
+        // large space), so the deadline is checked here too.
+        if budget.expired() {
+            return None;
+        }
         let (id, reached) = extend(problem, checker, tree, from, target, range)?;
         if reached {
             return Some(id);

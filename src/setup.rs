@@ -1,0 +1,405 @@
+//! One pipeline for every caller (the command line, `bench`, tests,
+//! examples), in the spirit of OMPL's `SimpleSetup`: models and options in,
+//! a typed [`Solution`] out (load -> problem -> plan -> simplify -> certify
+//! -> resample). Every parameter is checked here, not only by the CLI.
+
+use std::path::Path;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use nalgebra::{Isometry3, Vector3};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use thiserror::Error;
+
+use crate::collision::RigidPart;
+use crate::error::{LoadError, ModelError};
+use crate::path::{self, PathError};
+use crate::planner::{self, Budget, Context, Outcome, Params, Planner, PlannerError, Stats};
+use crate::problem::{Dof, GoalSpec, Problem, ProblemError, ProblemSpec};
+use crate::robot::RigidBodyTree;
+use crate::space::State;
+use crate::validity::{
+    CertifiedValidator, Checker, DiscreteValidator, MotionValidator, QueryCounts, ValidityError,
+};
+use crate::world::World;
+
+/// The loaded robot and world: immutable, shareable across threads.
+pub struct Models {
+    pub tree: RigidBodyTree,
+    pub part: RigidPart,
+    pub world: World,
+}
+
+impl Models {
+    /// Loads both URDF files; the robot is one rigid part at `joints` (the
+    /// others at their home values).
+    pub fn load(
+        robot: &Path,
+        world: &Path,
+        joints: &[(String, f64)],
+    ) -> Result<Models, SetupError> {
+        let tree = RigidBodyTree::from_urdf_file(robot).map_err(LoadError::from)?;
+        let q = tree.configuration(joints).map_err(SetupError::Joint)?;
+        let part = RigidPart::new(&tree, &q).map_err(LoadError::from)?;
+        let world = World::from_urdf_file(world)?;
+        Ok(Models { tree, part, world })
+    }
+
+    /// The part's radius about its centre: the length unit every
+    /// size-dependent default is a fraction of.
+    pub fn scale(&self) -> f64 {
+        self.part.radius()
+    }
+}
+
+/// Which edges to plan with. `None` values default to fractions of the
+/// part's radius (see [`crate::validity::FLOOR_PER_RADIUS`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Edges {
+    Certified { floor: Option<f64> },
+    Discrete { resolution: Option<f64> },
+}
+
+/// Goal choice; `None` tolerances scale with the part.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum GoalChoice {
+    /// Out of the world's box grown by `margin` metres.
+    Extracted { margin: Option<f64> },
+    /// A root-link pose, within `position` metres and `angle` radians.
+    Pose {
+        pose: Isometry3<f64>,
+        position: Option<f64>,
+        angle: Option<f64>,
+    },
+}
+
+/// Everything a run needs besides the models.
+#[derive(Debug, Clone)]
+pub struct Options {
+    pub start: Isometry3<f64>,
+    pub goal: GoalChoice,
+    /// Centre bounds; `None`: the world's box grown by the part's size.
+    pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
+    pub dof: Dof,
+    /// A registered planner name (see [`planner::registry`]).
+    pub planner: String,
+    pub planner_params: Params,
+    pub edges: Edges,
+    /// Seconds for the whole run: search and post-processing.
+    pub time_limit: f64,
+    pub max_iterations: Option<u64>,
+    /// Random shortcut attempts; 0 keeps the raw path.
+    pub shortcuts: usize,
+    /// Largest point displacement between rows of the resampled path;
+    /// `None`: a fraction of the part's radius.
+    pub path_resolution: Option<f64>,
+    /// Keep the random samples' centres (for pictures).
+    pub record_samples: bool,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            start: Isometry3::identity(),
+            goal: GoalChoice::Extracted { margin: None },
+            bounds: None,
+            dof: Dof::ALL,
+            planner: planner::registry()[0].name.into(),
+            planner_params: Params::new(),
+            edges: Edges::Certified { floor: None },
+            time_limit: DEFAULT_TIME_LIMIT,
+            max_iterations: None,
+            shortcuts: path::DEFAULT_SHORTCUTS,
+            path_resolution: None,
+            record_samples: false,
+        }
+    }
+}
+
+/// Default time limit of a run (seconds).
+pub const DEFAULT_TIME_LIMIT: f64 = 10.0;
+/// Longest time limit accepted (a year): anything longer is a typo.
+pub const MAX_TIME_LIMIT: f64 = 3.2e7;
+/// Resampled paths longer than this many rows are refused.
+pub const MAX_PATH_ROWS: usize = 10_000_000;
+/// Default path resolution, as a fraction of the part's radius (1 mm for
+/// the SM-465 mainshaft).
+pub const PATH_RESOLUTION_PER_RADIUS: f64 = 2.6e-3;
+
+/// Why a run could not be set up or finished.
+#[derive(Debug, Error)]
+pub enum SetupError {
+    #[error(transparent)]
+    Load(#[from] LoadError),
+    /// A joint assignment the robot does not accept.
+    #[error("{0}")]
+    Joint(ModelError),
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
+    #[error(transparent)]
+    Planner(#[from] PlannerError),
+    #[error(transparent)]
+    Edges(#[from] ValidityError),
+    #[error("the time limit {0} s must be positive and at most {MAX_TIME_LIMIT} s")]
+    TimeLimit(f64),
+    #[error("the path resolution {0} m must be positive and finite")]
+    PathResolution(f64),
+    #[error(
+        "the clearance floor {floor} m is above half the start's clearance ({start} m): no certified step could leave the start"
+    )]
+    FloorAboveStart { floor: f64, start: f64 },
+    #[error(transparent)]
+    Path(#[from] PathError),
+}
+
+/// A run set up and ready to solve, any number of times (one per seed).
+pub struct Setup<'m> {
+    models: &'m Models,
+    problem: Problem,
+    options: Options,
+    planning: Arc<dyn MotionValidator>,
+    /// What "verified" means: a certified re-check, whatever the planning
+    /// mode.
+    certifier: Arc<dyn MotionValidator>,
+    time_limit: Duration,
+    path_resolution: f64,
+    start_clearance: f64,
+}
+
+/// What a run found.
+#[derive(Debug, Clone)]
+pub struct Solution {
+    pub seed: u64,
+    pub planner: &'static str,
+    /// The search: statistics, trees, samples, raw path.
+    pub outcome: Outcome,
+    /// After shortcutting (equal to the raw path when it was not run).
+    pub simplified: Option<Vec<State>>,
+    /// Every edge of the final path proven free.
+    pub verified: bool,
+    /// The final path resampled at the path resolution (empty unless
+    /// verified).
+    pub dense: Vec<State>,
+    /// Smallest clearance over `dense`.
+    pub min_clearance: Option<f64>,
+    /// Queries after the search (shortcuts, certification, clearance).
+    pub post_queries: QueryCounts,
+    pub planning_seconds: f64,
+    pub post_seconds: f64,
+    pub total_seconds: f64,
+}
+
+impl Solution {
+    pub fn solved(&self) -> bool {
+        self.outcome.path.is_some()
+    }
+
+    pub fn stats(&self) -> &Stats {
+        &self.outcome.stats
+    }
+}
+
+impl<'m> Setup<'m> {
+    /// Checks every option against the models and builds the problem.
+    pub fn new(models: &'m Models, options: Options) -> Result<Setup<'m>, SetupError> {
+        let scale = models.scale();
+        if !(options.time_limit.is_finite()
+            && options.time_limit > 0.0
+            && options.time_limit <= MAX_TIME_LIMIT)
+        {
+            return Err(SetupError::TimeLimit(options.time_limit));
+        }
+        let time_limit = Duration::from_secs_f64(options.time_limit);
+        let goal = match options.goal {
+            GoalChoice::Extracted { margin } => GoalSpec::Extracted {
+                margin: margin.unwrap_or(crate::problem::GOAL_MARGIN_PER_RADIUS * scale),
+            },
+            GoalChoice::Pose {
+                pose,
+                position,
+                angle,
+            } => GoalSpec::Pose {
+                pose,
+                position: position
+                    .unwrap_or(crate::problem::GOAL_POSITION_TOLERANCE_PER_RADIUS * scale),
+                angle: angle.unwrap_or(crate::problem::DEFAULT_GOAL_ANGLE_TOLERANCE),
+            },
+        };
+        let spec = ProblemSpec {
+            start: options.start,
+            goal,
+            bounds: options.bounds,
+            dof: options.dof,
+        };
+        // The planner's settings are checked before the (slower) problem.
+        planner::create(&options.planner, &options.planner_params)?;
+        let problem = Problem::new(&models.world, &models.part, &spec)?;
+        let extent = problem.space.extent();
+        let default_floor = crate::validity::FLOOR_PER_RADIUS * scale;
+        let (planning, certifier): (Arc<dyn MotionValidator>, Arc<dyn MotionValidator>) =
+            match options.edges {
+                Edges::Certified { floor } => {
+                    let v = Arc::new(CertifiedValidator::new(floor.unwrap_or(default_floor))?);
+                    (v.clone(), v)
+                }
+                Edges::Discrete { resolution } => (
+                    Arc::new(DiscreteValidator::new(
+                        resolution.unwrap_or(crate::validity::RESOLUTION_PER_RADIUS * scale),
+                        extent,
+                    )?),
+                    // Sampled edges may pass closer than any floor: the
+                    // proof asks only that the part never touches.
+                    Arc::new(CertifiedValidator::new(0.0)?),
+                ),
+            };
+        let path_resolution = options
+            .path_resolution
+            .unwrap_or(PATH_RESOLUTION_PER_RADIUS * scale);
+        if !(path_resolution.is_finite() && path_resolution > 0.0) {
+            return Err(SetupError::PathResolution(path_resolution));
+        }
+        let mut checker = Checker::with_validator(
+            &models.world,
+            &models.part,
+            &problem.space,
+            planning.clone(),
+        );
+        let start_clearance = checker.clearance(&problem.start, f64::INFINITY);
+        if let Edges::Certified { .. } = options.edges {
+            let floor = planning.floor().unwrap_or(0.0);
+            if start_clearance < 2.0 * floor {
+                return Err(SetupError::FloorAboveStart {
+                    floor,
+                    start: start_clearance,
+                });
+            }
+        }
+        Ok(Setup {
+            models,
+            problem,
+            options,
+            planning,
+            certifier,
+            time_limit,
+            path_resolution,
+            start_clearance,
+        })
+    }
+
+    pub fn models(&self) -> &'m Models {
+        self.models
+    }
+
+    pub fn problem(&self) -> &Problem {
+        &self.problem
+    }
+
+    pub fn options(&self) -> &Options {
+        &self.options
+    }
+
+    /// Lower bound on the start's clearance (metres).
+    pub fn start_clearance(&self) -> f64 {
+        self.start_clearance
+    }
+
+    pub fn path_resolution(&self) -> f64 {
+        self.path_resolution
+    }
+
+    /// The planning edge validator's description.
+    pub fn edges(&self) -> String {
+        self.planning.describe()
+    }
+
+    /// A fresh planner as configured.
+    pub fn planner(&self) -> Box<dyn Planner> {
+        // Checked in `new`, so this cannot fail now.
+        planner::create(&self.options.planner, &self.options.planner_params)
+            .unwrap_or_else(|_| Box::new(planner::rrt_connect::RrtConnect::default()))
+    }
+
+    /// A checker with the planning validator, for callers' own queries.
+    pub fn checker(&self) -> Checker<'_> {
+        Checker::with_validator(
+            &self.models.world,
+            &self.models.part,
+            &self.problem.space,
+            self.planning.clone(),
+        )
+    }
+
+    /// One run: every random choice flows from `seed`.
+    pub fn solve(
+        &self,
+        seed: u64,
+        progress: &mut dyn FnMut(u64, usize),
+    ) -> Result<Solution, SetupError> {
+        let started = Instant::now();
+        let deadline = started + self.time_limit;
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut checker = self.checker();
+        let mut planner = self.planner();
+        let mut ctx = Context {
+            problem: &self.problem,
+            checker: &mut checker,
+            rng: &mut rng,
+            budget: Budget {
+                deadline,
+                max_iterations: self.options.max_iterations.unwrap_or(u64::MAX),
+            },
+            record_samples: self.options.record_samples,
+            progress,
+        };
+        let outcome = planner::run(&mut *planner, &mut ctx);
+        let planning_seconds = started.elapsed().as_secs_f64();
+        let post_started = Instant::now();
+        let before = checker.counts;
+        let mut solution = Solution {
+            seed,
+            planner: planner.name(),
+            outcome,
+            simplified: None,
+            verified: false,
+            dense: Vec::new(),
+            min_clearance: None,
+            post_queries: QueryCounts::default(),
+            planning_seconds,
+            post_seconds: 0.0,
+            total_seconds: 0.0,
+        };
+        if let Some(raw) = &solution.outcome.path {
+            let simplified = if self.options.shortcuts > 0 {
+                path::simplify(
+                    &mut checker,
+                    raw,
+                    self.options.shortcuts,
+                    &mut rng,
+                    deadline,
+                )
+            } else {
+                raw.clone()
+            };
+            let mut certifier = checker.with_other_validator(self.certifier.clone());
+            solution.verified = path::validate(&mut certifier, &simplified);
+            if solution.verified {
+                let dense = path::resample(
+                    &self.problem.space,
+                    &simplified,
+                    self.path_resolution,
+                    MAX_PATH_ROWS,
+                )?;
+                solution.min_clearance = Some(path::min_clearance(&mut certifier, &dense));
+                solution.dense = dense;
+            }
+            solution.post_queries = checker.counts.since(&before);
+            solution.post_queries.collision += certifier.counts.collision;
+            solution.post_queries.distance += certifier.counts.distance;
+            solution.simplified = Some(simplified);
+        }
+        solution.post_seconds = post_started.elapsed().as_secs_f64();
+        solution.total_seconds = started.elapsed().as_secs_f64();
+        Ok(solution)
+    }
+}

@@ -1,0 +1,206 @@
+//! Validity checking (is this state free?) and, through a
+//! [`MotionValidator`], motion validation (is this edge free?), with query
+//! counters. The checker owns the per-query scratch; the world and the part
+//! it reads are shared and immutable.
+
+mod motion;
+
+use std::sync::Arc;
+
+pub use motion::{CertifiedValidator, DiscreteValidator, MotionValidator, ValidityError};
+
+use crate::collision::{QueryScratch, RigidPart};
+use crate::space::{State, StateSpace};
+use crate::world::World;
+
+/// Relative convergence tolerance of parry's GJK, sqrt(10·ε); every
+/// distance is shrunk by it before it is trusted.
+pub const GJK_RELATIVE_TOLERANCE: f64 = crate::collision::GJK_EPS_REL;
+
+/// Default clearance floor of certified edges, as a fraction of the part's
+/// radius (0.1 mm for the SM-465 mainshaft): far above the numerical error
+/// of f64 GJK near contact, small against any gap worth planning through.
+pub const FLOOR_PER_RADIUS: f64 = 2.6e-4;
+
+/// Default resolution of discrete edges, as a fraction of the part's radius
+/// (1 mm for the SM-465 mainshaft).
+pub const RESOLUTION_PER_RADIUS: f64 = 2.6e-3;
+
+/// Clearance a kept prefix should end with when the edge offers it, as a
+/// fraction of the part's radius (5 mm for the SM-465 mainshaft): a node
+/// pressed against an obstacle can hardly be extended again.
+pub const PREFIX_ROOM_PER_RADIUS: f64 = 0.013;
+
+/// How edges are validated: the configuration a [`MotionValidator`] is
+/// built from ([`EdgeMode::validator`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EdgeMode {
+    /// Proven free: cover the edge with intervals on which no point of the
+    /// part can move further than the clearance at the interval's start,
+    /// keeping at least `floor` everywhere.
+    Certified { floor: f64 },
+    /// States at most `resolution` (point displacement) apart are checked.
+    Discrete { resolution: f64 },
+}
+
+/// How far an edge got.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EdgeCheck {
+    /// The whole edge is free.
+    Free,
+    /// Free from the start up to this fraction (> 0), blocked beyond.
+    Prefix(f64),
+    /// Blocked at once.
+    Blocked,
+}
+
+/// An edge check and what it learnt about the clearance where it ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EdgeReport {
+    pub check: EdgeCheck,
+    /// Lower bound on the clearance at the edge's end (`Free`) or at the
+    /// prefix's end (`Prefix`); NaN when unknown.
+    pub end_clearance: f64,
+}
+
+/// Query counters, reported in the summary.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct QueryCounts {
+    pub collision: u64,
+    pub distance: u64,
+}
+
+impl QueryCounts {
+    /// Queries made since `before` was taken.
+    pub fn since(&self, before: &QueryCounts) -> QueryCounts {
+        QueryCounts {
+            collision: self.collision - before.collision,
+            distance: self.distance - before.distance,
+        }
+    }
+
+    pub fn total(&self) -> u64 {
+        self.collision + self.distance
+    }
+}
+
+/// Validity and motion checker for one planning query.
+pub struct Checker<'a> {
+    world: &'a World,
+    part: &'a RigidPart,
+    space: &'a StateSpace,
+    validator: Arc<dyn MotionValidator>,
+    scratch: QueryScratch,
+    pub counts: QueryCounts,
+}
+
+impl EdgeMode {
+    /// The validator for this mode (parameters checked when the problem is
+    /// set up, see `Setup`).
+    pub fn validator(&self) -> Arc<dyn MotionValidator> {
+        match *self {
+            EdgeMode::Certified { floor } => Arc::new(CertifiedValidator { floor }),
+            EdgeMode::Discrete { resolution } => Arc::new(DiscreteValidator { resolution }),
+        }
+    }
+}
+
+impl<'a> Checker<'a> {
+    pub fn new(
+        world: &'a World,
+        part: &'a RigidPart,
+        space: &'a StateSpace,
+        mode: EdgeMode,
+    ) -> Self {
+        Self::with_validator(world, part, space, mode.validator())
+    }
+
+    /// A checker whose edges `validator` checks.
+    pub fn with_validator(
+        world: &'a World,
+        part: &'a RigidPart,
+        space: &'a StateSpace,
+        validator: Arc<dyn MotionValidator>,
+    ) -> Self {
+        Checker {
+            world,
+            part,
+            space,
+            validator,
+            scratch: QueryScratch::new(),
+            counts: QueryCounts::default(),
+        }
+    }
+
+    pub fn space(&self) -> &'a StateSpace {
+        self.space
+    }
+
+    pub fn validator(&self) -> &Arc<dyn MotionValidator> {
+        &self.validator
+    }
+
+    /// The same world, part and space with another edge validator (fresh
+    /// scratch and counters).
+    pub fn with_other_validator(&self, validator: Arc<dyn MotionValidator>) -> Checker<'a> {
+        Checker::with_validator(self.world, self.part, self.space, validator)
+    }
+
+    /// In bounds and not touching the world.
+    pub fn is_valid(&mut self, s: &State) -> bool {
+        if !self.space.in_bounds(s) {
+            return false;
+        }
+        self.counts.collision += 1;
+        !self
+            .world
+            .in_collision(self.part, &self.space.root_pose(s), &mut self.scratch)
+    }
+
+    /// Proven lower bound on the clearance of a state, capped at `cap`.
+    pub fn clearance(&mut self, s: &State, cap: f64) -> f64 {
+        self.clearance_capped(s, cap).0
+    }
+
+    /// The clearance, and whether it is at least `cap` (the query stopped
+    /// there).
+    pub fn clearance_capped(&mut self, s: &State, cap: f64) -> (f64, bool) {
+        self.counts.distance += 1;
+        let d = self
+            .world
+            .distance(self.part, &self.space.root_pose(s), cap, &mut self.scratch);
+        (d * (1.0 - GJK_RELATIVE_TOLERANCE), d >= cap)
+    }
+
+    /// Checks the edge from `a` (assumed valid) to `b`.
+    pub fn check_edge(&mut self, a: &State, b: &State) -> EdgeCheck {
+        self.check_edge_from(a, f64::NAN, b).check
+    }
+
+    /// Checks the edge from `a`, whose clearance is known to be at least
+    /// `a_clearance` (NaN: unknown), to `b`. A tree node's clearance is
+    /// known from the edge that made it, which saves a query per extension.
+    pub fn check_edge_from(&mut self, a: &State, a_clearance: f64, b: &State) -> EdgeReport {
+        let v = Arc::clone(&self.validator);
+        v.check(self, a, a_clearance, b)
+    }
+
+    /// Re-validates an accepted edge, in either direction (the validator's
+    /// own rule; for certified edges a proof that it is free).
+    pub fn verify_edge(&mut self, a: &State, b: &State) -> bool {
+        let v = Arc::clone(&self.validator);
+        v.verify(self, a, b)
+    }
+
+    /// Links of the part touching the world at `s`, as (part link, world link).
+    pub fn contacts(&self, s: &State) -> Vec<(String, String)> {
+        self.world.contacts(self.part, &self.space.root_pose(s))
+    }
+
+    /// Is the part's box clear of the world's box grown by `margin`?
+    pub fn outside_world(&self, s: &State, margin: f64) -> bool {
+        let aabb = self.part.world_aabb(&self.space.root_pose(s));
+        let (lo, hi) = self.world.bounds();
+        (0..3).any(|i| aabb.mins[i] > hi[i] + margin || aabb.maxs[i] < lo[i] - margin)
+    }
+}

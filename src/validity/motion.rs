@@ -1,0 +1,221 @@
+//! Motion validators: is the edge between two states free? The certified
+//! validator proves it; the discrete one samples it (and is never the last
+//! word: final paths are certified whatever the planning mode).
+
+use std::fmt::Debug;
+
+use thiserror::Error;
+
+use super::{Checker, EdgeCheck, EdgeReport, GJK_RELATIVE_TOLERANCE, PREFIX_ROOM_PER_RADIUS};
+use crate::space::State;
+
+/// Checks edges through a checker's state queries.
+pub trait MotionValidator: Debug + Send + Sync {
+    /// Checks the edge from `a` (valid, clearance at least `a_clearance`,
+    /// NaN when unknown) to `b` while planning.
+    fn check(&self, c: &mut Checker<'_>, a: &State, a_clearance: f64, b: &State) -> EdgeReport;
+
+    /// Re-checks an accepted edge, in either direction.
+    fn verify(&self, c: &mut Checker<'_>, a: &State, b: &State) -> bool;
+
+    /// Whether a `Free` answer is a proof.
+    fn is_certified(&self) -> bool;
+
+    /// The clearance every checked state keeps, for certified validators.
+    fn floor(&self) -> Option<f64> {
+        None
+    }
+
+    /// For reports, e.g. `certified (floor 0.0001 m)`.
+    fn describe(&self) -> String;
+}
+
+/// Bad validator settings.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ValidityError {
+    #[error("the clearance floor {0} m must be finite and not negative")]
+    BadFloor(f64),
+    #[error("the edge resolution {0} m must be positive and finite")]
+    BadResolution(f64),
+    #[error(
+        "the edge resolution {resolution} m is below {min} m (a billionth of the space's extent): an edge could need more checks than any budget allows"
+    )]
+    ResolutionTooFine { resolution: f64, min: f64 },
+}
+
+/// No certified step is shorter than this fraction of its edge, so an edge
+/// needs at most a million distance queries whatever the floor. (A larger
+/// minimum step only makes the test stricter: never less safe.)
+const MIN_STEP_OF_EDGE: f64 = 1e-6;
+
+/// Proven free: the edge is covered with intervals on which no point of the
+/// part moves further than the clearance at the interval's start, keeping
+/// at least `floor` everywhere.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CertifiedValidator {
+    pub floor: f64,
+}
+
+impl CertifiedValidator {
+    pub fn new(floor: f64) -> Result<Self, ValidityError> {
+        if floor.is_finite() && floor >= 0.0 {
+            Ok(CertifiedValidator { floor })
+        } else {
+            Err(ValidityError::BadFloor(floor))
+        }
+    }
+
+    fn certify(
+        &self,
+        c: &mut Checker<'_>,
+        a: &State,
+        a_clearance: f64,
+        b: &State,
+        min_step: f64,
+    ) -> EdgeReport {
+        let floor = self.floor;
+        let report = |check, end_clearance| EdgeReport {
+            check,
+            end_clearance,
+        };
+        let space = c.space();
+        let length = space.distance(a, b);
+        if length <= 0.0 {
+            return report(EdgeCheck::Free, a_clearance);
+        }
+        let min_step = min_step.max(length * MIN_STEP_OF_EDGE);
+        let prefix_room = PREFIX_ROOM_PER_RADIUS * space.radius();
+        let (mut t, mut last_good, mut last_d) = (0.0, 0.0, f64::NAN);
+        // The last checked state with some room, where a kept prefix ends.
+        let (mut roomy, mut roomy_d) = (0.0, f64::NAN);
+        loop {
+            // No need to know the clearance beyond what the rest of the edge
+            // uses: the cap lets GJK and the pair loop stop early. (Asked
+            // above the need by the shrink factor: a capped answer then
+            // proves the rest of the edge.)
+            let cap = ((1.0 - t) * length + floor) / (1.0 - GJK_RELATIVE_TOLERANCE);
+            let (d, capped) = if t == 0.0 && a_clearance >= floor + min_step {
+                (a_clearance, a_clearance >= cap)
+            } else {
+                let s = if t == 0.0 {
+                    *a
+                } else {
+                    space.interpolate(a, b, t)
+                };
+                c.clearance_capped(&s, cap)
+            };
+            if capped {
+                return report(EdgeCheck::Free, d - (1.0 - t) * length);
+            }
+            if d < floor + min_step {
+                return if roomy > 0.0 {
+                    report(EdgeCheck::Prefix(roomy), roomy_d)
+                } else if last_good > 0.0 {
+                    report(EdgeCheck::Prefix(last_good), last_d)
+                } else {
+                    report(EdgeCheck::Blocked, f64::NAN)
+                };
+            }
+            (last_good, last_d) = (t, d);
+            if d >= prefix_room {
+                (roomy, roomy_d) = (t, d);
+            }
+            // Every state within (d - floor) of s, in point displacement,
+            // keeps at least `floor` of clearance.
+            t += (d - floor) / length;
+            if t >= 1.0 {
+                return report(EdgeCheck::Free, d - (1.0 - last_good) * length);
+            }
+        }
+    }
+}
+
+impl MotionValidator for CertifiedValidator {
+    // While planning, a step must gain at least `floor` of point
+    // displacement, so an edge grazing an obstacle fails fast.
+    fn check(&self, c: &mut Checker<'_>, a: &State, a_clearance: f64, b: &State) -> EdgeReport {
+        self.certify(c, a, a_clearance, b, self.floor)
+    }
+
+    // A planned edge only guarantees `floor` between its own checked
+    // states, so the re-check (whose states differ) accepts any step that
+    // still keeps `floor`, down to a hundredth of it.
+    fn verify(&self, c: &mut Checker<'_>, a: &State, b: &State) -> bool {
+        let min_step = self.floor * 0.01;
+        self.certify(c, a, f64::NAN, b, min_step).check == EdgeCheck::Free
+            || self.certify(c, b, f64::NAN, a, min_step).check == EdgeCheck::Free
+    }
+
+    fn is_certified(&self) -> bool {
+        true
+    }
+
+    fn floor(&self) -> Option<f64> {
+        Some(self.floor)
+    }
+
+    fn describe(&self) -> String {
+        format!("certified (floor {:.4} mm)", self.floor * 1e3)
+    }
+}
+
+/// States at most `resolution` (point displacement) apart are checked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DiscreteValidator {
+    pub resolution: f64,
+}
+
+impl DiscreteValidator {
+    /// `extent` is the state space's extent: the resolution must not ask
+    /// for more than a billion checks across it.
+    pub fn new(resolution: f64, extent: f64) -> Result<Self, ValidityError> {
+        if !(resolution.is_finite() && resolution > 0.0) {
+            return Err(ValidityError::BadResolution(resolution));
+        }
+        let min = extent * 1e-9;
+        if resolution < min {
+            return Err(ValidityError::ResolutionTooFine { resolution, min });
+        }
+        Ok(DiscreteValidator { resolution })
+    }
+
+    fn sweep(&self, c: &mut Checker<'_>, a: &State, b: &State) -> EdgeCheck {
+        let space = c.space();
+        let length = space.distance(a, b);
+        let n = (length / self.resolution).ceil().max(1.0) as usize;
+        let mut last_good = 0.0;
+        for i in 1..=n {
+            let t = i as f64 / n as f64;
+            if !c.is_valid(&space.interpolate(a, b, t)) {
+                return if last_good > 0.0 {
+                    EdgeCheck::Prefix(last_good)
+                } else {
+                    EdgeCheck::Blocked
+                };
+            }
+            last_good = t;
+        }
+        EdgeCheck::Free
+    }
+}
+
+impl MotionValidator for DiscreteValidator {
+    fn check(&self, c: &mut Checker<'_>, a: &State, _: f64, b: &State) -> EdgeReport {
+        EdgeReport {
+            check: self.sweep(c, a, b),
+            end_clearance: f64::NAN,
+        }
+    }
+
+    fn verify(&self, c: &mut Checker<'_>, a: &State, b: &State) -> bool {
+        self.sweep(c, a, b) == EdgeCheck::Free
+    }
+
+    fn is_certified(&self) -> bool {
+        false
+    }
+
+    fn describe(&self) -> String {
+        format!("discrete (resolution {:.4} mm)", self.resolution * 1e3)
+    }
+}
