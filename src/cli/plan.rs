@@ -41,6 +41,8 @@ struct Report {
     iterations: u64,
     tree_sizes: Vec<usize>,
     planning_queries: QueryCounts,
+    /// Queries after the search: shortcuts, certification, clearance.
+    post_queries: QueryCounts,
     raw: Option<PathSummary>,
     simplified: Option<PathSummary>,
     verified: bool,
@@ -50,6 +52,9 @@ struct Report {
     path_file: Option<String>,
     path_rows: Option<usize>,
     outputs: Vec<String>,
+    /// Requested outputs this run did not write (a file of that name from
+    /// an earlier run, if any, is left as it was).
+    not_written: Vec<String>,
 }
 
 #[derive(Debug, Serialize)]
@@ -227,6 +232,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         iterations: outcome.stats.iterations,
         tree_sizes: outcome.stats.tree_sizes.clone(),
         planning_queries: outcome.stats.queries,
+        post_queries: solution.post_queries,
         raw: None,
         simplified: None,
         verified: solution.verified,
@@ -235,7 +241,16 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         path_file: None,
         path_rows: None,
         outputs: Vec::new(),
+        not_written: Vec::new(),
     };
+    if let Some(r) = a.search.range
+        && r > problem.space.extent()
+    {
+        eprintln!(
+            "warning: --range {r} is beyond the space's extent ({:.4} m): steps are at most the extent",
+            problem.space.extent()
+        );
+    }
 
     if let Some(file) = &a.tree {
         write_atomic("--tree", file, |out| {
@@ -244,6 +259,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         report.outputs.push(file.display().to_string());
     }
     let (Some(raw), Some(simplified)) = (&outcome.path, &solution.simplified) else {
+        report.not_written = unwritten(a, &report);
         print_report(&report, a.json);
         return Err(CliError::Failed(no_path_message(
             &outcome.stats,
@@ -275,6 +291,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
             report.path_file = Some(file.display().to_string());
             report.path_rows = Some(dense.len());
         }
+        report.not_written = unwritten(a, &report);
         print_report(&report, a.json);
         return Err(CliError::Failed(
             "the final path could not be certified collision-free (not verified)".into(),
@@ -292,6 +309,20 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     report.outputs.extend(written);
     print_report(&report, a.json);
     Ok(())
+}
+
+/// Outputs asked for but not written by this run.
+fn unwritten(a: &PlanArgs, r: &Report) -> Vec<String> {
+    let mut files: Vec<&PathBuf> = [&a.path, &a.animate, &a.gltf]
+        .into_iter()
+        .flatten()
+        .collect();
+    files.extend(a.plot.iter());
+    files
+        .into_iter()
+        .map(|f| f.display().to_string())
+        .filter(|f| r.path_file.as_ref() != Some(f) && !r.outputs.contains(f))
+        .collect()
 }
 
 fn report_title(r: &Report) -> String {
@@ -355,8 +386,11 @@ fn print_report(r: &Report, json: bool) {
         r.tree_sizes
     );
     s += &format!(
-        "queries     {} collision, {} distance (planning)\n",
-        r.planning_queries.collision, r.planning_queries.distance
+        "queries     {} collision, {} distance (planning); {} and {} after\n",
+        r.planning_queries.collision,
+        r.planning_queries.distance,
+        r.post_queries.collision,
+        r.post_queries.distance
     );
     let p = |p: &PathSummary| {
         format!(
@@ -389,11 +423,18 @@ fn print_report(r: &Report, json: bool) {
     }
     if let (Some(f), Some(n)) = (&r.path_file, r.path_rows) {
         s += &format!("written     {f} ({n} poses)\n");
-    } else if r.verified {
+    } else if r.verified && r.not_written.is_empty() {
         s += "written     nothing (--path FILE.csv writes the path)\n";
     }
     for o in &r.outputs {
         s += &format!("written     {o}\n");
+    }
+    for o in &r.not_written {
+        if Path::new(o).exists() {
+            s += &format!("not written {o} (the older file of that name is left as it was)\n");
+        } else {
+            s += &format!("not written {o}\n");
+        }
     }
     let _ = std::io::stdout().write_all(s.as_bytes());
 }

@@ -1,0 +1,280 @@
+//! The planning command's contract where it used to crash, hang or
+//! mislead: every parameter checked, the time limit covering the whole run,
+//! "verified" meaning certified, outputs written whole or not at all.
+
+use std::time::Duration;
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+const ROBOT: &str = "urdf/mainshaft.urdf";
+const WORLD: &str = "urdf/case.urdf";
+
+/// A hang guard, not a timing assertion: a run that should end within its
+/// own limits is killed if it does not.
+const GUARD: Duration = Duration::from_secs(120);
+
+fn bin() -> Command {
+    let mut c = Command::cargo_bin("rrt-planner").expect("binary builds");
+    c.timeout(GUARD);
+    c
+}
+
+fn one_line(stderr: &[u8]) -> String {
+    let text = String::from_utf8_lossy(stderr).to_string();
+    assert_eq!(text.trim_end().lines().count(), 1, "not one line: {text}");
+    text
+}
+
+/// A 40 mm cube in front of a 2 mm plate it cannot go around.
+fn thin_wall() -> Command {
+    let mut c = bin();
+    c.args([
+        "--robot",
+        "tests/urdf/small_box.urdf",
+        "--world",
+        "tests/urdf/thin_wall.urdf",
+        "--start",
+        "-0.52,0,0,0,0,0",
+        "--goal",
+        "0.52,0,0,0,0,0",
+        "--bounds",
+        "-1,-0.9,-0.9,1,0.9,0.9",
+        "--dof",
+        "x,y,z",
+        "--seed",
+        "1",
+    ]);
+    c
+}
+
+fn point_in_room() -> Command {
+    let mut c = bin();
+    c.args([
+        "--robot",
+        "tests/urdf/point.urdf",
+        "--world",
+        "tests/urdf/room.urdf",
+        "--start",
+        "0.5,0.5,0.5,0,0,0",
+        "--goal",
+        "4.5,4.5,4.5,0,0,0",
+        "--dof",
+        "x,y,z",
+        "--seed",
+        "1",
+    ]);
+    c
+}
+
+#[test]
+fn a_huge_time_limit_is_an_input_error() {
+    for cmd in [vec![], vec!["bench", "--runs", "1"]] {
+        let out = bin()
+            .args(&cmd)
+            .args(["--robot", ROBOT, "--world", WORLD, "--time-limit", "1e20"])
+            .assert()
+            .code(2)
+            .get_output()
+            .stderr
+            .clone();
+        let msg = one_line(&out);
+        assert!(msg.contains("--time-limit"), "{msg}");
+    }
+}
+
+#[test]
+fn a_path_resolution_that_needs_too_many_rows_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("p.csv");
+    let out = point_in_room()
+        .args([
+            "--path",
+            file.to_str().unwrap(),
+            "--path-resolution",
+            "1e-9",
+        ])
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    let msg = one_line(&out);
+    assert!(msg.contains("rows"), "{msg}");
+    assert!(!file.exists(), "a file was written");
+}
+
+#[test]
+fn a_floor_above_half_the_start_clearance_is_said_at_once() {
+    let out = bin()
+        .args(["--robot", ROBOT, "--world", WORLD, "--floor", "0.001"])
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    let msg = one_line(&out);
+    assert!(msg.contains("--floor") && msg.contains("start"), "{msg}");
+}
+
+/// Sampled every 100 mm, the straight edge through the plate looks free;
+/// the certified re-check of the final path says it is not.
+#[test]
+fn a_discrete_path_through_a_wall_is_not_verified_and_not_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("p.csv");
+    std::fs::write(&file, "old contents\n").unwrap();
+    let out = thin_wall()
+        .args(["--edges", "discrete", "--resolution", "0.1"])
+        .args(["--path", file.to_str().unwrap()])
+        .assert()
+        .code(1)
+        .get_output()
+        .clone();
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("verified    NO"), "{stdout}");
+    assert!(stdout.contains("not written"), "{stdout}");
+    assert!(stdout.contains("left as it was"), "{stdout}");
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "old contents\n");
+    // Asked for explicitly, the uncertified path is written.
+    thin_wall()
+        .args([
+            "--edges",
+            "discrete",
+            "--resolution",
+            "0.1",
+            "--write-unverified",
+        ])
+        .args(["--path", file.to_str().unwrap()])
+        .assert()
+        .code(1);
+    let text = std::fs::read_to_string(&file).unwrap();
+    assert!(text.starts_with("x,y,z,qx,qy,qz,qw"), "{text}");
+}
+
+#[test]
+fn a_failed_plan_leaves_no_empty_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let (p, g) = (dir.path().join("p.csv"), dir.path().join("s.glb"));
+    thin_wall()
+        .args(["--time-limit", "0.2"])
+        .args(["--path", p.to_str().unwrap(), "--gltf", g.to_str().unwrap()])
+        .assert()
+        .code(1);
+    assert!(!p.exists() && !g.exists(), "a failed run created files");
+}
+
+#[test]
+fn the_time_limit_covers_shortcutting() {
+    let out = point_in_room()
+        .args(["--shortcuts", "18446744073709551615", "--time-limit", "1"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8_lossy(&out);
+    assert!(text.contains("verified    yes"), "{text}");
+}
+
+#[test]
+fn a_tiny_range_in_an_empty_room_stops_at_the_time_limit() {
+    point_in_room()
+        .args(["--range", "1e-5", "--time-limit", "1", "--quiet"])
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains("no path found"));
+}
+
+#[test]
+fn a_range_beyond_the_extent_is_explained_and_still_plans() {
+    point_in_room()
+        .args(["--range", "1000"])
+        .assert()
+        .success()
+        .stderr(predicate::str::contains("beyond the space's extent"));
+}
+
+#[test]
+fn flags_that_do_not_apply_are_errors() {
+    let cases: [(&[&str], &str); 5] = [
+        (&["--goal-bias", "0.1"], "--goal-bias"),
+        (&["--animate-frames", "80"], "--animate"),
+        (&["--path", "same.csv", "--tree", "same.csv"], "same file"),
+        (&["--animate", "movie.png"], "GIF"),
+        (&["--path-resolution", "0.01"], "--path"),
+    ];
+    for (flags, needle) in cases {
+        let out = bin()
+            .args(["--robot", ROBOT, "--world", WORLD])
+            .args(flags)
+            .assert()
+            .code(2)
+            .get_output()
+            .stderr
+            .clone();
+        let msg = one_line(&out);
+        assert!(msg.contains(needle), "{flags:?}: {msg}");
+    }
+}
+
+#[test]
+fn bench_runs_the_planner_and_goal_it_is_given() {
+    let out = bin()
+        .args(["bench", "--robot", ROBOT, "--world", WORLD, "--runs", "2"])
+        .args(["--planner", "rrt", "--goal", "0,-0.160,0.370,0,0,0"])
+        .args(["--time-limit", "2"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8_lossy(&out);
+    let rows: Vec<&str> = text.lines().filter(|l| l.starts_with("rrt")).collect();
+    assert!(
+        rows.len() == 3
+            && rows
+                .iter()
+                .all(|r| !r.starts_with("rrt-connect") && r.contains("pose")),
+        "{text}"
+    );
+    assert!(!text.contains("extracted"), "{text}");
+    bin()
+        .args(["bench", "--robot", ROBOT, "--world", WORLD, "--runs", "0"])
+        .assert()
+        .code(2);
+}
+
+/// Run N of the bench is the plan `--seed N` gives: same queries.
+#[test]
+fn bench_seed_n_is_the_plan_with_seed_n() {
+    let bench = bin()
+        .args(["bench", "--robot", ROBOT, "--world", WORLD, "--runs", "1"])
+        .args(["--planner", "rrt-connect"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let bench = String::from_utf8_lossy(&bench);
+    let row = bench
+        .lines()
+        .find(|l| l.starts_with("rrt-connect,"))
+        .expect("csv row");
+    let queries: u64 = row.split(',').nth(8).unwrap().parse().unwrap();
+    let plan = bin()
+        .args(["--robot", ROBOT, "--world", WORLD, "--seed", "1", "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&plan).unwrap();
+    let q = &v["planning_queries"];
+    let post = &v["post_queries"];
+    let total = q["collision"].as_u64().unwrap()
+        + q["distance"].as_u64().unwrap()
+        + post["collision"].as_u64().unwrap()
+        + post["distance"].as_u64().unwrap();
+    assert_eq!(queries, total, "bench: {row}\nplan: {v}");
+}
