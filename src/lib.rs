@@ -16,6 +16,7 @@ pub mod mesh;
 pub mod path;
 pub mod planner;
 pub mod problem;
+pub mod problem_file;
 pub mod robot;
 pub mod setup;
 pub mod space;

@@ -230,12 +230,16 @@ fn bench_runs_the_planner_and_goal_it_is_given() {
         .stdout
         .clone();
     let text = String::from_utf8_lossy(&out);
-    let rows: Vec<&str> = text.lines().filter(|l| l.starts_with("rrt")).collect();
+    let csv: Vec<Vec<&str>> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("problem,planner,"))
+        .skip(1)
+        .filter(|l| !l.is_empty())
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(csv.len(), 2, "{text}");
     assert!(
-        rows.len() == 3
-            && rows
-                .iter()
-                .all(|r| !r.starts_with("rrt-connect") && r.contains("pose")),
+        csv.iter().all(|r| r[1] == "rrt" && r[2].contains("pose")),
         "{text}"
     );
     assert!(!text.contains("extracted"), "{text}");
@@ -259,9 +263,9 @@ fn bench_seed_n_is_the_plan_with_seed_n() {
     let bench = String::from_utf8_lossy(&bench);
     let row = bench
         .lines()
-        .find(|l| l.starts_with("rrt-connect,"))
+        .find(|l| l.contains(",rrt-connect,"))
         .expect("csv row");
-    let queries: u64 = row.split(',').nth(8).unwrap().parse().unwrap();
+    let queries: u64 = row.split(',').nth(9).unwrap().parse().unwrap();
     let plan = bin()
         .args(["--robot", ROBOT, "--world", WORLD, "--seed", "1", "--json"])
         .assert()

@@ -229,8 +229,9 @@ pub struct SearchArgs {
     pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
     /// Free degrees of freedom, any of x,y,z,roll,pitch,yaw; the others stay
     /// at the start's values.
-    #[arg(long, value_name = "LIST", default_value = "x,y,z,roll,pitch,yaw")]
-    pub dof: Dof,
+    /// [default: x,y,z,roll,pitch,yaw]
+    #[arg(long, value_name = "LIST")]
+    pub dof: Option<Dof>,
     /// Longest extension step, in the state-space metric (metres) [default:
     /// 4.5% (rrt-connect) or 9% (rrt) of the space's extent: its bounds'
     /// diagonal plus π × the part's radius; 0.2 m and 0.4 m for the SM-465].
@@ -240,14 +241,15 @@ pub struct SearchArgs {
     #[arg(long, value_name = "P", value_parser = parse_fraction)]
     pub goal_bias: Option<f64>,
     /// Time limit of one run: search and post-processing (seconds).
-    #[arg(long, value_name = "SECONDS", default_value = "10", value_parser = parse_positive)]
-    pub time_limit: f64,
+    /// [default: 10]
+    #[arg(long, value_name = "SECONDS", value_parser = parse_positive)]
+    pub time_limit: Option<f64>,
     /// Iteration limit of one plan.
     #[arg(long, value_name = "N")]
     pub max_iterations: Option<u64>,
-    /// Edge validation.
-    #[arg(long, value_enum, default_value = "certified")]
-    pub edges: EdgesArg,
+    /// Edge validation [default: certified].
+    #[arg(long, value_enum)]
+    pub edges: Option<EdgesArg>,
     /// Discrete edges: largest point displacement between checked states
     /// (metres) [default: 0.0026 × the part's radius, 1 mm for the SM-465].
     #[arg(long, value_name = "METRES", value_parser = parse_positive)]
@@ -259,9 +261,14 @@ pub struct SearchArgs {
     /// Skip path shortcutting.
     #[arg(long)]
     pub no_simplify: bool,
-    /// Random shortcut attempts.
-    #[arg(long, value_name = "N", default_value = "200")]
-    pub shortcuts: usize,
+    /// Random shortcut attempts [default: 200].
+    #[arg(long, value_name = "N")]
+    pub shortcuts: Option<usize>,
+    /// A problem file (TOML: robot, world, start, goal, bounds, planner
+    /// settings; see the README); flags given as well override it. `bench`
+    /// takes several (a suite).
+    #[arg(long = "problem", value_name = "FILE.toml")]
+    pub problems: Vec<PathBuf>,
 }
 
 #[derive(Debug, Args)]
@@ -341,8 +348,15 @@ pub struct CheckArgs {
 
 #[derive(Debug, Args)]
 pub struct BenchArgs {
-    #[command(flatten)]
-    pub model: ModelArgs,
+    /// Robot URDF (or from --problem).
+    #[arg(long, value_name = "FILE")]
+    pub robot: Option<PathBuf>,
+    /// World URDF (or from --problem).
+    #[arg(long, value_name = "FILE")]
+    pub world: Option<PathBuf>,
+    /// Robot joint value (repeatable).
+    #[arg(long = "joint", value_name = "NAME=VALUE", value_parser = parse_joint, allow_hyphen_values = true)]
+    pub joints: Vec<(String, f64)>,
     #[command(flatten)]
     pub search: SearchArgs,
     /// Seeded runs per planner and goal (seeds 1..=N); run with seed N is

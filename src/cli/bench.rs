@@ -2,16 +2,19 @@
 //! pipeline as planning (run N is exactly the plan `--seed N` gives), as a
 //! table and as CSV.
 
+use std::path::Path;
 use std::time::Instant;
 
 use rrt_planner::path;
-use rrt_planner::setup::{Setup, Solution};
+use rrt_planner::problem_file::ProblemFile;
+use rrt_planner::setup::{GoalChoice, Setup, Solution};
 
 use super::CliError;
 use super::args::{BenchArgs, GoalArg};
 use super::setup;
 
 struct Run {
+    problem: String,
     planner: String,
     goal: String,
     seed: u64,
@@ -25,57 +28,55 @@ struct Run {
     rotation_rad: f64,
 }
 
-fn goal_name(g: &GoalArg) -> String {
+fn goal_name(g: &GoalChoice) -> String {
     match g {
-        GoalArg::Extracted => "extracted".to_string(),
-        GoalArg::Pose(p) => format!("pose {:?}", p.0),
+        GoalChoice::Extracted { .. } => "extracted".to_string(),
+        GoalChoice::Pose { pose, .. } => {
+            let t = pose.translation.vector;
+            let (r, p, y) = pose.rotation.euler_angles();
+            format!(
+                "pose {:.3},{:.3},{:.3},{:.3},{:.3},{:.3}",
+                t.x, t.y, t.z, r, p, y
+            )
+        }
     }
 }
 
 pub fn run(a: &BenchArgs) -> Result<(), CliError> {
-    let models = setup::load(&a.model.robot, &a.model.world, &a.model.joints)?;
     if let Some(f) = &a.csv {
         super::plan::ensure_writable("--csv", f)?;
     }
-    let mut planners: Vec<String> = a.search.planner.iter().cloned().collect();
-    planners.extend(a.planners.iter().cloned());
-    if planners.is_empty() {
-        planners = rrt_planner::planner::registry()
+    // One problem from the flags, or a suite of problem files.
+    let files: Vec<Option<&Path>> = if a.search.problems.is_empty() {
+        vec![None]
+    } else {
+        a.search
+            .problems
             .iter()
-            .map(|e| e.name.to_string())
-            .collect();
-    }
-    planners.dedup();
-    // A problem's own goal is the default: never another model's.
-    let mut goals: Vec<GoalArg> = a.search.goal.iter().copied().collect();
-    goals.extend(a.goals.iter().copied());
-    if goals.is_empty() {
-        goals.push(GoalArg::Extracted);
-    }
-    if a.search.goal_bias.is_some() && !planners.iter().any(|p| p == "rrt") {
-        return Err(CliError::Input(
-            "--goal-bias applies to rrt only, which this bench does not run".into(),
-        ));
-    }
-    let mut runs = Vec::new();
+            .map(|p| Some(p.as_path()))
+            .collect()
+    };
     let started = Instant::now();
-    for goal in &goals {
-        for planner in &planners {
-            let mut options = setup::options(&a.search, Some(*goal), planner)?;
-            if planner != "rrt" {
-                options.planner_params.remove("goal-bias");
-            }
-            let s = Setup::new(&models, options).map_err(CliError::from_setup)?;
-            for seed in 1..=a.runs {
-                let sol = s
-                    .solve(seed, &mut |_, _| {})
-                    .map_err(CliError::from_setup)?;
-                runs.push(record(&s, &sol, planner, goal_name(goal)));
-            }
-        }
+    let mut runs = Vec::new();
+    let mut rows = Vec::new();
+    for file in files {
+        let inputs = setup::inputs(&a.robot, &a.world, &a.joints, file)?;
+        let models = setup::load(&inputs.robot, &inputs.world, &inputs.joints)?;
+        let name = inputs
+            .file
+            .as_ref()
+            .map(|f| f.name.clone())
+            .unwrap_or_else(|| inputs.world.display().to_string());
+        bench_problem(
+            a,
+            &models,
+            inputs.file.as_ref(),
+            &name,
+            &mut runs,
+            &mut rows,
+        )?;
     }
-    let names: Vec<String> = goals.iter().map(goal_name).collect();
-    print_table(&runs, &planners, &names);
+    print_table(&runs, &rows);
     println!(
         "({} runs in {:.1} s)",
         runs.len(),
@@ -89,12 +90,70 @@ pub fn run(a: &BenchArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-fn record(s: &Setup<'_>, sol: &Solution, planner: &str, goal: String) -> Run {
+/// Table rows: (problem, goal, planner).
+type Row = (String, String, String);
+
+fn bench_problem(
+    a: &BenchArgs,
+    models: &rrt_planner::setup::Models,
+    file: Option<&ProblemFile>,
+    problem: &str,
+    runs: &mut Vec<Run>,
+    rows: &mut Vec<Row>,
+) -> Result<(), CliError> {
+    let mut planners: Vec<String> = a.search.planner.iter().cloned().collect();
+    planners.extend(a.planners.iter().cloned());
+    if planners.is_empty()
+        && let Some(p) = file.and_then(|f| f.planner.clone())
+    {
+        planners.push(p);
+    }
+    if planners.is_empty() {
+        planners = rrt_planner::planner::registry()
+            .iter()
+            .map(|e| e.name.to_string())
+            .collect();
+    }
+    planners.dedup();
+    // A problem's own goal is the default: never another model's (`None`:
+    // the problem file's, or `extracted`).
+    let mut goals: Vec<Option<GoalArg>> = a.search.goal.iter().map(|g| Some(*g)).collect();
+    goals.extend(a.goals.iter().map(|g| Some(*g)));
+    if goals.is_empty() {
+        goals.push(None);
+    }
+    if a.search.goal_bias.is_some() && !planners.iter().any(|p| p == "rrt") {
+        return Err(CliError::Input(
+            "--goal-bias applies to rrt only, which this bench does not run".into(),
+        ));
+    }
+    for goal in &goals {
+        for planner in &planners {
+            let mut options = setup::options(&a.search, *goal, planner, file)?;
+            if planner != "rrt" {
+                options.planner_params.remove("goal-bias");
+            }
+            let goal = goal_name(&options.goal);
+            let s = Setup::new(models, options).map_err(CliError::from_setup)?;
+            rows.push((problem.to_string(), goal.clone(), planner.clone()));
+            for seed in 1..=a.runs {
+                let sol = s
+                    .solve(seed, &mut |_, _| {})
+                    .map_err(CliError::from_setup)?;
+                runs.push(record(&s, &sol, problem, planner, goal.clone()));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn record(s: &Setup<'_>, sol: &Solution, problem: &str, planner: &str, goal: String) -> Run {
     let length = sol
         .simplified
         .as_ref()
         .map(|p| path::length(&s.problem().space, p));
     Run {
+        problem: problem.to_string(),
         planner: planner.to_string(),
         goal,
         seed: sol.seed,
@@ -123,9 +182,10 @@ fn sorted(v: impl Iterator<Item = f64>) -> Vec<f64> {
     v
 }
 
-fn print_table(runs: &[Run], planners: &[String], goals: &[String]) {
+fn print_table(runs: &[Run], rows: &[Row]) {
     println!(
-        "{:<12} {:<40} {:>7} {:>8} {:>10} {:>9} {:>10} {:>9} {:>12} {:>9} {:>8}",
+        "{:<16} {:<12} {:<40} {:>7} {:>8} {:>10} {:>9} {:>10} {:>9} {:>12} {:>9} {:>8}",
+        "problem",
         "planner",
         "goal",
         "solved",
@@ -138,11 +198,11 @@ fn print_table(runs: &[Run], planners: &[String], goals: &[String]) {
         "length m",
         "turn rad"
     );
-    for goal in goals {
-        for p in planners {
+    for (problem, goal, p) in rows {
+        {
             let rs: Vec<&Run> = runs
                 .iter()
-                .filter(|r| &r.planner == p && &r.goal == goal)
+                .filter(|r| &r.problem == problem && &r.planner == p && &r.goal == goal)
                 .collect();
             // Unsolved runs count at the time they used up.
             let plan = sorted(rs.iter().map(|r| r.planning_s * 1e3));
@@ -153,7 +213,8 @@ fn print_table(runs: &[Run], planners: &[String], goals: &[String]) {
             let length = sorted(solved.iter().map(|r| r.length_m));
             let turn = sorted(solved.iter().map(|r| r.rotation_rad));
             println!(
-                "{:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>12.0} {:>9.3} {:>8.3}",
+                "{:<16} {:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>12.0} {:>9.3} {:>8.3}",
+                problem,
                 p,
                 goal,
                 solved.len(),
@@ -173,11 +234,12 @@ fn print_table(runs: &[Run], planners: &[String], goals: &[String]) {
 
 fn to_csv(runs: &[Run]) -> String {
     let mut s = String::from(
-        "planner,goal,seed,solved,verified,planning_s,post_s,total_s,queries,length_m,rotation_rad\n",
+        "problem,planner,goal,seed,solved,verified,planning_s,post_s,total_s,queries,length_m,rotation_rad\n",
     );
     for r in runs {
         s += &format!(
-            "{},\"{}\",{},{},{},{},{},{},{},{},{}\n",
+            "\"{}\",{},\"{}\",{},{},{},{},{},{},{},{},{}\n",
+            r.problem,
             r.planner,
             r.goal,
             r.seed,

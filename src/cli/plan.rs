@@ -122,7 +122,7 @@ pub(super) fn write_atomic(
 }
 
 /// Flags that only mean something together with another one.
-fn check_flag_combinations(a: &PlanArgs) -> Result<(), CliError> {
+fn check_flag_combinations(a: &PlanArgs, planner: &str) -> Result<(), CliError> {
     let outputs = [
         ("--path", &a.path),
         ("--tree", &a.tree),
@@ -141,10 +141,9 @@ fn check_flag_combinations(a: &PlanArgs) -> Result<(), CliError> {
             }
         }
     }
-    if a.search.goal_bias.is_some() && super::setup::planner_name(&a.search) != "rrt" {
+    if a.search.goal_bias.is_some() && planner != "rrt" {
         return Err(CliError::Input(format!(
-            "--goal-bias applies to --planner rrt only, not to {}",
-            super::setup::planner_name(&a.search)
+            "--goal-bias applies to --planner rrt only, not to {planner}"
         )));
     }
     if a.animate.is_none() && a.animate_frames_given() {
@@ -169,13 +168,22 @@ fn check_flag_combinations(a: &PlanArgs) -> Result<(), CliError> {
 }
 
 pub fn run(a: &PlanArgs) -> Result<(), CliError> {
-    let (Some(robot), Some(world)) = (&a.robot, &a.world) else {
+    if a.search.problems.len() > 1 {
         return Err(CliError::Input(
-            "--robot FILE and --world FILE are required (see --help)".into(),
+            "--problem: planning takes one problem file (bench takes several)".into(),
         ));
-    };
-    check_flag_combinations(a)?;
-    let models = setup::load(robot, world, &a.joints)?;
+    }
+    let inputs = setup::inputs(
+        &a.robot,
+        &a.world,
+        &a.joints,
+        a.search.problems.first().map(PathBuf::as_path),
+    )?;
+    let file = inputs.file.as_ref();
+    let planner = setup::planner_name(&a.search, file);
+    check_flag_combinations(a, &planner)?;
+    let (robot, world) = (&inputs.robot, &inputs.world);
+    let models = setup::load(robot, world, &inputs.joints)?;
     for (flag, file) in [
         ("--path", &a.path),
         ("--tree", &a.tree),
@@ -189,10 +197,10 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     if let Some(dir) = &a.plot {
         visual::ensure_dir("--plot", dir)?;
     }
-    let planner = setup::planner_name(&a.search);
-    let mut options = setup::options(&a.search, a.search.goal, &planner)?;
+    let mut options = setup::options(&a.search, a.search.goal, &planner, file)?;
     options.record_samples = a.plot.is_some();
     options.path_resolution = a.path_resolution;
+    let time_limit = options.time_limit;
     let setup = Setup::new(&models, options).map_err(CliError::from_setup)?;
     let seed = a.seed.unwrap_or_else(|| {
         std::time::SystemTime::now()
@@ -263,7 +271,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         print_report(&report, a.json);
         return Err(CliError::Failed(no_path_message(
             &outcome.stats,
-            a.search.time_limit,
+            time_limit,
         )));
     };
     report.raw = Some(PathSummary {

@@ -1,8 +1,9 @@
-//! Flags to the library's setup options; nothing here plans.
+//! Flags (and problem files) to the library's setup options; nothing here
+//! plans.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
-use rrt_planner::planner::Params;
+use rrt_planner::problem_file::ProblemFile;
 pub use rrt_planner::setup::Models;
 use rrt_planner::setup::{Edges, GoalChoice, Options, SetupError};
 
@@ -13,83 +14,168 @@ pub fn load(robot: &Path, world: &Path, joints: &[(String, f64)]) -> Result<Mode
     Models::load(robot, world, joints).map_err(CliError::from_setup)
 }
 
-/// The run's options from the search flags, with `goal` (the flag's or a
-/// bench goal) and `planner` chosen by the caller.
-pub fn options(s: &SearchArgs, goal: Option<GoalArg>, planner: &str) -> Result<Options, CliError> {
-    let goal = match goal.unwrap_or(GoalArg::Extracted) {
-        GoalArg::Extracted => {
+/// What to load: from the flags, else from the problem file.
+pub struct Inputs {
+    pub robot: PathBuf,
+    pub world: PathBuf,
+    pub joints: Vec<(String, f64)>,
+    pub file: Option<ProblemFile>,
+}
+
+/// Robot, world and joints from the flags over the problem file.
+pub fn inputs(
+    robot: &Option<PathBuf>,
+    world: &Option<PathBuf>,
+    joints: &[(String, f64)],
+    problem: Option<&Path>,
+) -> Result<Inputs, CliError> {
+    let file = problem
+        .map(ProblemFile::read)
+        .transpose()
+        .map_err(|e| CliError::Input(format!("--problem {e}")))?;
+    let pick = |flag: &Option<PathBuf>, of_file: Option<&PathBuf>, name: &str| {
+        flag.clone().or_else(|| of_file.cloned()).ok_or_else(|| {
+            CliError::Input(format!(
+                "--{name} FILE is required (or a --problem file that names it; see --help)"
+            ))
+        })
+    };
+    let robot = pick(robot, file.as_ref().map(|f| &f.robot), "robot")?;
+    let world = pick(world, file.as_ref().map(|f| &f.world), "world")?;
+    // Joint flags override the file's values of the same joint.
+    let mut all: Vec<(String, f64)> = file
+        .as_ref()
+        .map(|f| f.joints.clone())
+        .unwrap_or_default()
+        .into_iter()
+        .filter(|(n, _)| !joints.iter().any(|(m, _)| m == n))
+        .collect();
+    all.extend(joints.iter().cloned());
+    Ok(Inputs {
+        robot,
+        world,
+        joints: all,
+        file,
+    })
+}
+
+/// The run's options: the problem file's (or the defaults), each flag given
+/// overriding it; `goal` (the flag's or a bench goal) and `planner` are the
+/// caller's.
+pub fn options(
+    s: &SearchArgs,
+    goal: Option<GoalArg>,
+    planner: &str,
+    file: Option<&ProblemFile>,
+) -> Result<Options, CliError> {
+    let mut o = file.map(ProblemFile::options).unwrap_or_default();
+    o.goal = match (goal, o.goal) {
+        (Some(GoalArg::Extracted), _) => GoalChoice::Extracted { margin: None },
+        (Some(GoalArg::Pose(p)), _) => GoalChoice::Pose {
+            pose: p.isometry(),
+            position: None,
+            angle: None,
+        },
+        (None, g) => g,
+    };
+    o.goal = match o.goal {
+        GoalChoice::Extracted { margin } => {
             if s.goal_tolerance.is_some() {
                 return Err(CliError::Input(
                     "--goal-tolerance applies to a goal pose, not to --goal extracted".into(),
                 ));
             }
             GoalChoice::Extracted {
-                margin: s.goal_margin,
+                margin: s.goal_margin.or(margin),
             }
         }
-        GoalArg::Pose(p) => {
+        GoalChoice::Pose {
+            pose,
+            position,
+            angle,
+        } => {
             if s.goal_margin.is_some() {
                 return Err(CliError::Input(
                     "--goal-margin applies to --goal extracted, not to a goal pose".into(),
                 ));
             }
             GoalChoice::Pose {
-                pose: p.isometry(),
-                position: s.goal_tolerance.map(|t| t.0),
-                angle: s.goal_tolerance.and_then(|t| t.1),
+                pose,
+                position: s.goal_tolerance.map(|t| t.0).or(position),
+                angle: s.goal_tolerance.and_then(|t| t.1).or(angle),
             }
         }
     };
-    let edges = match s.edges {
-        EdgesArg::Certified => {
-            if s.resolution.is_some() {
-                return Err(CliError::Input(
-                    "--resolution applies to --edges discrete only".into(),
-                ));
-            }
-            Edges::Certified { floor: s.floor }
+    let certified = match s.edges {
+        Some(e) => e == EdgesArg::Certified,
+        None => matches!(o.edges, Edges::Certified { .. }),
+    };
+    o.edges = if certified {
+        if s.resolution.is_some() {
+            return Err(CliError::Input(
+                "--resolution applies to --edges discrete only".into(),
+            ));
         }
-        EdgesArg::Discrete => {
-            if s.floor.is_some() {
-                return Err(CliError::Input(
-                    "--floor applies to --edges certified only".into(),
-                ));
-            }
-            Edges::Discrete {
-                resolution: s.resolution,
-            }
+        let floor = match o.edges {
+            Edges::Certified { floor } => floor,
+            Edges::Discrete { .. } => None,
+        };
+        Edges::Certified {
+            floor: s.floor.or(floor),
+        }
+    } else {
+        if s.floor.is_some() {
+            return Err(CliError::Input(
+                "--floor applies to --edges certified only".into(),
+            ));
+        }
+        let resolution = match o.edges {
+            Edges::Discrete { resolution } => resolution,
+            Edges::Certified { .. } => None,
+        };
+        Edges::Discrete {
+            resolution: s.resolution.or(resolution),
         }
     };
-    let mut planner_params = Params::new();
+    if let Some(start) = s.start {
+        o.start = start.isometry();
+    }
+    if let Some(b) = s.bounds {
+        o.bounds = Some(b);
+    }
+    if let Some(d) = s.dof {
+        o.dof = d;
+    }
+    // The file's settings are for its own planner.
+    if o.planner != planner {
+        o.planner_params.clear();
+    }
+    o.planner = planner.to_string();
     if let Some(r) = s.range {
-        planner_params.insert("range".into(), r);
+        o.planner_params.insert("range".into(), r);
     }
     if let Some(b) = s.goal_bias {
-        planner_params.insert("goal-bias".into(), b);
+        o.planner_params.insert("goal-bias".into(), b);
     }
-    Ok(Options {
-        start: s
-            .start
-            .map(|p| p.isometry())
-            .unwrap_or_else(nalgebra::Isometry3::identity),
-        goal,
-        bounds: s.bounds,
-        dof: s.dof,
-        planner: planner.to_string(),
-        planner_params,
-        edges,
-        time_limit: s.time_limit,
-        max_iterations: s.max_iterations,
-        shortcuts: if s.no_simplify { 0 } else { s.shortcuts },
-        path_resolution: None,
-        record_samples: false,
-    })
+    if let Some(t) = s.time_limit {
+        o.time_limit = t;
+    }
+    if s.max_iterations.is_some() {
+        o.max_iterations = s.max_iterations;
+    }
+    if s.no_simplify {
+        o.shortcuts = 0;
+    } else if let Some(n) = s.shortcuts {
+        o.shortcuts = n;
+    }
+    Ok(o)
 }
 
-/// The planner the flags name, or the default.
-pub fn planner_name(s: &SearchArgs) -> String {
+/// The planner the flags name, else the problem file's, else the default.
+pub fn planner_name(s: &SearchArgs, file: Option<&ProblemFile>) -> String {
     s.planner
         .clone()
+        .or_else(|| file.and_then(|f| f.planner.clone()))
         .unwrap_or_else(|| rrt_planner::planner::registry()[0].name.to_string())
 }
 

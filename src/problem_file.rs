@@ -1,0 +1,276 @@
+//! Problem files: one TOML file names the robot and world URDFs (relative
+//! to the file), package paths, start, goal, bounds, free degrees of
+//! freedom and planner settings. Every field but `robot` and `world` is
+//! optional; what a file leaves out takes the library's default, and the
+//! command line overrides what it gives. The format is documented in the
+//! README ("Problem files").
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use nalgebra::Vector3;
+use serde::Deserialize;
+use thiserror::Error;
+
+use crate::math::pose_from_xyz_rpy;
+use crate::planner::Params;
+use crate::problem::Dof;
+use crate::setup::{Edges, GoalChoice, Options};
+
+/// A problem file, its paths made absolute (relative to the file).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ProblemFile {
+    /// Where it was read from.
+    pub source: PathBuf,
+    pub name: String,
+    pub description: Option<String>,
+    pub robot: PathBuf,
+    pub world: PathBuf,
+    pub package_paths: Vec<PathBuf>,
+    pub joints: Vec<(String, f64)>,
+    /// X,Y,Z,ROLL,PITCH,YAW of the robot's root link.
+    pub start: Option<[f64; 6]>,
+    /// `None`: extracted.
+    pub goal_pose: Option<[f64; 6]>,
+    pub goal_margin: Option<f64>,
+    pub goal_tolerance: Option<(f64, Option<f64>)>,
+    pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
+    pub dof: Option<Dof>,
+    pub planner: Option<String>,
+    pub planner_params: Params,
+    /// `Some(true)`: certified, `Some(false)`: discrete.
+    pub certified: Option<bool>,
+    pub floor: Option<f64>,
+    pub resolution: Option<f64>,
+    pub time_limit: Option<f64>,
+    pub max_iterations: Option<u64>,
+    pub shortcuts: Option<usize>,
+}
+
+/// What is wrong with a problem file; each names the file.
+#[derive(Debug, Error)]
+pub enum ProblemFileError {
+    #[error("{}: cannot read: {source}", path.display())]
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{}: {message}", path.display())]
+    Parse { path: PathBuf, message: String },
+    #[error("{}: `{field}`: {message}", path.display())]
+    Field {
+        path: PathBuf,
+        field: &'static str,
+        message: String,
+    },
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Raw {
+    name: Option<String>,
+    description: Option<String>,
+    robot: PathBuf,
+    world: PathBuf,
+    #[serde(default)]
+    package_paths: Vec<PathBuf>,
+    #[serde(default)]
+    joints: BTreeMap<String, f64>,
+    start: Option<[f64; 6]>,
+    goal: Option<RawGoal>,
+    goal_margin: Option<f64>,
+    goal_tolerance: Option<Vec<f64>>,
+    bounds: Option<[f64; 6]>,
+    dof: Option<String>,
+    planner: Option<String>,
+    range: Option<f64>,
+    goal_bias: Option<f64>,
+    edges: Option<String>,
+    floor: Option<f64>,
+    resolution: Option<f64>,
+    time_limit: Option<f64>,
+    max_iterations: Option<u64>,
+    shortcuts: Option<usize>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum RawGoal {
+    Name(String),
+    Pose([f64; 6]),
+}
+
+impl ProblemFile {
+    pub fn read(path: &Path) -> Result<ProblemFile, ProblemFileError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ProblemFileError::Read {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        Self::parse(&text, path)
+    }
+
+    /// Parses `text` as if read from `path` (relative paths resolve
+    /// against its directory).
+    pub fn parse(text: &str, path: &Path) -> Result<ProblemFile, ProblemFileError> {
+        let raw: Raw = toml::from_str(text).map_err(|e| {
+            // toml's own text spans several lines with a source excerpt:
+            // keep its message, and say where, with the key written there.
+            let at = e.span().map(|span| {
+                let line = text[..span.start.min(text.len())].matches('\n').count();
+                let source = text.lines().nth(line).unwrap_or("").trim();
+                format!("line {}: `{source}`: ", line + 1)
+            });
+            ProblemFileError::Parse {
+                path: path.to_path_buf(),
+                message: format!(
+                    "{}{}",
+                    at.unwrap_or_default(),
+                    e.message().trim().replace('\n', " ")
+                ),
+            }
+        })?;
+        let field = |field, message: String| ProblemFileError::Field {
+            path: path.to_path_buf(),
+            field,
+            message,
+        };
+        let dir = path.parent().unwrap_or(Path::new(""));
+        let near = |p: &Path| {
+            if p.is_absolute() {
+                p.to_path_buf()
+            } else {
+                dir.join(p)
+            }
+        };
+        let finite = |name, v: &[f64]| {
+            if v.iter().all(|x| x.is_finite()) {
+                Ok(())
+            } else {
+                Err(field(name, "numbers must be finite".into()))
+            }
+        };
+        if let Some(s) = &raw.start {
+            finite("start", s)?;
+        }
+        let goal_pose = match &raw.goal {
+            None => None,
+            Some(RawGoal::Name(n)) if n == "extracted" => None,
+            Some(RawGoal::Name(n)) => {
+                return Err(field(
+                    "goal",
+                    format!("'{n}': use \"extracted\" or [x, y, z, roll, pitch, yaw]"),
+                ));
+            }
+            Some(RawGoal::Pose(p)) => {
+                finite("goal", p)?;
+                Some(*p)
+            }
+        };
+        let goal_tolerance = match raw.goal_tolerance.as_deref() {
+            None => None,
+            Some([p]) => Some((*p, None)),
+            Some([p, a]) => Some((*p, Some(*a))),
+            Some(_) => {
+                return Err(field(
+                    "goal_tolerance",
+                    "give [position] or [position, angle]".into(),
+                ));
+            }
+        };
+        let bounds = match raw.bounds {
+            None => None,
+            Some(b) => {
+                finite("bounds", &b)?;
+                Some((
+                    Vector3::new(b[0], b[1], b[2]),
+                    Vector3::new(b[3], b[4], b[5]),
+                ))
+            }
+        };
+        let dof = match &raw.dof {
+            None => None,
+            Some(d) => Some(d.parse::<Dof>().map_err(|e| field("dof", e))?),
+        };
+        let certified = match raw.edges.as_deref() {
+            None => None,
+            Some("certified") => Some(true),
+            Some("discrete") => Some(false),
+            Some(other) => {
+                return Err(field(
+                    "edges",
+                    format!("'{other}': use \"certified\" or \"discrete\""),
+                ));
+            }
+        };
+        let mut planner_params = Params::new();
+        if let Some(r) = raw.range {
+            planner_params.insert("range".into(), r);
+        }
+        if let Some(b) = raw.goal_bias {
+            planner_params.insert("goal-bias".into(), b);
+        }
+        let name = raw.name.unwrap_or_else(|| {
+            path.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default()
+        });
+        Ok(ProblemFile {
+            source: path.to_path_buf(),
+            name,
+            description: raw.description,
+            robot: near(&raw.robot),
+            world: near(&raw.world),
+            package_paths: raw.package_paths.iter().map(|p| near(p)).collect(),
+            joints: raw.joints.into_iter().collect(),
+            start: raw.start,
+            goal_pose,
+            goal_margin: raw.goal_margin,
+            goal_tolerance,
+            bounds,
+            dof,
+            planner: raw.planner,
+            planner_params,
+            certified,
+            floor: raw.floor,
+            resolution: raw.resolution,
+            time_limit: raw.time_limit,
+            max_iterations: raw.max_iterations,
+            shortcuts: raw.shortcuts,
+        })
+    }
+
+    /// The file's options on top of the library's defaults.
+    pub fn options(&self) -> Options {
+        let d = Options::default();
+        let pose = |v: [f64; 6]| pose_from_xyz_rpy([v[0], v[1], v[2]], [v[3], v[4], v[5]]);
+        let goal = match self.goal_pose {
+            None => GoalChoice::Extracted {
+                margin: self.goal_margin,
+            },
+            Some(p) => GoalChoice::Pose {
+                pose: pose(p),
+                position: self.goal_tolerance.map(|t| t.0),
+                angle: self.goal_tolerance.and_then(|t| t.1),
+            },
+        };
+        let edges = match self.certified {
+            Some(false) => Edges::Discrete {
+                resolution: self.resolution,
+            },
+            _ => Edges::Certified { floor: self.floor },
+        };
+        Options {
+            start: self.start.map(pose).unwrap_or(d.start),
+            goal,
+            bounds: self.bounds,
+            dof: self.dof.unwrap_or(d.dof),
+            planner: self.planner.clone().unwrap_or(d.planner),
+            planner_params: self.planner_params.clone(),
+            edges,
+            time_limit: self.time_limit.unwrap_or(d.time_limit),
+            max_iterations: self.max_iterations,
+            shortcuts: self.shortcuts.unwrap_or(d.shortcuts),
+            ..d
+        }
+    }
+}
