@@ -1,0 +1,180 @@
+//! One conformance test run for every registered planner (as OMPL's planner
+//! tests do): each solves easy problems of both goal kinds with paths that
+//! begin at the start, end in the goal and are free when re-checked
+//! densely and independently; each stops at its iteration cap and at its
+//! deadline; each is deterministic for a seed and keeps locked axes locked.
+
+use nalgebra::{Isometry3, Vector3};
+use rrt_planner::collision::QueryScratch;
+use rrt_planner::planner::registry;
+use rrt_planner::setup::{GoalChoice, Models, Options, Setup, Solution};
+use rrt_planner::space::State;
+
+fn models(robot: &str, world: &str) -> Models {
+    Models::load(robot.as_ref(), world.as_ref(), &[]).expect("models load")
+}
+
+fn room() -> Models {
+    models("tests/urdf/small_box.urdf", "tests/urdf/room.urdf")
+}
+
+fn corner_to_corner(planner: &str) -> Options {
+    Options {
+        start: Isometry3::translation(0.5, 0.5, 0.5),
+        goal: GoalChoice::Pose {
+            pose: Isometry3::translation(4.5, 4.5, 4.5),
+            position: None,
+            angle: None,
+        },
+        bounds: Some((Vector3::repeat(0.0), Vector3::repeat(5.0))),
+        planner: planner.into(),
+        max_iterations: Some(200_000),
+        ..Options::default()
+    }
+}
+
+/// Independent of the planner's checker: every state of a subdivision
+/// 1 mm apart (point displacement) is free.
+fn assert_free(m: &Models, setup: &Setup<'_>, path: &[State], label: &str) {
+    let space = &setup.problem().space;
+    let mut scratch = QueryScratch::new();
+    for (e, w) in path.windows(2).enumerate() {
+        let n = (space.distance(&w[0], &w[1]) / 0.001).ceil().max(1.0) as usize;
+        for k in 0..=n {
+            let s = space.interpolate(&w[0], &w[1], k as f64 / n as f64);
+            assert!(
+                !m.world
+                    .in_collision(&m.part, &space.root_pose(&s), &mut scratch),
+                "{label}: edge {e} collides at {k}/{n}"
+            );
+        }
+    }
+}
+
+fn solve(setup: &Setup<'_>, seed: u64) -> Solution {
+    setup.solve(seed, &mut |_, _| {}).expect("runs")
+}
+
+fn check_solution(m: &Models, setup: &Setup<'_>, sol: &Solution, label: &str) {
+    let path = sol
+        .simplified
+        .as_ref()
+        .unwrap_or_else(|| panic!("{label}: no path"));
+    assert!(sol.verified, "{label}: not certified");
+    assert_eq!(
+        path[0],
+        setup.problem().start,
+        "{label}: not from the start"
+    );
+    let mut checker = setup.checker();
+    let last = path.last().expect("states");
+    assert!(
+        setup.problem().is_goal(&mut checker, last),
+        "{label}: does not end in the goal"
+    );
+    assert_free(m, setup, path, label);
+    assert_free(m, setup, sol.outcome.path.as_ref().unwrap(), label);
+}
+
+#[test]
+fn every_planner_solves_a_pose_goal_in_an_empty_room() {
+    let m = room();
+    for entry in registry() {
+        let setup = Setup::new(&m, corner_to_corner(entry.name)).expect("consistent");
+        for seed in [1, 2] {
+            let sol = solve(&setup, seed);
+            check_solution(&m, &setup, &sol, &format!("{} seed {seed}", entry.name));
+        }
+    }
+}
+
+#[test]
+fn every_planner_extracts_the_mainshaft() {
+    let m = models("urdf/mainshaft.urdf", "urdf/case.urdf");
+    for entry in registry() {
+        let opts = Options {
+            planner: entry.name.into(),
+            max_iterations: Some(500_000),
+            ..Options::default()
+        };
+        let setup = Setup::new(&m, opts).expect("consistent");
+        let sol = solve(&setup, 1);
+        check_solution(&m, &setup, &sol, &format!("{} sm465", entry.name));
+    }
+}
+
+#[test]
+fn every_planner_stops_at_its_iteration_cap_and_its_deadline() {
+    let m = models("urdf/mainshaft.urdf", "tests/urdf/closed_box.urdf");
+    for entry in registry() {
+        let capped = Options {
+            planner: entry.name.into(),
+            max_iterations: Some(500),
+            ..Options::default()
+        };
+        let setup = Setup::new(&m, capped).expect("consistent");
+        let sol = solve(&setup, 1);
+        assert!(sol.outcome.path.is_none(), "{}: escaped", entry.name);
+        assert_eq!(sol.stats().iterations, 500, "{}", entry.name);
+        // Without a cap, the deadline ends the search (a hang would fail
+        // the suite; the time is not asserted).
+        let timed = Options {
+            planner: entry.name.into(),
+            time_limit: 0.3,
+            ..Options::default()
+        };
+        let setup = Setup::new(&m, timed).expect("consistent");
+        let sol = solve(&setup, 1);
+        assert!(sol.outcome.path.is_none() && sol.stats().iterations > 0);
+    }
+}
+
+#[test]
+fn every_planner_is_deterministic_for_a_seed() {
+    let m = models("urdf/mainshaft.urdf", "urdf/case.urdf");
+    for entry in registry() {
+        let opts = Options {
+            planner: entry.name.into(),
+            max_iterations: Some(500_000),
+            ..Options::default()
+        };
+        let setup = Setup::new(&m, opts).expect("consistent");
+        let (a, b, c) = (solve(&setup, 5), solve(&setup, 5), solve(&setup, 6));
+        assert_eq!(
+            a.outcome.path, b.outcome.path,
+            "{}: seed 5 twice",
+            entry.name
+        );
+        assert_eq!(a.dense, b.dense, "{}: seed 5 twice differs", entry.name);
+        assert_ne!(
+            a.outcome.path, c.outcome.path,
+            "{}: seeds 5, 6 agree",
+            entry.name
+        );
+    }
+}
+
+#[test]
+fn every_planner_keeps_locked_axes_locked() {
+    let m = room();
+    for entry in registry() {
+        let opts = Options {
+            start: Isometry3::translation(0.5, 0.5, 2.0),
+            goal: GoalChoice::Pose {
+                pose: Isometry3::translation(4.5, 4.5, 2.0),
+                position: None,
+                angle: None,
+            },
+            dof: "x,y,yaw".parse().expect("dof"),
+            ..corner_to_corner(entry.name)
+        };
+        let setup = Setup::new(&m, opts).expect("consistent");
+        let sol = solve(&setup, 3);
+        check_solution(&m, &setup, &sol, entry.name);
+        for s in &sol.dense {
+            assert!((s.centre.z - 2.0).abs() < 1e-12, "{}: z moved", entry.name);
+            let up = s.rotation * Vector3::z();
+            assert!((up - Vector3::z()).norm() < 1e-9, "{}: tilted", entry.name);
+        }
+    }
+}
