@@ -86,7 +86,7 @@ pub enum UrdfError {
         joint: String,
         kind: String,
     },
-    #[error("{path}: link '{link}': {kind} geometry is unsupported (use box, cylinder, sphere or mesh)", path = .path.display())]
+    #[error("{path}: link '{link}': {kind} geometry is unsupported (use box, cylinder, sphere, capsule or mesh)", path = .path.display())]
     UnsupportedGeometry {
         path: PathBuf,
         link: String,
@@ -120,6 +120,91 @@ pub enum ModelError {
     },
     #[error("{path}: the robot has no collision geometry", path = .path.display())]
     NoCollisionGeometry { path: PathBuf },
+    #[error("{path}: link '{link}': {kind} collision geometry is not supported by the collision checker yet", path = .path.display())]
+    CollisionShapeUnsupported {
+        path: PathBuf,
+        link: String,
+        kind: String,
+    },
+    #[error("{path}: link '{link}': mesh '{uri}': {source}", path = .path.display())]
+    MeshNotFound {
+        path: PathBuf,
+        link: String,
+        uri: String,
+        source: ResolveError,
+    },
+    #[error("{path}: link '{link}': mesh '{uri}': {source}", path = .path.display())]
+    MeshFile {
+        path: PathBuf,
+        link: String,
+        uri: String,
+        source: MeshError,
+    },
+}
+
+/// Why a mesh file could not be turned into a [`crate::mesh::TriangleMesh`].
+/// Each message starts with the file.
+#[derive(Debug, Error)]
+pub enum MeshError {
+    #[error("{path}: cannot read file: {source}", path = .path.display())]
+    Read {
+        path: PathBuf,
+        source: std::io::Error,
+    },
+    #[error("{path}: unknown mesh format '{extension}' (use .stl, .obj or .dae)", path = .path.display())]
+    UnknownFormat { path: PathBuf, extension: String },
+    #[error("{path}: malformed {format} file: {message}", path = .path.display())]
+    Parse {
+        path: PathBuf,
+        format: &'static str,
+        message: String,
+    },
+    #[error("{path}: the mesh has no triangles", path = .path.display())]
+    Empty { path: PathBuf },
+    #[error("{path}: every triangle of the mesh has zero area", path = .path.display())]
+    Degenerate { path: PathBuf },
+    #[error("{path}: vertex {index} is not finite", path = .path.display())]
+    NonFiniteVertex { path: PathBuf, index: usize },
+    #[error("{path}: triangle {triangle} uses vertex {vertex}, but the mesh has {count} vertices", path = .path.display())]
+    IndexOutOfRange {
+        path: PathBuf,
+        triangle: usize,
+        vertex: u32,
+        count: usize,
+    },
+    #[error("{path}: mesh scale {x} {y} {z}: every factor must be finite and non-zero", path = .path.display(), x = .scale[0], y = .scale[1], z = .scale[2])]
+    BadScale { path: PathBuf, scale: [f64; 3] },
+}
+
+/// Why a URDF mesh `filename` could not be turned into a file path.
+#[derive(Debug, Error)]
+pub enum ResolveError {
+    /// Every candidate, in the order tried, is in `looked_in`.
+    #[error("not found; looked in: {}{}", list(.looked_in), package_hint(.package))]
+    NotFound {
+        /// The package a `package://` URI names.
+        package: Option<String>,
+        looked_in: Vec<String>,
+    },
+    #[error("unsupported URI ({reason})")]
+    BadUri { reason: String },
+}
+
+fn package_hint(package: &Option<String>) -> String {
+    match package {
+        Some(name) => format!(
+            " (give the directory that holds package '{name}' with --package-path, or set ROS_PACKAGE_PATH or AMENT_PREFIX_PATH)"
+        ),
+        None => String::new(),
+    }
+}
+
+fn list(places: &[String]) -> String {
+    if places.is_empty() {
+        "nowhere (no package directories given)".into()
+    } else {
+        places.join(", ")
+    }
 }
 
 fn known_joints(known: &[String]) -> String {

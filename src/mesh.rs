@@ -12,3 +12,13 @@ pub struct TriangleMesh {
     /// Counter-clockwise seen from outside (after any mirroring).
     pub triangles: Vec<[u32; 3]>,
 }
+
+mod collada;
+mod library;
+mod load;
+mod quiet_panic;
+mod resolve;
+
+pub use library::MeshLibrary;
+pub use load::load_mesh;
+pub use resolve::MeshResolver;
