@@ -66,7 +66,7 @@ impl Primitive {
             Geometry::Sphere { radius } => {
                 Some((Primitive::Ball(Ball::new(*radius)), Isometry3::identity()))
             }
-            Geometry::Mesh { .. } => None,
+            Geometry::Mesh { .. } | Geometry::Capsule { .. } => None,
         }
     }
 
@@ -273,7 +273,11 @@ impl RigidPart {
             let link = tree.bodies()[spec.body].name.clone();
             let Some((primitive, fix)) = Primitive::from_geometry(&spec.geometry) else {
                 let Geometry::Mesh { filename, .. } = &spec.geometry else {
-                    unreachable!()
+                    return Err(ModelError::CollisionShapeUnsupported {
+                        path: tree.source().to_path_buf(),
+                        link,
+                        kind: "capsule".into(),
+                    });
                 };
                 return Err(ModelError::MeshUnsupported {
                     path: tree.source().to_path_buf(),

@@ -65,6 +65,13 @@ pub enum UrdfError {
         what: String,
         value: f64,
     },
+    #[error("{path}: link '{link}': {what} must be finite and non-zero, got {value}", path = .path.display())]
+    BadScale {
+        path: PathBuf,
+        link: String,
+        what: String,
+        value: f64,
+    },
     #[error("{path}: {element}: {what} is not finite", path = .path.display())]
     NonFinite {
         path: PathBuf,

@@ -18,7 +18,14 @@ pub enum Geometry {
     Sphere {
         radius: f64,
     },
-    /// Kept as a reference only: kinematics work, collision shapes do not yet.
+    /// A cylinder of `length` capped by hemispheres of `radius`, along local
+    /// z, centred on the origin (total extent `length + 2 radius`).
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
+    /// A mesh file as the URDF names it; [`crate::mesh::MeshLibrary`] finds
+    /// and reads it. Scale factors are non-zero; negative ones mirror.
     Mesh {
         filename: String,
         scale: Vector3<f64>,

@@ -184,6 +184,11 @@ pub struct ModelArgs {
     /// Robot joint value (repeatable); other joints at home (0, clamped).
     #[arg(long = "joint", value_name = "NAME=VALUE", value_parser = parse_joint, allow_hyphen_values = true)]
     pub joints: Vec<(String, f64)>,
+    /// Directory searched for `package://NAME/...` mesh URIs (repeatable),
+    /// before ROS_PACKAGE_PATH and AMENT_PREFIX_PATH: DIR/NAME, or DIR
+    /// itself when its package.xml is named NAME.
+    #[arg(long = "package-path", value_name = "DIR")]
+    pub package_paths: Vec<PathBuf>,
 }
 
 /// Search flags shared by planning and the benchmark.
@@ -254,6 +259,11 @@ pub struct PlanArgs {
     /// Robot joint value (repeatable); other joints at home (0, clamped).
     #[arg(long = "joint", value_name = "NAME=VALUE", value_parser = parse_joint, allow_hyphen_values = true)]
     pub joints: Vec<(String, f64)>,
+    /// Directory searched for `package://NAME/...` mesh URIs (repeatable),
+    /// before ROS_PACKAGE_PATH and AMENT_PREFIX_PATH: DIR/NAME, or DIR
+    /// itself when its package.xml is named NAME.
+    #[arg(long = "package-path", value_name = "DIR")]
+    pub package_paths: Vec<PathBuf>,
     #[command(flatten)]
     pub search: SearchArgs,
     /// Seed of every random choice [default: chosen and printed].

@@ -13,6 +13,7 @@ use super::setup;
 
 pub fn fk(a: &FkArgs) -> Result<(), CliError> {
     let tree = RigidBodyTree::from_urdf_file(&a.robot)?;
+    print_warnings(&tree);
     let q = tree
         .configuration(&a.joints)
         .map_err(|e| CliError::Input(format!("--joint: {e}")))?;
@@ -36,6 +37,8 @@ pub fn fk(a: &FkArgs) -> Result<(), CliError> {
 
 pub fn check(a: &CheckArgs) -> Result<(), CliError> {
     let m = setup::load(&a.model.robot, &a.model.world, &a.model.joints)?;
+    print_warnings(&m.tree);
+    print_warnings(m.world.tree());
     let pose = a.pose.isometry();
     let mut scratch = QueryScratch::new();
     let collision = m.world.in_collision(&m.part, &pose, &mut scratch);
@@ -54,4 +57,11 @@ pub fn check(a: &CheckArgs) -> Result<(), CliError> {
     let out = json!({"collision": collision, "distance": distance, "contacts": contacts});
     let _ = writeln!(std::io::stdout(), "{out}");
     Ok(())
+}
+
+/// What the loader left out goes to stderr, so stdout stays pure JSON.
+fn print_warnings(tree: &RigidBodyTree) {
+    for w in tree.warnings() {
+        eprintln!("warning: {w}");
+    }
 }

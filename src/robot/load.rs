@@ -15,7 +15,8 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
     let p = || path.to_path_buf();
     // Parse from a string we read ourselves: urdf-rs's file helpers expand
     // `package://` through ROS tools, which must never run from here.
-    let robot = urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse {
+    let (text, warnings) = super::sanitize::clean(text, path)?;
+    let robot = urdf_rs::read_from_string(&text).map_err(|e| UrdfError::Parse {
         path: p(),
         message: e.to_string(),
     })?;
@@ -204,6 +205,7 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
         variables,
         collisions,
         visuals,
+        warnings,
     })
 }
 
@@ -379,23 +381,35 @@ fn convert_geometry(g: &urdf_rs::Geometry, link: &str, path: &Path) -> Result<Ge
         urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere {
             radius: positive("sphere radius", *radius)?,
         },
-        urdf_rs::Geometry::Mesh { filename, scale } => {
-            let s = scale.as_ref().map(|s| s.0).unwrap_or([1.0; 3]);
-            Geometry::Mesh {
-                filename: filename.clone(),
-                scale: Vector3::new(
-                    positive("mesh scale x", s[0])?,
-                    positive("mesh scale y", s[1])?,
-                    positive("mesh scale z", s[2])?,
-                ),
-            }
-        }
-        urdf_rs::Geometry::Capsule { .. } => {
-            return Err(UrdfError::UnsupportedGeometry {
+        urdf_rs::Geometry::Mesh { filename, scale } => Geometry::Mesh {
+            filename: filename.clone(),
+            scale: mesh_scale(scale.as_ref().map(|s| s.0), link, path)?,
+        },
+        urdf_rs::Geometry::Capsule { radius, length } => Geometry::Capsule {
+            radius: positive("capsule radius", *radius)?,
+            // Length 0 is a sphere: still a capsule.
+            length: if *length == 0.0 {
+                0.0
+            } else {
+                positive("capsule length", *length)?
+            },
+        },
+    })
+}
+
+/// A mesh scale factor may be negative (a mirrored part, as xacro macros
+/// write left and right from one mesh); zero would flatten it.
+fn mesh_scale(scale: Option<[f64; 3]>, link: &str, path: &Path) -> Result<Vector3<f64>, UrdfError> {
+    let s = scale.unwrap_or([1.0; 3]);
+    for (axis, value) in ["x", "y", "z"].iter().zip(s) {
+        if !value.is_finite() || value == 0.0 {
+            return Err(UrdfError::BadScale {
                 path: path.to_path_buf(),
                 link: link.to_string(),
-                kind: "capsule".into(),
+                what: format!("mesh scale {axis}"),
+                value,
             });
         }
-    })
+    }
+    Ok(Vector3::from(s))
 }

@@ -6,6 +6,7 @@
 //! `Model` apart from `Data`.
 
 mod load;
+mod sanitize;
 
 use std::path::{Path, PathBuf};
 
@@ -88,6 +89,7 @@ pub struct RigidBodyTree {
     variables: Vec<usize>,
     collisions: Vec<ShapeSpec>,
     visuals: Vec<ShapeSpec>,
+    warnings: Vec<String>,
 }
 
 impl RigidBodyTree {
@@ -109,6 +111,12 @@ impl RigidBodyTree {
     /// The file the tree was loaded from.
     pub fn source(&self) -> &Path {
         &self.source
+    }
+
+    /// What loading left out (visuals it cannot draw), one line each,
+    /// naming the file and element.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// The URDF robot name.

@@ -71,6 +71,7 @@ pub(crate) fn tessellate(shape: &SceneShape, detail: Detail) -> Result<Vec<Face>
         Geometry::Box { size } => box_faces(size),
         Geometry::Cylinder { radius, length } => cylinder_faces(*radius, *length, detail.segments),
         Geometry::Sphere { radius } => sphere_faces(*radius, detail.segments, detail.rings),
+        Geometry::Capsule { radius, length } => capsule_faces(*radius, *length, detail),
         Geometry::Mesh { filename, .. } => {
             return Err(VizError::MeshUnsupported {
                 link: shape.link.clone(),
@@ -155,6 +156,21 @@ fn cylinder_faces(radius: f64, length: f64, segments: usize) -> Vec<Face> {
         .map(|k| Point3::from(radial(angle(k)) * r - Vector3::z() * hz))
         .collect();
     faces.push(flat(bottom, -Vector3::z(), true));
+    faces
+}
+
+/// Drawn as its cylinder and two whole spheres: the hidden halves cost
+/// faces, not correctness.
+fn capsule_faces(radius: f64, length: f64, detail: Detail) -> Vec<Face> {
+    let mut faces = cylinder_faces(radius, length, detail.segments);
+    for z in [-length / 2.0, length / 2.0] {
+        let at = Isometry3::translation(0.0, 0.0, z);
+        faces.extend(
+            sphere_faces(radius, detail.segments, detail.rings)
+                .iter()
+                .map(|f| f.transformed(&at)),
+        );
+    }
     faces
 }
 
@@ -331,6 +347,7 @@ pub(crate) fn robot_radius(scene: &Scene) -> f64 {
             Geometry::Box { size } => size.norm() / 2.0,
             Geometry::Cylinder { radius, length } => radius.hypot(length / 2.0),
             Geometry::Sphere { radius } => radius.abs(),
+            Geometry::Capsule { radius, length } => radius.abs() + length.abs() / 2.0,
             Geometry::Mesh { .. } => 0.0,
         };
         let d = (shape.pose.translation.vector - scene.robot_centre.coords).norm();
