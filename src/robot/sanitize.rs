@@ -16,7 +16,10 @@ use crate::error::UrdfError;
 const GEOMETRIES: [&str; 5] = ["box", "cylinder", "sphere", "mesh", "capsule"];
 
 /// The text urdf-rs should read, and the warnings for what was cut.
-pub(super) fn clean<'t>(text: &'t str, path: &Path) -> Result<(Cow<'t, str>, Vec<String>), UrdfError> {
+pub(super) fn clean<'t>(
+    text: &'t str,
+    path: &Path,
+) -> Result<(Cow<'t, str>, Vec<String>), UrdfError> {
     let options = ParsingOptions {
         allow_dtd: true,
         ..ParsingOptions::default()
@@ -146,7 +149,11 @@ mod tests {
         assert!(text.contains(r#"<box size="1 1 1"/>"#));
         assert_eq!(warnings.len(), 3, "{warnings:?}");
         assert!(warnings.iter().all(|w| w.starts_with("r.urdf: ")));
-        assert!(warnings.iter().any(|w| w.contains("link 'a'") && w.contains("<cone>")));
+        assert!(
+            warnings
+                .iter()
+                .any(|w| w.contains("link 'a'") && w.contains("<cone>"))
+        );
         assert!(warnings.iter().any(|w| w.contains("material 'skin'")));
     }
 
