@@ -108,6 +108,11 @@ fn binary_and_ascii_stl_give_the_written_triangles() {
     let dir = tempfile::tempdir().unwrap();
     let binary = write(dir.path(), "t.stl", binary_stl(&tetra_triangles()));
     assert_tetra(&load_mesh(&binary, &one()).unwrap(), [1.0; 3]);
+    // A binary STL whose header starts "solid", as many exporters write.
+    let mut solid = binary_stl(&tetra_triangles());
+    solid[..20].copy_from_slice(b"solid exported by X ");
+    let solid = write(dir.path(), "solid_binary.stl", solid);
+    assert_tetra(&load_mesh(&solid, &one()).unwrap(), [1.0; 3]);
     // Upper-case extension, as many CAD exports write it.
     let ascii = write(dir.path(), "t_ascii.STL", ascii_stl());
     assert_tetra(&load_mesh(&ascii, &one()).unwrap(), [1.0; 3]);

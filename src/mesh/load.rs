@@ -105,7 +105,7 @@ enum Parsed {
 
 fn parse(format: &str, bytes: &[u8], file: &Path) -> Result<RawMesh, Parsed> {
     match format {
-        "STL" => mesh_loader::stl::from_slice(bytes)
+        "STL" => mesh_loader::stl::from_slice(&binary_stl_header_fixed(bytes))
             .map(RawMesh::from_scene)
             .map_err(Parsed::Io),
         // Materials (.mtl) only colour pictures: never read them, so a
@@ -116,6 +116,25 @@ fn parse(format: &str, bytes: &[u8], file: &Path) -> Result<RawMesh, Parsed> {
         .map(RawMesh::from_scene)
         .map_err(Parsed::Io),
         _ => collada::read(bytes, file).map_err(Parsed::Mesh),
+    }
+}
+
+/// Many exporters start a *binary* STL's free-form header with "solid",
+/// which mesh-loader takes for ASCII. As assimp does, a file whose size is
+/// exactly that of a binary STL with its declared triangle count is binary;
+/// its header is then blanked (it carries no geometry) so the parser agrees.
+fn binary_stl_header_fixed(bytes: &[u8]) -> std::borrow::Cow<'_, [u8]> {
+    const HEADER: usize = 80;
+    let binary_size = bytes
+        .get(HEADER..HEADER + 4)
+        .map(|n| u32::from_le_bytes([n[0], n[1], n[2], n[3]]) as u64 * 50 + 84);
+    let starts_ascii = bytes.trim_ascii_start().starts_with(b"solid");
+    if starts_ascii && binary_size == Some(bytes.len() as u64) {
+        let mut fixed = bytes.to_vec();
+        fixed[..HEADER].fill(0);
+        std::borrow::Cow::Owned(fixed)
+    } else {
+        std::borrow::Cow::Borrowed(bytes)
     }
 }
 
