@@ -138,14 +138,14 @@ pub enum ModelError {
         path: PathBuf,
         link: String,
         uri: String,
-        source: ResolveError,
+        source: Box<ResolveError>,
     },
     #[error("{path}: link '{link}': mesh '{uri}': {source}", path = .path.display())]
     MeshFile {
         path: PathBuf,
         link: String,
         uri: String,
-        source: MeshError,
+        source: Box<MeshError>,
     },
 }
 

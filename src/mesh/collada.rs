@@ -21,6 +21,9 @@ use roxmltree::{Document, Node, ParsingOptions};
 use super::load::RawMesh;
 use crate::error::MeshError;
 
+/// A geometry id and where the scene places it.
+type Instance = (String, Matrix4<f64>);
+
 /// `<instance_node>` chains deeper than this are taken to be a cycle.
 const MAX_NODE_DEPTH: usize = 64;
 
@@ -92,7 +95,7 @@ fn unit_meter(root: Node) -> Result<f64, String> {
 /// (geometry id, transform from geometry to file coordinates) for each
 /// `<instance_geometry>` of the scene's visual scene; `None` when the file
 /// has no visual scene.
-fn instances(root: Node) -> Result<Option<Vec<(String, Matrix4<f64>)>>, String> {
+fn instances(root: Node) -> Result<Option<Vec<Instance>>, String> {
     let scenes: Vec<Node> = child(root, "library_visual_scenes")
         .map(|l| elements(l, "visual_scene").collect())
         .unwrap_or_default();
@@ -125,7 +128,7 @@ fn walk(
     parent: &Matrix4<f64>,
     library: &HashMap<&str, Node>,
     depth: usize,
-    out: &mut Vec<(String, Matrix4<f64>)>,
+    out: &mut Vec<Instance>,
 ) -> Result<(), String> {
     if depth > MAX_NODE_DEPTH {
         return Err(format!(

@@ -51,7 +51,7 @@ impl MeshLibrary {
                 path: tree_source.to_path_buf(),
                 link: link.to_string(),
                 uri: filename.to_string(),
-                source,
+                source: Box::new(source),
             })?;
         // Two URIs for one file (relative and package://) share an entry.
         let canonical = std::fs::canonicalize(&file).unwrap_or_else(|_| file.clone());
@@ -65,7 +65,7 @@ impl MeshLibrary {
             path: tree_source.to_path_buf(),
             link: link.to_string(),
             uri: filename.to_string(),
-            source,
+            source: Box::new(source),
         })?;
         let mut cache = self.lock();
         Ok(Arc::clone(

@@ -41,18 +41,10 @@ impl MeshResolver {
     /// `extra_dirs` first, then `ROS_PACKAGE_PATH` and `AMENT_PREFIX_PATH`
     /// as they are set now.
     pub fn from_env(extra_dirs: Vec<PathBuf>) -> Self {
-        let split = |var: &str| -> Vec<PathBuf> {
-            std::env::var_os(var)
-                .map(|v| {
-                    std::env::split_paths(&v)
-                        .filter(|p| !p.as_os_str().is_empty())
-                        .collect()
-                })
-                .unwrap_or_default()
-        };
+        let var = |name: &str| search_path(std::env::var_os(name).as_deref());
         Self::new(extra_dirs)
-            .with_ros_package_path(split("ROS_PACKAGE_PATH"))
-            .with_ament_prefix_path(split("AMENT_PREFIX_PATH"))
+            .with_ros_package_path(var("ROS_PACKAGE_PATH"))
+            .with_ament_prefix_path(var("AMENT_PREFIX_PATH"))
     }
 
     /// Directories searched as `ROS_PACKAGE_PATH` entries.
@@ -149,6 +141,18 @@ impl MeshResolver {
 
 /// The first candidate that is a file; else every candidate, then the
 /// searches that found no package, as the error.
+/// A colon-separated search path; empty entries (`a::b`, a trailing
+/// colon) name no directory.
+fn search_path(value: Option<&std::ffi::OsStr>) -> Vec<PathBuf> {
+    value
+        .map(|v| {
+            std::env::split_paths(v)
+                .filter(|p| !p.as_os_str().is_empty())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
 fn first_file(
     candidates: Vec<PathBuf>,
     searches: Vec<String>,
@@ -211,4 +215,35 @@ fn crawl(dir: &Path, name: &str, depth: usize) -> Vec<PathBuf> {
         .iter()
         .flat_map(|d| crawl(d, name, depth - 1))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn search_paths_drop_empty_entries() {
+        let dirs = search_path(Some(std::ffi::OsStr::new("/a::/b/c:")));
+        assert_eq!(dirs, vec![PathBuf::from("/a"), PathBuf::from("/b/c")]);
+        assert!(search_path(None).is_empty());
+    }
+
+    #[test]
+    fn crawl_is_bounded_and_stops_at_packages() {
+        let dir = tempfile::tempdir().unwrap();
+        let put = |rel: &str, name: &str| {
+            let d = dir.path().join(rel);
+            std::fs::create_dir_all(&d).unwrap();
+            let xml = format!("<package><name>{name}</name></package>");
+            std::fs::write(d.join("package.xml"), xml).unwrap();
+        };
+        put("a/p", "p");
+        // Inside package p: not a separate package for rospack.
+        put("a/p/inner", "q");
+        put("b/c/d/e/deep", "p");
+        let found = crawl(dir.path(), "p", CRAWL_DEPTH);
+        assert_eq!(found, vec![dir.path().join("a/p")]);
+        assert!(crawl(dir.path(), "q", CRAWL_DEPTH).is_empty());
+        assert_eq!(crawl(dir.path(), "p", 6).len(), 2);
+    }
 }
