@@ -334,6 +334,12 @@ fn bad_mesh_files_are_typed_errors_naming_the_file() {
         error_of("tri.dae", "<COLLADA version=\"1.4.1\"><library_geometries>"),
         MeshError::Parse { .. }
     ));
+    // mesh-loader 0.1.13 panics on this index; the panic is contained.
+    let text = collada("", "Z_UP").replace("<p>0 1 2</p>", "<p>0 1 5</p>");
+    match error_of("index.dae", text) {
+        MeshError::Parse { message, .. } => assert!(message.contains("parser failed"), "{message}"),
+        other => panic!("expected Parse, got {other:?}"),
+    }
     assert!(matches!(
         error_of("unit.dae", collada(r#"<unit meter="-1"/>"#, "Z_UP")),
         MeshError::Parse { .. }
