@@ -83,10 +83,11 @@ pub fn load_mesh(file: &Path, scale: &Vector3<f64>) -> Result<TriangleMesh, Mesh
         path: path(),
         source,
     })?;
+    // Parser messages go into one-line reports.
     let parse_error = |message: String| MeshError::Parse {
         path: path(),
         format,
-        message,
+        message: message.split_whitespace().collect::<Vec<_>>().join(" "),
     };
     let raw = quiet_panic::catch(|| parse(format, &bytes, file))
         .map_err(parse_error)?
