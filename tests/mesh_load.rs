@@ -255,6 +255,34 @@ fn collada_up_axis_does_not_rotate_the_mesh_as_in_rviz() {
 }
 
 #[test]
+fn collada_instance_nodes_place_library_nodes() {
+    let dir = tempfile::tempdir().unwrap();
+    let scene = r##"<library_nodes><node id="lib"><translate>0 0 3</translate><instance_geometry url="#tri"/></node></library_nodes>
+  <library_visual_scenes>
+    <visual_scene id="Scene">
+      <node id="holder"><translate>1 0 0</translate><instance_node url="#lib"/></node>
+    </visual_scene>
+  </library_visual_scenes>"##;
+    let text = collada("", "Z_UP");
+    let start = text.find("<library_visual_scenes>").unwrap();
+    let end = text.find("<scene>").unwrap();
+    let with_library = format!("{}{scene}\n  {}", &text[..start], &text[end..]);
+    let m = load_mesh(&write(dir.path(), "lib.dae", &with_library), &one()).unwrap();
+    assert_triangles(
+        &m,
+        &[[p(1.0, 0.0, 3.0), p(2.0, 0.0, 3.0), p(1.0, 1.0, 3.0)]],
+    );
+
+    // A node that instantiates itself is an error, not a stack overflow.
+    let cycle = with_library.replace(
+        r##"<instance_geometry url="#tri"/></node></library_nodes>"##,
+        r##"<instance_node url="#lib"/></node></library_nodes>"##,
+    );
+    let e = load_mesh(&write(dir.path(), "cycle.dae", cycle), &one()).unwrap_err();
+    assert!(matches!(e, MeshError::Parse { .. }), "{e}");
+}
+
+#[test]
 fn collada_without_a_scene_gives_each_geometry_as_modelled() {
     let dir = tempfile::tempdir().unwrap();
     let text = collada("", "Z_UP");

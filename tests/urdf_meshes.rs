@@ -150,6 +150,39 @@ fn fk_needs_no_mesh_files_and_prints_warnings_on_stderr() {
 }
 
 #[test]
+fn check_prints_the_robots_warnings_on_stderr() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("r.urdf");
+    let body = format!(
+        "{}<visual><geometry><cone radius=\"1\" length=\"1\"/></geometry></visual>",
+        collision(r#"<box size="0.01 0.01 0.01"/>"#)
+    );
+    std::fs::write(&file, urdf(&body)).unwrap();
+    let out = bin()
+        .args([
+            "check",
+            "--world",
+            "urdf/case.urdf",
+            "--pose",
+            "5,5,5,0,0,0",
+            "--robot",
+        ])
+        .arg(&file)
+        .assert()
+        .success()
+        .get_output()
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("stdout is JSON");
+    assert_eq!(v["collision"], false);
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    assert_eq!(stderr.lines().count(), 2, "{stderr}");
+    assert!(
+        stderr.contains("<cone>") && stderr.contains("<texture>"),
+        "{stderr}"
+    );
+}
+
+#[test]
 fn a_zero_mesh_scale_exits_2_with_one_line() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("r.urdf");
