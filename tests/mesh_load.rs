@@ -283,6 +283,17 @@ fn collada_instance_nodes_place_library_nodes() {
 }
 
 #[test]
+fn collada_mirroring_node_keeps_the_triangle_facing_its_mirrored_way() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = collada("", "Z_UP").replace("<scale>2 2 2</scale>", "<scale>-1 1 1</scale>");
+    let m = load_mesh(&write(dir.path(), "mirror.dae", text), &one()).unwrap();
+    // (0,0,0) (1,0,0) (0,1,0) faces +z; its mirror image in x faces +z too.
+    for [a, b, c] in corners(&m) {
+        assert!((b - a).cross(&(c - a)).z > 0.0, "{a} {b} {c}");
+    }
+}
+
+#[test]
 fn collada_without_a_scene_gives_each_geometry_as_modelled() {
     let dir = tempfile::tempdir().unwrap();
     let text = collada("", "Z_UP");

@@ -4,6 +4,8 @@
 //! conversion to Y-up) and multiply by `<asset><unit meter>` themselves. So:
 //! the unit is honoured, node transforms are honoured, and `<up_axis>` does
 //! not rotate the mesh; a Y_UP file's coordinates are used as written.
+//! Unlike them, a mirroring node transform reverses its triangles' winding,
+//! to keep them counter-clockwise seen from outside.
 //!
 //! mesh-loader 0.1.13 parses the geometry well but composes node transforms
 //! child-first, applies the unit before node translations, treats any
@@ -71,9 +73,18 @@ pub(super) fn read(bytes: &[u8], file: &Path) -> Result<RawMesh, MeshError> {
         // A reference to a geometry that is not a triangle mesh (lines, a
         // spline) or does not exist draws nothing, as in assimp.
         if let Some(mesh) = by_id.get(id) {
+            let first = raw.triangles.len();
             raw.append(mesh, |p| {
                 Point3::from(matrix.transform_point(&p).coords * unit)
             });
+            // A mirroring node (say, a right part made from a left one)
+            // would turn its triangles inside out; assimp leaves them so,
+            // but the collision side relies on outward winding.
+            if matrix.fixed_slice::<3, 3>(0, 0).determinant() < 0.0 {
+                for t in &mut raw.triangles[first..] {
+                    t.swap(1, 2);
+                }
+            }
         }
     }
     Ok(raw)
