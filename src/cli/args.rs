@@ -367,6 +367,10 @@ pub struct BenchArgs {
     /// Robot joint value (repeatable).
     #[arg(long = "joint", value_name = "NAME=VALUE", value_parser = parse_joint, allow_hyphen_values = true)]
     pub joints: Vec<(String, f64)>,
+    /// Directory searched for `package://NAME/...` mesh URIs (repeatable),
+    /// as DIR/NAME, or DIR itself when its package.xml is named NAME.
+    #[arg(long = "package-path", value_name = "DIR")]
+    pub package_paths: Vec<PathBuf>,
     #[command(flatten)]
     pub search: SearchArgs,
     /// Seeded runs per planner and goal (seeds 1..=N); run with seed N is
