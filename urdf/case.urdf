@@ -10,11 +10,13 @@
   world y at x = 0, z = 0.25 (joint rpy roll = -pi/2: local z = world +y).
 -->
 <robot name="sm465_case">
-  <material name="cast_iron">
-    <color rgba="0.55 0.57 0.6 1"/>
+  <!-- Picture colours (sRGB 128 128 128 and 214 150 40). The case is half
+       transparent so that the shafts inside it stay visible. -->
+  <material name="case">
+    <color rgba="0.50196 0.50196 0.50196 0.5"/>
   </material>
-  <material name="countershaft_steel">
-    <color rgba="0.8 0.6 0.3 1"/>
+  <material name="countershaft">
+    <color rgba="0.83922 0.58824 0.15686 1"/>
   </material>
 
   <link name="case"/>
@@ -31,7 +33,7 @@
       <geometry>
         <box size="0.37 0.61 0.025"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -52,7 +54,7 @@
       <geometry>
         <box size="0.025 0.61 0.65"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -73,7 +75,7 @@
       <geometry>
         <box size="0.025 0.61 0.65"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -94,7 +96,7 @@
       <geometry>
         <box size="0.42 0.025 0.17"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -115,7 +117,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -136,7 +138,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -157,7 +159,7 @@
       <geometry>
         <box size="0.42 0.025 0.07"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -178,7 +180,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -199,7 +201,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -220,7 +222,7 @@
       <geometry>
         <box size="0.42 0.025 0.09"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -241,7 +243,7 @@
       <geometry>
         <box size="0.42 0.025 0.17"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -262,7 +264,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -283,7 +285,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -304,7 +306,7 @@
       <geometry>
         <box size="0.42 0.025 0.07"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -325,7 +327,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -346,7 +348,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -367,7 +369,7 @@
       <geometry>
         <box size="0.42 0.025 0.09"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -389,7 +391,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.06"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -410,7 +412,7 @@
       <geometry>
         <cylinder radius="0.14" length="0.05"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -431,7 +433,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.168"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -452,7 +454,7 @@
       <geometry>
         <cylinder radius="0.1395" length="0.05"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -473,7 +475,7 @@
       <geometry>
         <cylinder radius="0.1235" length="0.04"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -494,7 +496,7 @@
       <geometry>
         <cylinder radius="0.08" length="0.09"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -515,7 +517,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.076"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -536,7 +538,7 @@
       <geometry>
         <cylinder radius="0.1" length="0.05"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -557,7 +559,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.076"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>

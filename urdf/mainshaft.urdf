@@ -10,8 +10,9 @@
   (joint rpy roll = +pi/2); cylinders are chained by fixed joints.
 -->
 <robot name="mainshaft">
-  <material name="steel">
-    <color rgba="0.75 0.75 0.8 1"/>
+  <!-- Picture colour: steel blue, sRGB 70 130 180. -->
+  <material name="mainshaft">
+    <color rgba="0.27451 0.50980 0.70588 1"/>
   </material>
 
   <link name="mainshaft"/>
@@ -27,7 +28,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.236"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -48,7 +49,7 @@
       <geometry>
         <cylinder radius="0.12" length="0.214"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -69,7 +70,7 @@
       <geometry>
         <cylinder radius="0.09" length="0.1"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -90,7 +91,7 @@
       <geometry>
         <cylinder radius="0.1195" length="0.07"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -111,7 +112,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.04"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>

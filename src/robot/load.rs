@@ -175,6 +175,7 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
                 )?,
                 geometry: convert_geometry(&c.geometry, &urdf_link.name, path)?,
                 rgba: None,
+                material: None,
             });
         }
         for v in &urdf_link.visual {
@@ -193,6 +194,11 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
                 )?,
                 geometry: convert_geometry(&v.geometry, &urdf_link.name, path)?,
                 rgba,
+                material: v
+                    .material
+                    .as_ref()
+                    .map(|m| m.name.clone())
+                    .filter(|n| !n.is_empty()),
             });
         }
     }

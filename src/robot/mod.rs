@@ -66,6 +66,8 @@ pub struct ShapeSpec {
     pub geometry: Geometry,
     /// RGBA colour of a visual, when the URDF gives one.
     pub rgba: Option<[f64; 4]>,
+    /// Name of a visual's `<material>`, when it has a non-empty one.
+    pub material: Option<String>,
 }
 
 /// One link of the tree.
