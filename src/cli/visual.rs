@@ -4,15 +4,13 @@
 use std::path::Path;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use nalgebra::{Isometry3, Point3};
+use nalgebra::Point3;
 
-use crate::collision::Primitive;
 use crate::planner::Outcome;
 use crate::problem::Problem;
-use crate::robot::RigidBodyTree;
 use crate::space::State;
-use crate::viz::scene::{PathView, Scene, SceneShape, SearchView, TreeView};
-use crate::viz::{self, FigureInfo, View};
+use crate::viz::scene::{PathView, Scene, SearchView, TreeView};
+use crate::viz::{self, FigureInfo, Posed, Renderer, View};
 
 use super::CliError;
 use super::args::{PlanArgs, ViewArg};
@@ -29,34 +27,30 @@ pub fn ensure_dir(flag: &str, dir: &Path) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Shapes of a tree at its configuration: collision geometry (what the
-/// planner saw), posed in the root frame (or the world frame for a world).
-fn shapes(tree: &RigidBodyTree, q: &[f64]) -> Vec<SceneShape> {
-    let mut poses = Vec::new();
-    if tree
-        .body_poses(&Isometry3::identity(), q, &mut poses)
-        .is_err()
-    {
-        return Vec::new();
+/// The scene the pictures draw: the URDFs' visual geometry in their
+/// material colours (collision geometry for links without visuals), the
+/// robot at configuration `q`. Shapes that cannot be drawn as the URDF asks
+/// are reported on stderr.
+pub fn scene(models: &Models, q: &[f64]) -> Result<Scene, CliError> {
+    let world = models.world.tree();
+    let world_q = world.home();
+    let (scene, warnings) = viz::scene_from_models(
+        Posed {
+            tree: &models.tree,
+            q,
+        },
+        Posed {
+            tree: world,
+            q: &world_q,
+        },
+        models.part.centre(),
+        &mut viz::no_meshes,
+    )
+    .map_err(|e| CliError::Input(e.to_string()))?;
+    for w in warnings {
+        eprintln!("warning: {w}");
     }
-    tree.collisions()
-        .iter()
-        .filter(|s| Primitive::from_geometry(&s.geometry).is_some())
-        .map(|s| SceneShape {
-            link: tree.bodies()[s.body].name.clone(),
-            geometry: s.geometry.clone(),
-            pose: poses[s.body] * s.origin,
-        })
-        .collect()
-}
-
-pub fn scene(models: &Models, q: &[f64]) -> Scene {
-    Scene {
-        world: shapes(models.world.tree(), &models.world.tree().home()),
-        robot: shapes(&models.tree, q),
-        robot_root: models.tree.root().name.clone(),
-        robot_centre: models.part.centre(),
-    }
+    Ok(scene)
 }
 
 fn search_view(o: &Outcome) -> SearchView {
@@ -89,7 +83,7 @@ pub fn write_all(
         .tree
         .configuration(&a.joints)
         .map_err(|e| CliError::Input(format!("--joint: {e}")))?;
-    let scene = scene(models, &q);
+    let scene = scene(models, &q)?;
     let path = PathView {
         poses: dense.iter().map(|s| problem.space.root_pose(s)).collect(),
     };
@@ -98,8 +92,11 @@ pub fn write_all(
     };
     let viz_err = |e: viz::VizError| CliError::Input(e.to_string());
     let mut written = Vec::new();
+    // One worker thread per available CPU.
+    let renderer = || Renderer::new(0).map_err(viz_err);
     if let Some(dir) = &a.plot {
-        let files = viz::plot::write_figures(dir, &scene, &path, &search_view(outcome), &info)
+        let files = renderer()?
+            .write_figures(dir, &scene, &path, &search_view(outcome), &info)
             .map_err(viz_err)?;
         written.extend(files.iter().map(|f| f.display().to_string()));
     }
@@ -119,7 +116,8 @@ pub fn write_all(
             }
             bar
         };
-        let frames = viz::animate::write_gif(
+        let frames = renderer()?
+            .write_gif(
             file,
             &scene,
             &path,
@@ -133,7 +131,7 @@ pub fn write_all(
         written.push(format!("{} ({frames} frames)", file.display()));
     }
     if let Some(file) = &a.gltf {
-        viz::gltf::write_glb(file, &scene, &path).map_err(viz_err)?;
+        viz::write_glb(file, &scene, &path).map_err(viz_err)?;
         written.push(file.display().to_string());
     }
     Ok(written)

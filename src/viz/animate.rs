@@ -8,16 +8,22 @@ use std::path::Path;
 use plotters::prelude::*;
 use rayon::prelude::*;
 
-use super::plot::{ROBOT_ALPHA, Solids, draw_error, path_overlays};
-use super::render::{self, Picture};
+use super::figures::{FIGURE_WIDTH, draw_error, path_overlays};
+use super::motion::{arc_lengths, pose_at};
+use super::raster::Fill;
+use super::render::{Picture, Renderer};
 use super::scene::{PathView, Scene};
+use super::solids::{ROBOT_ALPHA, Solids};
+use super::tessellate::FIGURE_DETAIL;
 use super::{FigureInfo, View, VizError};
 
-/// Pixel size of the animation.
+/// Pixel width of the animation.
 pub const GIF_WIDTH: u16 = 800;
+/// Pixel height of the animation.
 pub const GIF_HEIGHT: u16 = 600;
-/// The frame count asked for is clamped to this range.
+/// Fewest frames: a smaller count asked for is raised to this.
 pub const MIN_FRAMES: usize = 60;
+/// Most frames: a larger count asked for is lowered to this.
 pub const MAX_FRAMES: usize = 150;
 /// Frame delay in hundredths of a second (25 frames per second).
 pub const FRAME_DELAY: u16 = 4;
@@ -26,34 +32,42 @@ const QUANT_SPEED: i32 = 10;
 /// Frames rendered before they are handed to the encoder, bounding memory.
 const CHUNK: usize = 24;
 
-/// GIF of the part moving along the path: `frames` (clamped to 60..=150)
-/// evenly spaced along the path by arc length of the poses (centre travel
-/// plus rotation times the part's radius), with a progress bar and "frame
-/// k/n" in the top-left corner. Frames are rendered in parallel; `progress`
-/// is called once per finished frame. Returns the number of frames written.
-pub fn write_gif(
-    file: &Path,
-    scene: &Scene,
-    path: &PathView,
-    view: View,
-    frames: usize,
-    info: &FigureInfo,
-    progress: &(dyn Fn() + Sync),
-) -> Result<usize, VizError> {
-    write_gif_sized(
-        file,
-        scene,
-        path,
-        view,
-        frames,
-        info,
-        progress,
-        (GIF_WIDTH, GIF_HEIGHT),
-    )
+impl Renderer {
+    /// GIF of the part moving along the path: `frames` (clamped to
+    /// [`MIN_FRAMES`]..=[`MAX_FRAMES`]) evenly spaced along the path by arc
+    /// length of the poses (centre travel plus rotation times the part's
+    /// radius), with a progress bar and "frame k/n" in the top-left corner.
+    /// Frames are rendered in parallel on the renderer's threads and written
+    /// in order; `progress` is called once per finished frame. Returns the
+    /// number of frames written.
+    #[allow(clippy::too_many_arguments)]
+    pub fn write_gif(
+        &self,
+        file: &Path,
+        scene: &Scene,
+        path: &PathView,
+        view: View,
+        frames: usize,
+        info: &FigureInfo,
+        progress: &(dyn Fn() + Sync),
+    ) -> Result<usize, VizError> {
+        write_gif_sized(
+            self,
+            file,
+            scene,
+            path,
+            view,
+            frames,
+            info,
+            progress,
+            (GIF_WIDTH, GIF_HEIGHT),
+        )
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
-fn write_gif_sized(
+pub(crate) fn write_gif_sized(
+    renderer: &Renderer,
     file: &Path,
     scene: &Scene,
     path: &PathView,
@@ -68,9 +82,8 @@ fn write_gif_sized(
             path: file.to_path_buf(),
         });
     }
-    super::ensure_font().map_err(|m| draw_error(file, m))?;
     let n = frames.clamp(MIN_FRAMES, MAX_FRAMES);
-    let solids = Solids::new(scene)?;
+    let solids = Solids::new(scene, FIGURE_DETAIL)?;
 
     // One camera framing for every frame: the world and the part at every
     // path pose.
@@ -81,7 +94,7 @@ fn write_gif_sized(
     let frame_box = frame_box.padded(0.05);
     let world_faces = solids.world_faces();
     let (lines, markers) = path_overlays(scene, path, 0.45);
-    let cum = super::arc_lengths(scene, &path.poses);
+    let cum = arc_lengths(scene, &path.poses);
     let total = cum.last().copied().unwrap_or(0.0);
 
     let out = File::create(file).map_err(|source| VizError::Io {
@@ -101,7 +114,7 @@ fn write_gif_sized(
         } else {
             0.0
         };
-        let pose = super::pose_at(scene, &path.poses, &cum, s);
+        let pose = pose_at(scene, &path.poses, &cum, s);
         let mut faces = world_faces.clone();
         faces.extend(solids.robot_faces(&pose, ROBOT_ALPHA, None));
         let pic = Picture {
@@ -113,13 +126,14 @@ fn write_gif_sized(
             markers: markers.clone(),
             legend: Vec::new(),
             progress: Some((k + 1, n)),
-            scale: f64::from(w) / f64::from(super::plot::FIGURE_WIDTH),
+            scale: f64::from(w) / f64::from(FIGURE_WIDTH),
         };
         let mut rgb = vec![0u8; usize::from(w) * usize::from(h) * 3];
         {
             let root = BitMapBackend::with_buffer(&mut rgb, (u32::from(w), u32::from(h)))
                 .into_drawing_area();
-            render::draw_picture(&root, &pic, render::Fill::Spans)
+            renderer
+                .draw(&root, &pic, Fill::Spans)
                 .map_err(|e| draw_error(file, e))?;
             root.present().map_err(|e| draw_error(file, e))?;
         }
@@ -131,10 +145,12 @@ fn write_gif_sized(
 
     let mut written = 0;
     for start in (0..n).step_by(CHUNK) {
-        let chunk: Vec<gif::Frame<'static>> = (start..(start + CHUNK).min(n))
-            .into_par_iter()
-            .map(render_frame)
-            .collect::<Result<_, _>>()?;
+        let chunk: Vec<gif::Frame<'static>> = renderer.pool().install(|| {
+            (start..(start + CHUNK).min(n))
+                .into_par_iter()
+                .map(render_frame)
+                .collect::<Result<_, _>>()
+        })?;
         for frame in &chunk {
             encoder.write_frame(frame).map_err(gif_err)?;
             written += 1;
@@ -188,7 +204,10 @@ mod tests {
         let file = dir.path().join("path.gif");
         let t0 = std::time::Instant::now();
         // Asking for fewer than the minimum gives the minimum.
-        let n = write_gif(&file, &scene, &path, View::Iso, 10, &info, &tick).expect("gif");
+        let r = Renderer::new(2).expect("renderer");
+        let n = r
+            .write_gif(&file, &scene, &path, View::Iso, 10, &info, &tick)
+            .expect("gif");
         eprintln!("gif ({n} frames): {:?}", t0.elapsed());
         assert_eq!(n, MIN_FRAMES);
         assert_eq!(calls.load(Ordering::Relaxed), MIN_FRAMES);
@@ -209,7 +228,9 @@ mod tests {
         // Small frames keep this quick; the count is clamped to the maximum.
         let path = test_scene::path();
         let file = dir.path().join("yz.gif");
+        let r = Renderer::new(2).expect("renderer");
         let n = write_gif_sized(
+            &r,
             &file,
             &scene,
             &path,
@@ -225,6 +246,7 @@ mod tests {
         assert_eq!((w, h, count), (200, 150, MAX_FRAMES));
         // In range: as asked.
         let n = write_gif_sized(
+            &r,
             &file,
             &scene,
             &path,
@@ -237,7 +259,7 @@ mod tests {
         .expect("gif");
         assert_eq!((n, decode(&file).2), (77, 77));
 
-        let err = write_gif(
+        let err = r.write_gif(
             &file,
             &scene,
             &PathView { poses: Vec::new() },
@@ -268,14 +290,17 @@ mod bench {
         let info = FigureInfo {
             title: "rrt-connect, seed 7, 23 ms, path 0.61 m".to_string(),
         };
+        let r = Renderer::new(0).expect("renderer");
         let t = std::time::Instant::now();
-        crate::viz::write_figures(dir.path(), &scene, &path, &test_scene::search(), &info)
+        r.write_figures(dir.path(), &scene, &path, &test_scene::search(), &info)
             .expect("figures");
         eprintln!("8 figure files: {:?}", t.elapsed());
         for view in View::ALL {
             let file = dir.path().join(format!("{view}.gif"));
             let t = std::time::Instant::now();
-            let n = write_gif(&file, &scene, &path, view, 90, &info, &|| {}).expect("gif");
+            let n = r
+                .write_gif(&file, &scene, &path, view, 90, &info, &|| {})
+                .expect("gif");
             eprintln!(
                 "{view} GIF, {n} frames: {:?}, {} kB",
                 t.elapsed(),

@@ -1,12 +1,14 @@
-//! Tessellation of the URDF primitives into planar convex faces, shared by
-//! the figure renderer (which paints whole faces) and the glTF export (which
-//! fans them into triangles), plus the colour scheme.
+//! Tessellation of solids into planar convex faces (the URDF primitives
+//! finely cut, meshes triangle by triangle), shared by the figure renderer
+//! (which paints whole faces) and the glTF export (which fans them into
+//! triangles).
 
 use nalgebra::{Isometry3, Point3, Vector3};
 
 use super::VizError;
-use super::scene::{Scene, SceneShape};
+use super::scene::{SceneShape, Solid};
 use crate::geometry::Geometry;
+use crate::mesh::TriangleMesh;
 
 /// One planar convex polygon of a tessellated solid, counter-clockwise seen
 /// from outside.
@@ -67,15 +69,24 @@ pub(crate) const GLTF_DETAIL: Detail = Detail {
 
 /// The shape's faces in the frame its pose is given in.
 pub(crate) fn tessellate(shape: &SceneShape, detail: Detail) -> Result<Vec<Face>, VizError> {
-    let local = match &shape.geometry {
-        Geometry::Box { size } => box_faces(size),
-        Geometry::Cylinder { radius, length } => cylinder_faces(*radius, *length, detail.segments),
-        Geometry::Sphere { radius } => sphere_faces(*radius, detail.segments, detail.rings),
-        Geometry::Mesh { filename, .. } => {
+    let local = match &shape.solid {
+        Solid::Primitive(Geometry::Box { size }) => box_faces(size),
+        Solid::Primitive(Geometry::Cylinder { radius, length }) => {
+            cylinder_faces(*radius, *length, detail.segments)
+        }
+        Solid::Primitive(Geometry::Sphere { radius }) => {
+            sphere_faces(*radius, detail.segments, detail.rings)
+        }
+        Solid::Primitive(Geometry::Mesh { filename, .. }) => {
             return Err(VizError::MeshUnsupported {
                 link: shape.link.clone(),
                 filename: filename.clone(),
             });
+        }
+        Solid::Mesh(mesh) => {
+            triangle_faces(mesh).ok_or_else(|| VizError::BadMesh {
+                link: shape.link.clone(),
+            })?
         }
     };
     Ok(local.iter().map(|f| f.transformed(&shape.pose)).collect())
@@ -202,153 +213,21 @@ fn sphere_faces(radius: f64, segments: usize, rings: usize) -> Vec<Face> {
     faces
 }
 
-/// Axis-aligned bounds, empty until a point is added.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct Aabb {
-    pub min: Point3<f64>,
-    pub max: Point3<f64>,
-}
-
-impl Aabb {
-    pub fn empty() -> Aabb {
-        Aabb {
-            min: Point3::new(f64::INFINITY, f64::INFINITY, f64::INFINITY),
-            max: Point3::new(f64::NEG_INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY),
+/// One flat face per triangle; degenerate triangles are dropped. `None`
+/// when a triangle names a vertex the mesh does not have.
+fn triangle_faces(mesh: &TriangleMesh) -> Option<Vec<Face>> {
+    let mut faces = Vec::with_capacity(mesh.triangles.len());
+    for t in &mesh.triangles {
+        let corner = |i: u32| mesh.vertices.get(usize::try_from(i).ok()?).copied();
+        let verts = vec![corner(t[0])?, corner(t[1])?, corner(t[2])?];
+        let n = (verts[1] - verts[0]).cross(&(verts[2] - verts[0]));
+        if let Some(normal) = n.try_normalize(1e-300)
+            && verts.iter().all(|p| p.coords.iter().all(|c| c.is_finite()))
+        {
+            faces.push(flat(verts, normal, false));
         }
     }
-
-    pub fn is_empty(&self) -> bool {
-        !(self.min.x <= self.max.x && self.min.y <= self.max.y && self.min.z <= self.max.z)
-    }
-
-    pub fn add(&mut self, p: &Point3<f64>) {
-        if p.coords.iter().all(|c| c.is_finite()) {
-            self.min = self.min.inf(p);
-            self.max = self.max.sup(p);
-        }
-    }
-
-    pub fn add_faces<'a>(&mut self, faces: impl IntoIterator<Item = &'a Face>) {
-        for f in faces {
-            for p in &f.verts {
-                self.add(p);
-            }
-        }
-    }
-
-    pub fn union(&mut self, other: &Aabb) {
-        if !other.is_empty() {
-            self.add(&other.min);
-            self.add(&other.max);
-        }
-    }
-
-    pub fn corners(&self) -> [Point3<f64>; 8] {
-        let (a, b) = (self.min, self.max);
-        [
-            Point3::new(a.x, a.y, a.z),
-            Point3::new(b.x, a.y, a.z),
-            Point3::new(a.x, b.y, a.z),
-            Point3::new(b.x, b.y, a.z),
-            Point3::new(a.x, a.y, b.z),
-            Point3::new(b.x, a.y, b.z),
-            Point3::new(a.x, b.y, b.z),
-            Point3::new(b.x, b.y, b.z),
-        ]
-    }
-
-    /// A box that is never degenerate: empty becomes a 10 cm cube at the
-    /// origin, flat sides get a minimum thickness.
-    pub fn padded(&self, fraction: f64) -> Aabb {
-        if self.is_empty() {
-            return Aabb {
-                min: Point3::new(-0.05, -0.05, -0.05),
-                max: Point3::new(0.05, 0.05, 0.05),
-            };
-        }
-        let ext = self.max - self.min;
-        let pad = (ext.max() * fraction).max(1e-3);
-        let d = Vector3::repeat(pad);
-        Aabb {
-            min: self.min - d,
-            max: self.max + d,
-        }
-    }
-}
-
-/// What a shape is, for its colour.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Role {
-    Case,
-    Shaft,
-    WorldOther,
-    Robot,
-}
-
-impl Role {
-    pub fn of(link: &str, robot: bool) -> Role {
-        if robot {
-            return Role::Robot;
-        }
-        let l = link.to_ascii_lowercase();
-        // The parts a housing is made of, by the names URDFs give them.
-        let case_words = ["case", "housing", "wall", "plate", "bar", "panel"];
-        if case_words.iter().any(|w| l.contains(w)) {
-            Role::Case
-        } else if l.contains("shaft") || l.contains("gear") {
-            Role::Shaft
-        } else {
-            Role::WorldOther
-        }
-    }
-
-    /// sRGB base colour.
-    pub fn rgb(self) -> (u8, u8, u8) {
-        match self {
-            Role::Case => (128, 128, 128),
-            Role::Shaft => (214, 150, 40),
-            Role::WorldOther => (70, 165, 110),
-            Role::Robot => (70, 130, 180),
-        }
-    }
-
-    pub fn label(self) -> &'static str {
-        match self {
-            Role::Case => "case",
-            Role::Shaft => "countershaft",
-            Role::WorldOther => "other world parts",
-            Role::Robot => "part",
-        }
-    }
-}
-
-/// Largest distance of the robot's surface from its centre (at least 1 mm):
-/// turns a rotation angle into a travel.
-pub(crate) fn robot_radius(scene: &Scene) -> f64 {
-    let mut r: f64 = 0.0;
-    for shape in &scene.robot {
-        let reach = match &shape.geometry {
-            Geometry::Box { size } => size.norm() / 2.0,
-            Geometry::Cylinder { radius, length } => radius.hypot(length / 2.0),
-            Geometry::Sphere { radius } => radius.abs(),
-            Geometry::Mesh { .. } => 0.0,
-        };
-        let d = (shape.pose.translation.vector - scene.robot_centre.coords).norm();
-        r = r.max(d + reach);
-    }
-    r.max(1e-3)
-}
-
-/// Tessellates a list of shapes, keeping each shape's link and role.
-pub(crate) fn tessellate_all(
-    shapes: &[SceneShape],
-    robot: bool,
-    detail: Detail,
-) -> Result<Vec<(Role, Vec<Face>)>, VizError> {
-    shapes
-        .iter()
-        .map(|s| Ok((Role::of(&s.link, robot), tessellate(s, detail)?)))
-        .collect()
+    Some(faces)
 }
 
 #[cfg(test)]
@@ -368,6 +247,29 @@ mod tests {
                 assert!((n.norm() - 1.0).abs() < 1e-9);
             }
         }
+    }
+
+    #[test]
+    fn mesh_triangles_become_faces() {
+        use nalgebra::Point3;
+        let mesh = TriangleMesh {
+            vertices: vec![
+                Point3::new(0.0, 0.0, 0.0),
+                Point3::new(1.0, 0.0, 0.0),
+                Point3::new(0.0, 1.0, 0.0),
+                Point3::new(2.0, 0.0, 0.0),
+            ],
+            // The second triangle is degenerate (collinear corners).
+            triangles: vec![[0, 1, 2], [0, 1, 3]],
+        };
+        let faces = triangle_faces(&mesh).expect("faces");
+        assert_eq!(faces.len(), 1);
+        assert!((faces[0].normal - Vector3::z()).norm() < 1e-12);
+        let broken = TriangleMesh {
+            triangles: vec![[0, 1, 9]],
+            ..mesh
+        };
+        assert!(triangle_faces(&broken).is_none());
     }
 
     #[test]
