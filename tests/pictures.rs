@@ -1,5 +1,7 @@
 //! Every picture output, written for a real planned problem.
 
+use std::path::Path;
+
 use assert_cmd::Command;
 
 #[test]
@@ -63,6 +65,13 @@ fn plot_animate_gltf_and_tree_outputs_are_written_and_well_formed() {
             svg.starts_with("<svg") || svg.contains("<svg"),
             "{name}.svg is SVG"
         );
+        // The legend names the URDFs' materials.
+        for label in ["case", "countershaft", "mainshaft at start"] {
+            assert!(
+                svg.contains(&format!("\n{label}\n")),
+                "{name}.svg has no legend line {label:?}"
+            );
+        }
     }
 
     let file = std::fs::File::open(&gif).expect("gif");
@@ -111,4 +120,48 @@ fn plot_animate_gltf_and_tree_outputs_are_written_and_well_formed() {
         .map(|l| l.split(',').nth(2).expect("tree id"))
         .collect();
     assert_eq!(trees.len(), 2, "rrt-connect writes both trees");
+}
+
+/// Runs the planner with seed 3 and writes a glTF scene to `file`.
+fn write_scene(file: &Path) {
+    Command::cargo_bin("rrt-planner")
+        .expect("binary")
+        .args([
+            "--robot",
+            "urdf/mainshaft.urdf",
+            "--world",
+            "urdf/case.urdf",
+            "--seed",
+            "3",
+            "--quiet",
+        ])
+        .arg("--gltf")
+        .arg(file)
+        .assert()
+        .success();
+}
+
+#[test]
+fn the_same_seed_gives_the_same_gltf_bytes() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let (a, b) = (dir.path().join("a.glb"), dir.path().join("b.glb"));
+    write_scene(&a);
+    write_scene(&b);
+    let (a, b) = (std::fs::read(a).expect("a"), std::fs::read(b).expect("b"));
+    assert!(a == b, "two runs wrote different scenes");
+    // The colours are the URDF materials': grey translucent case, amber
+    // countershaft, steel-blue mainshaft.
+    let doc = gltf::Gltf::from_slice(&a).expect("glb parses");
+    let colour = |name: &str| {
+        let m = doc
+            .materials()
+            .find(|m| m.name() == Some(name))
+            .unwrap_or_else(|| panic!("no material {name}"));
+        m.pbr_metallic_roughness().base_color_factor()
+    };
+    assert!((colour("case")[3] - 0.5).abs() < 1e-3);
+    let amber = colour("countershaft");
+    assert!(amber[0] > amber[1] && amber[1] > amber[2] && amber[3] == 1.0);
+    let blue = colour("mainshaft");
+    assert!(blue[2] > blue[1] && blue[1] > blue[0]);
 }

@@ -92,15 +92,18 @@ pub fn write_all(
     };
     let viz_err = |e: viz::VizError| CliError::Input(e.to_string());
     let mut written = Vec::new();
-    // One worker thread per available CPU.
-    let renderer = || Renderer::new(0).map_err(viz_err);
-    if let Some(dir) = &a.plot {
-        let files = renderer()?
+    // Figures and frames are drawn on one worker thread per available CPU.
+    let renderer = match (&a.plot, &a.animate) {
+        (None, None) => None,
+        _ => Some(Renderer::new(0).map_err(viz_err)?),
+    };
+    if let (Some(dir), Some(renderer)) = (&a.plot, &renderer) {
+        let files = renderer
             .write_figures(dir, &scene, &path, &search_view(outcome), &info)
             .map_err(viz_err)?;
         written.extend(files.iter().map(|f| f.display().to_string()));
     }
-    if let Some(file) = &a.animate {
+    if let (Some(file), Some(renderer)) = (&a.animate, &renderer) {
         let view = match a.animate_view {
             ViewArg::Iso => View::Iso,
             ViewArg::Yz => View::Yz,
@@ -116,17 +119,17 @@ pub fn write_all(
             }
             bar
         };
-        let frames = renderer()?
+        let frames = renderer
             .write_gif(
-            file,
-            &scene,
-            &path,
-            view,
-            a.animate_frames as usize,
-            &info,
-            &|| bar.inc(1),
-        )
-        .map_err(viz_err)?;
+                file,
+                &scene,
+                &path,
+                view,
+                a.animate_frames as usize,
+                &info,
+                &|| bar.inc(1),
+            )
+            .map_err(viz_err)?;
         bar.finish_and_clear();
         written.push(format!("{} ({frames} frames)", file.display()));
     }

@@ -7,10 +7,10 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
+use super::bounds::Aabb;
 use super::camera::{Camera, View};
 use super::raster::{Chart, DrawResult, PixelMap};
 use super::text::{Label, Typeface};
-use super::bounds::Aabb;
 
 /// A "nice" tick step (1, 2, 2.5 or 5 times a power of ten) giving about
 /// `target` intervals over `span`.
@@ -72,7 +72,12 @@ pub(crate) fn draw_flat_axes<DB: DrawingBackend>(
     let (x1, _) = map.map((u.1, v.0));
     let (_, y0) = map.map((u.0, v.1));
     let (_, y1) = map.map((u.0, v.0));
-    let (x0, x1, y0, y1) = (x0.round() as i32, x1.round() as i32, y0.round() as i32, y1.round() as i32);
+    let (x0, x1, y0, y1) = (
+        x0.round() as i32,
+        x1.round() as i32,
+        y0.round() as i32,
+        y1.round() as i32,
+    );
     let grid = RGBColor(226, 226, 226).stroke_width(1);
     let ink = BLACK.stroke_width(1);
     let tick_font = face.style((15.0 * s).max(6.0));
@@ -110,7 +115,11 @@ pub(crate) fn draw_flat_axes<DB: DrawingBackend>(
     let bottom = (((x0 + x1) / 2), y1 + below - px(14.0));
     root.draw(&Label::new(bottom, x_name, name_font.anchor(centred)))?;
     let side = (x0 - left + px(14.0), (y0 + y1) / 2);
-    root.draw(&Label::new(side, y_name, name_font.anchor(centred).upright()))?;
+    root.draw(&Label::new(
+        side,
+        y_name,
+        name_font.anchor(centred).upright(),
+    ))?;
     Ok(())
 }
 

@@ -7,11 +7,13 @@ use plotters::prelude::*;
 use rayon::prelude::*;
 
 use super::legend::LegendEntry;
-use super::overlay::{Glyph, Marker, Polyline};
+use super::motion::{arc_lengths, pose_at};
+use super::overlay::{
+    GOAL_COLOUR, Glyph, Marker, PATH_COLOUR, Polyline, START_COLOUR, path_overlays,
+};
 use super::raster::{Fill, Rgb};
 use super::render::{Picture, Renderer};
 use super::scene::{PathView, Scene, SearchView};
-use super::motion::{arc_lengths, pose_at};
 use super::solids::{GHOST_ALPHA, ROBOT_ALPHA, Solids};
 use super::tessellate::FIGURE_DETAIL;
 use super::{FigureInfo, View, VizError};
@@ -21,49 +23,11 @@ pub const FIGURE_WIDTH: u32 = 1200;
 /// Pixel height of every figure.
 pub const FIGURE_HEIGHT: u32 = 900;
 
-pub(crate) const PATH_COLOUR: Rgb = (220, 20, 60);
-pub(crate) const START_COLOUR: Rgb = (40, 170, 60);
-pub(crate) const GOAL_COLOUR: Rgb = (150, 40, 200);
 const SAMPLE_COLOUR: Rgb = (0, 160, 0);
 const NODE_COLOUR: Rgb = (215, 0, 0);
 const TREE_COLOURS: [Rgb; 3] = [(30, 90, 230), (140, 60, 200), (0, 150, 170)];
 /// Ghosts of the robot drawn along the path in the path figures.
 const GHOSTS: usize = 5;
-
-/// Start and goal markers and the centre polyline of a path.
-pub(crate) fn path_overlays(
-    scene: &Scene,
-    path: &PathView,
-    alpha: f64,
-) -> (Vec<Polyline>, Vec<Marker>) {
-    let centres: Vec<_> = path.poses.iter().map(|p| p * scene.robot_centre).collect();
-    let (Some(first), Some(last)) = (centres.first().copied(), centres.last().copied()) else {
-        return (Vec::new(), Vec::new());
-    };
-    let lines = vec![Polyline {
-        points: centres,
-        colour: PATH_COLOUR,
-        alpha,
-        width: 3,
-    }];
-    let markers = vec![
-        Marker {
-            at: first,
-            glyph: Glyph::Circle,
-            colour: START_COLOUR,
-            size: 7.0,
-            label: Some("start".to_string()),
-        },
-        Marker {
-            at: last,
-            glyph: Glyph::Triangle,
-            colour: GOAL_COLOUR,
-            size: 8.0,
-            label: Some("goal".to_string()),
-        },
-    ];
-    (lines, markers)
-}
 
 fn tree_picture(
     view: View,
@@ -260,53 +224,52 @@ impl Renderer {
         search: &SearchView,
         info: &FigureInfo,
     ) -> Result<Vec<PathBuf>, VizError> {
-    std::fs::create_dir_all(dir).map_err(|source| VizError::Io {
-        path: dir.to_path_buf(),
-        source,
-    })?;
-    let solids = Solids::new(scene, FIGURE_DETAIL)?;
-    let pictures = [
-        (
-            "tree_iso",
-            tree_picture(View::Iso, &solids, path, search, info),
-        ),
-        (
-            "tree_yz",
-            tree_picture(View::Yz, &solids, path, search, info),
-        ),
-        (
-            "path_iso",
-            path_picture(View::Iso, scene, &solids, path, info),
-        ),
-        (
-            "path_yz",
-            path_picture(View::Yz, scene, &solids, path, info),
-        ),
-    ];
-    let jobs: Vec<(PathBuf, &Picture, bool)> = pictures
-        .iter()
-        .flat_map(|(name, pic)| {
-            [
-                (dir.join(format!("{name}.png")), pic, true),
-                (dir.join(format!("{name}.svg")), pic, false),
-            ]
-        })
-        .collect();
-    self.pool().install(|| {
-        jobs.into_par_iter()
-            .map(|(file, pic, png)| {
-                if png {
-                    write_png(self, &file, pic)?;
-                } else {
-                    write_svg(self, &file, pic)?;
-                }
-                Ok(file)
+        std::fs::create_dir_all(dir).map_err(|source| VizError::Io {
+            path: dir.to_path_buf(),
+            source,
+        })?;
+        let solids = Solids::new(scene, FIGURE_DETAIL)?;
+        let pictures = [
+            (
+                "tree_iso",
+                tree_picture(View::Iso, &solids, path, search, info),
+            ),
+            (
+                "tree_yz",
+                tree_picture(View::Yz, &solids, path, search, info),
+            ),
+            (
+                "path_iso",
+                path_picture(View::Iso, scene, &solids, path, info),
+            ),
+            (
+                "path_yz",
+                path_picture(View::Yz, scene, &solids, path, info),
+            ),
+        ];
+        let jobs: Vec<(PathBuf, &Picture, bool)> = pictures
+            .iter()
+            .flat_map(|(name, pic)| {
+                [
+                    (dir.join(format!("{name}.png")), pic, true),
+                    (dir.join(format!("{name}.svg")), pic, false),
+                ]
             })
-            .collect()
-    })
+            .collect();
+        self.pool().install(|| {
+            jobs.into_par_iter()
+                .map(|(file, pic, png)| {
+                    if png {
+                        write_png(self, &file, pic)?;
+                    } else {
+                        write_svg(self, &file, pic)?;
+                    }
+                    Ok(file)
+                })
+                .collect()
+        })
     }
 }
-
 
 #[cfg(test)]
 mod tests;

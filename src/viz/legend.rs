@@ -58,9 +58,10 @@ pub(crate) fn draw_legend<DB: DrawingBackend>(
         let solid = rgb(e.colour);
         let mid = (x + 3 * r / 2, y);
         match e.glyph {
-            Glyph::Fill => {
-                area.draw(&Rectangle::new([(x, y - r), (x + 3 * r, y + r)], colour.filled()))?
-            }
+            Glyph::Fill => area.draw(&Rectangle::new(
+                [(x, y - r), (x + 3 * r, y + r)],
+                colour.filled(),
+            ))?,
             Glyph::Line => area.draw(&PathElement::new(
                 vec![(x, y), (x + 3 * r, y)],
                 solid.stroke_width(3),

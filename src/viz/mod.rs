@@ -1,3 +1,5 @@
+#![warn(missing_docs)]
+
 //! Pictures of a planning run: static figures (PNG + SVG), an animated GIF of
 //! the part moving along its path, and a binary glTF scene with the motion as
 //! an animation.
@@ -49,38 +51,82 @@ pub use self::visuals::{MeshSource, Posed, no_meshes, scene_from_models};
 /// the file (or the link, or the model) it is about.
 #[derive(Debug, thiserror::Error)]
 pub enum VizError {
+    /// A file or directory could not be written.
     #[error("{}: {source}", path.display())]
     Io {
+        /// The file or directory.
         path: PathBuf,
+        /// What the operating system said.
         #[source]
         source: std::io::Error,
     },
+    /// plotters could not draw a figure or frame.
     #[error("{}: drawing failed: {message}", path.display())]
-    Draw { path: PathBuf, message: String },
+    Draw {
+        /// The picture being drawn.
+        path: PathBuf,
+        /// plotters' description.
+        message: String,
+    },
+    /// The GIF encoder failed.
     #[error("{}: GIF encoding failed: {source}", path.display())]
     Gif {
+        /// The animation file.
         path: PathBuf,
+        /// The encoder's error.
         #[source]
         source: gif::EncodingError,
     },
+    /// The glTF document could not be built or serialised.
     #[error("{}: glTF export failed: {message}", path.display())]
-    Gltf { path: PathBuf, message: String },
+    Gltf {
+        /// The .glb file.
+        path: PathBuf,
+        /// What went wrong.
+        message: String,
+    },
+    /// An animation or glTF scene was asked for a path without poses.
     #[error("{}: the path has no poses", path.display())]
-    EmptyPath { path: PathBuf },
+    EmptyPath {
+        /// The file that was to be written.
+        path: PathBuf,
+    },
+    /// A shape is a mesh reference whose triangles were not supplied (see
+    /// [`visuals::MeshSource`]).
     #[error("link {link:?}: mesh geometry {filename:?} has no loaded triangles to draw")]
-    MeshUnsupported { link: String, filename: String },
+    MeshUnsupported {
+        /// The link the shape belongs to.
+        link: String,
+        /// The mesh file the URDF names.
+        filename: String,
+    },
+    /// A triangle mesh with an out-of-range vertex index.
     #[error("link {link:?}: a mesh triangle names a vertex the mesh does not have")]
-    BadMesh { link: String },
+    BadMesh {
+        /// The link the mesh belongs to.
+        link: String,
+    },
+    /// A model could not be posed (a configuration of the wrong length).
     #[error("model {model:?}: {source}")]
     Model {
+        /// The URDF robot name.
         model: String,
+        /// The kinematics error.
         #[source]
         source: crate::error::ModelError,
     },
+    /// The font given to a [`Renderer`] is not a usable font.
     #[error("font: {message}")]
-    Font { message: String },
+    Font {
+        /// What is wrong with it.
+        message: String,
+    },
+    /// A [`Renderer`]'s worker threads could not be started.
     #[error("drawing threads: {message}")]
-    Threads { message: String },
+    Threads {
+        /// rayon's description.
+        message: String,
+    },
 }
 
 /// Text shown on every picture.

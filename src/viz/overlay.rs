@@ -9,7 +9,12 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::camera::Camera;
 use super::raster::{DrawResult, Plane, Rgb, rgb};
+use super::scene::{PathView, Scene};
 use super::text::{Label, Typeface};
+
+pub(crate) const PATH_COLOUR: Rgb = (220, 20, 60);
+pub(crate) const START_COLOUR: Rgb = (40, 170, 60);
+pub(crate) const GOAL_COLOUR: Rgb = (150, 40, 200);
 
 #[derive(Debug, Clone)]
 pub(crate) struct Polyline {
@@ -37,6 +42,41 @@ pub(crate) struct Marker {
     /// Half-size in pixels (before the picture's scale).
     pub size: f64,
     pub label: Option<String>,
+}
+
+/// Start and goal markers and the centre polyline of a path.
+pub(crate) fn path_overlays(
+    scene: &Scene,
+    path: &PathView,
+    alpha: f64,
+) -> (Vec<Polyline>, Vec<Marker>) {
+    let centres: Vec<_> = path.poses.iter().map(|p| p * scene.robot_centre).collect();
+    let (Some(first), Some(last)) = (centres.first().copied(), centres.last().copied()) else {
+        return (Vec::new(), Vec::new());
+    };
+    let lines = vec![Polyline {
+        points: centres,
+        colour: PATH_COLOUR,
+        alpha,
+        width: 3,
+    }];
+    let markers = vec![
+        Marker {
+            at: first,
+            glyph: Glyph::Circle,
+            colour: START_COLOUR,
+            size: 7.0,
+            label: Some("start".to_string()),
+        },
+        Marker {
+            at: last,
+            glyph: Glyph::Triangle,
+            colour: GOAL_COLOUR,
+            size: 8.0,
+            label: Some("goal".to_string()),
+        },
+    ];
+    (lines, markers)
 }
 
 pub(crate) fn draw_line<DB: DrawingBackend>(

@@ -15,8 +15,7 @@ pub(crate) type Rgb = (u8, u8, u8);
 
 pub(crate) type DrawResult<DB> =
     Result<(), DrawingAreaErrorKind<<DB as DrawingBackend>::ErrorType>>;
-pub(crate) type Chart<'a, DB> =
-    ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+pub(crate) type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 pub(crate) type Plane<DB> = DrawingArea<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 pub(crate) fn rgb(c: Rgb) -> RGBColor {
@@ -122,7 +121,11 @@ pub(crate) struct PixelMap {
 }
 
 impl PixelMap {
-    pub fn new<DB: DrawingBackend>(chart: &Chart<'_, DB>, u: (f64, f64), v: (f64, f64)) -> PixelMap {
+    pub fn new<DB: DrawingBackend>(
+        chart: &Chart<'_, DB>,
+        u: (f64, f64),
+        v: (f64, f64),
+    ) -> PixelMap {
         let (xr, yr) = chart.plotting_area().get_pixel_range();
         PixelMap {
             x: (f64::from(xr.start), f64::from(xr.end)),
@@ -153,12 +156,7 @@ pub(crate) struct Painter<'r, DB: DrawingBackend> {
 }
 
 impl<DB: DrawingBackend> Painter<'_, DB> {
-    fn polygon(
-        &self,
-        area: &Plane<DB>,
-        pts: Vec<(f64, f64)>,
-        colour: RGBAColor,
-    ) -> DrawResult<DB> {
+    fn polygon(&self, area: &Plane<DB>, pts: Vec<(f64, f64)>, colour: RGBAColor) -> DrawResult<DB> {
         match self.fill {
             Fill::Polygons => area.draw(&Polygon::new(pts, colour.filled())),
             Fill::Spans => {

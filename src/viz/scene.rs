@@ -40,7 +40,11 @@ impl Material {
     /// Opacity clamped into 0..=1 (non-finite counts as opaque).
     pub fn alpha(&self) -> f64 {
         let a = self.rgba[3];
-        if a.is_finite() { a.clamp(0.0, 1.0) } else { 1.0 }
+        if a.is_finite() {
+            a.clamp(0.0, 1.0)
+        } else {
+            1.0
+        }
     }
 }
 
@@ -59,18 +63,22 @@ pub enum Solid {
 pub struct SceneShape {
     /// The link the shape belongs to (one glTF node per link).
     pub link: String,
+    /// The surface.
     pub solid: Solid,
     /// Pose of the shape (its URDF visual or collision origin composed with
     /// the link pose). World shapes: in the world frame. Robot shapes: in the
     /// robot's root-link frame, so a root-link pose from the path places them.
     pub pose: Isometry3<f64>,
+    /// Its colour and legend name.
     pub material: Material,
 }
 
 /// What is drawn in every output.
 #[derive(Debug, Clone)]
 pub struct Scene {
+    /// The static obstacles, in the world frame.
     pub world: Vec<SceneShape>,
+    /// The moving part, in its root-link frame.
     pub robot: Vec<SceneShape>,
     /// Name of the robot's root link (the glTF node the animation moves).
     pub robot_root: String,
@@ -83,13 +91,16 @@ pub struct Scene {
 /// dense enough to be drawn as a polyline and played back.
 #[derive(Debug, Clone)]
 pub struct PathView {
+    /// Root-link poses in the world frame.
     pub poses: Vec<Isometry3<f64>>,
 }
 
 /// One search tree: node centres (world frame) and parent indices.
 #[derive(Debug, Clone, Default)]
 pub struct TreeView {
+    /// World-frame centre of each node.
     pub centres: Vec<Point3<f64>>,
+    /// Index of each node's parent; `None` for the root.
     pub parents: Vec<Option<usize>>,
 }
 

@@ -154,12 +154,16 @@ impl Solids {
             })
             .collect();
         if self.has_robot() {
-            out.extend(distinct(self.robot_tints.iter()).into_iter().map(|t| LegendEntry {
-                label: format!("{}{robot_suffix}", t.label),
-                colour: t.colour,
-                alpha: ROBOT_ALPHA * t.alpha,
-                glyph: Glyph::Fill,
-            }));
+            out.extend(
+                distinct(self.robot_tints.iter())
+                    .into_iter()
+                    .map(|t| LegendEntry {
+                        label: format!("{}{robot_suffix}", t.label),
+                        colour: t.colour,
+                        alpha: ROBOT_ALPHA * t.alpha,
+                        glyph: Glyph::Fill,
+                    }),
+            );
         }
         out
     }
@@ -187,7 +191,11 @@ mod tests {
     fn legend_names_materials_and_falls_back_to_robot_and_world() {
         let mut scene = test_scene::scene();
         let solids = Solids::new(&scene, FIGURE_DETAIL).expect("solids");
-        let labels: Vec<String> = solids.legend(" at start").into_iter().map(|e| e.label).collect();
+        let labels: Vec<String> = solids
+            .legend(" at start")
+            .into_iter()
+            .map(|e| e.label)
+            .collect();
         assert_eq!(labels, ["case", "countershaft", "robot at start"]);
         assert_eq!(solids.legend("")[0].colour, (128, 128, 128));
         assert_eq!(solids.legend("")[1].colour, (214, 150, 40));

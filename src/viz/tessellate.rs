@@ -83,11 +83,9 @@ pub(crate) fn tessellate(shape: &SceneShape, detail: Detail) -> Result<Vec<Face>
                 filename: filename.clone(),
             });
         }
-        Solid::Mesh(mesh) => {
-            triangle_faces(mesh).ok_or_else(|| VizError::BadMesh {
-                link: shape.link.clone(),
-            })?
-        }
+        Solid::Mesh(mesh) => triangle_faces(mesh).ok_or_else(|| VizError::BadMesh {
+            link: shape.link.clone(),
+        })?,
     };
     Ok(local.iter().map(|f| f.transformed(&shape.pose)).collect())
 }

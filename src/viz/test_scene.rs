@@ -53,17 +53,13 @@ pub fn scene() -> Scene {
             // Axis along world x.
             pose: Isometry3::from_parts(
                 Translation3::new(0.03, 0.045, 0.06),
-                UnitQuaternion::from_axis_angle(
-                    &Vector3::y_axis(),
-                    std::f64::consts::FRAC_PI_2,
-                ),
+                UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_2),
             ),
         },
     ];
     // Part: a shaft along root x with a gear on it; root frame at the
     // shaft's middle.
-    let x_axis =
-        UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_2);
+    let x_axis = UnitQuaternion::from_axis_angle(&Vector3::y_axis(), std::f64::consts::FRAC_PI_2);
     let robot = vec![
         SceneShape {
             link: "input_shaft".to_string(),

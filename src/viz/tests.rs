@@ -9,7 +9,11 @@ use super::{FigureInfo, Renderer, View, test_scene, write_glb};
 /// Every output file of one run, by name, in a fixed order.
 fn outputs(threads: usize, dir: &Path) -> Vec<(String, Vec<u8>)> {
     let r = Renderer::new(threads).expect("renderer");
-    let (scene, path, search) = (test_scene::scene(), test_scene::path(), test_scene::search());
+    let (scene, path, search) = (
+        test_scene::scene(),
+        test_scene::path(),
+        test_scene::search(),
+    );
     let info = FigureInfo {
         title: "rrt-connect, seed 7".to_string(),
     };
@@ -17,8 +21,18 @@ fn outputs(threads: usize, dir: &Path) -> Vec<(String, Vec<u8>)> {
         .write_figures(&dir.join("figs"), &scene, &path, &search, &info)
         .expect("figures");
     let gif = dir.join("path.gif");
-    write_gif_sized(&r, &gif, &scene, &path, View::Iso, 60, &info, &|| {}, (160, 120))
-        .expect("gif");
+    write_gif_sized(
+        &r,
+        &gif,
+        &scene,
+        &path,
+        View::Iso,
+        60,
+        &info,
+        &|| {},
+        (160, 120),
+    )
+    .expect("gif");
     let glb = dir.join("scene.glb");
     write_glb(&glb, &scene, &path).expect("glb");
     files.extend([gif, glb]);
@@ -33,7 +47,10 @@ fn outputs(threads: usize, dir: &Path) -> Vec<(String, Vec<u8>)> {
 
 #[test]
 fn pictures_are_byte_identical_across_runs_and_thread_counts() {
-    let (a, b) = (tempfile::tempdir().expect("dir"), tempfile::tempdir().expect("dir"));
+    let (a, b) = (
+        tempfile::tempdir().expect("dir"),
+        tempfile::tempdir().expect("dir"),
+    );
     let one = outputs(1, a.path());
     let two = outputs(3, b.path());
     assert_eq!(one.len(), 10);

@@ -93,7 +93,10 @@ impl<'f> Style<'f> {
             x += font.h_advance(id);
             prev = Some(id);
         }
-        (x.ceil() as i32, (font.ascent() - font.descent()).ceil() as i32)
+        (
+            x.ceil() as i32,
+            (font.ascent() - font.descent()).ceil() as i32,
+        )
     }
 }
 

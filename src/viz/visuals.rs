@@ -29,6 +29,7 @@ pub fn no_meshes(_: &RigidBodyTree, _: &ShapeSpec) -> Option<Arc<TriangleMesh>> 
 /// One model placed for the pictures.
 #[derive(Clone, Copy)]
 pub struct Posed<'a> {
+    /// The model.
     pub tree: &'a RigidBodyTree,
     /// Joint configuration, as [`RigidBodyTree::body_poses`] takes it.
     pub q: &'a [f64],
@@ -78,7 +79,8 @@ pub fn shapes(
             pose: poses[b] * spec.origin,
             material,
         };
-        let collisions: Vec<&ShapeSpec> = tree.collisions().iter().filter(|s| s.body == b).collect();
+        let collisions: Vec<&ShapeSpec> =
+            tree.collisions().iter().filter(|s| s.body == b).collect();
         let visuals: Vec<&ShapeSpec> = tree.visuals().iter().filter(|s| s.body == b).collect();
         let default = Material::rgba(default_rgba);
         if visuals.is_empty() {
@@ -211,7 +213,10 @@ mod tests {
         assert_eq!(s[1].material, Material::rgba([0.0, 0.0, 1.0, 0.5]));
         assert!((s[1].pose.translation.z - 0.3).abs() < 1e-12);
         // No visual: the collision cylinder in the default colour.
-        assert!(matches!(&s[2].solid, Solid::Primitive(Geometry::Cylinder { .. })));
+        assert!(matches!(
+            &s[2].solid,
+            Solid::Primitive(Geometry::Cylinder { .. })
+        ));
         assert_eq!(s[2].material, Material::rgba(DEFAULT_WORLD_RGBA));
         // The mesh visual as the source supplied it, in its material.
         assert!(matches!(&s[3].solid, Solid::Mesh(m) if m.triangles.len() == 1));
@@ -226,7 +231,10 @@ mod tests {
             scene_from_models(robot, robot, Point3::origin(), &mut no_meshes).expect("scene");
         let meshed: Vec<&SceneShape> = scene.robot.iter().filter(|s| s.link == "meshed").collect();
         assert_eq!(meshed.len(), 1);
-        assert!(matches!(&meshed[0].solid, Solid::Primitive(Geometry::Sphere { .. })));
+        assert!(matches!(
+            &meshed[0].solid,
+            Solid::Primitive(Geometry::Sphere { .. })
+        ));
         assert_eq!(meshed[0].material.name.as_deref(), Some("brass"));
         // Once for the robot, once for the world.
         assert_eq!(warnings.len(), 2, "{warnings:?}");
@@ -239,7 +247,10 @@ mod tests {
     #[test]
     fn a_wrong_configuration_is_an_error() {
         let t = tree();
-        let bad = Posed { tree: &t, q: &[0.5] };
+        let bad = Posed {
+            tree: &t,
+            q: &[0.5],
+        };
         let err = scene_from_models(bad, bad, Point3::origin(), &mut no_meshes).expect_err("q");
         assert!(matches!(err, VizError::Model { .. }), "{err}");
     }

@@ -37,13 +37,13 @@ fn figures_are_written_and_show_the_scene() {
     let t0 = std::time::Instant::now();
     let files = renderer()
         .write_figures(
-        &out,
-        &test_scene::scene(),
-        &test_scene::path(),
-        &test_scene::search(),
-        &info,
-    )
-    .expect("figures");
+            &out,
+            &test_scene::scene(),
+            &test_scene::path(),
+            &test_scene::search(),
+            &info,
+        )
+        .expect("figures");
     eprintln!("figures: {:?}", t0.elapsed());
     assert_eq!(files.len(), 8);
     for name in ["tree_iso", "tree_yz", "path_iso", "path_yz"] {
@@ -96,13 +96,13 @@ fn mesh_geometry_without_triangles_is_reported_by_link() {
     let dir = tempfile::tempdir().expect("tempdir");
     let err = renderer()
         .write_figures(
-        dir.path(),
-        &scene,
-        &test_scene::path(),
-        &SearchView::default(),
-        &FigureInfo::default(),
-    )
-    .expect_err("mesh must be refused");
+            dir.path(),
+            &scene,
+            &test_scene::path(),
+            &SearchView::default(),
+            &FigureInfo::default(),
+        )
+        .expect_err("mesh must be refused");
     match err {
         VizError::MeshUnsupported { link, filename } => {
             assert_eq!(link, "case_cover");
@@ -117,15 +117,15 @@ fn empty_path_still_draws_the_trees() {
     let dir = tempfile::tempdir().expect("tempdir");
     let files = renderer()
         .write_figures(
-        dir.path(),
-        &test_scene::scene(),
-        &PathView { poses: Vec::new() },
-        &test_scene::search(),
-        &FigureInfo {
-            title: "rrt, no path".to_string(),
-        },
-    )
-    .expect("figures");
+            dir.path(),
+            &test_scene::scene(),
+            &PathView { poses: Vec::new() },
+            &test_scene::search(),
+            &FigureInfo {
+                title: "rrt, no path".to_string(),
+            },
+        )
+        .expect("figures");
     assert_eq!(files.len(), 8);
 }
 
@@ -143,7 +143,14 @@ fn mesh_solids_are_drawn_in_their_colour() {
             Point3::new(-0.1, 0.1, 0.0),
             Point3::new(0.0, 0.0, 0.15),
         ],
-        triangles: vec![[0, 2, 1], [0, 3, 2], [0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]],
+        triangles: vec![
+            [0, 2, 1],
+            [0, 3, 2],
+            [0, 1, 4],
+            [1, 2, 4],
+            [2, 3, 4],
+            [3, 0, 4],
+        ],
     };
     let mut scene = test_scene::scene();
     scene.world = vec![SceneShape {

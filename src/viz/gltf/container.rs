@@ -48,9 +48,15 @@ mod tests {
         let out = glb_bytes(b"{}".to_vec(), vec![1, 2, 3]).expect("glb");
         assert_eq!(&out[0..4], GLB_MAGIC);
         assert_eq!(out.len(), 12 + 8 + 4 + 8 + 4);
-        assert_eq!(u32::from_le_bytes([out[8], out[9], out[10], out[11]]) as usize, out.len());
+        assert_eq!(
+            u32::from_le_bytes([out[8], out[9], out[10], out[11]]) as usize,
+            out.len()
+        );
         assert_eq!(&out[20..24], b"{}  ");
         // Without binary data there is no BIN chunk.
-        assert_eq!(glb_bytes(b"{}".to_vec(), Vec::new()).expect("glb").len(), 24);
+        assert_eq!(
+            glb_bytes(b"{}".to_vec(), Vec::new()).expect("glb").len(),
+            24
+        );
     }
 }

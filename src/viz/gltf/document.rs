@@ -127,7 +127,11 @@ impl Document {
             .name
             .clone()
             .unwrap_or_else(|| if robot { "robot" } else { "world" }.to_string());
-        let key = (robot, [r, g, b, (alpha * 255.0).round() as u8], name.clone());
+        let key = (
+            robot,
+            [r, g, b, (alpha * 255.0).round() as u8],
+            name.clone(),
+        );
         if let Some(ix) = self.materials.get(&key) {
             return *ix;
         }

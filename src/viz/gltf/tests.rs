@@ -74,8 +74,14 @@ fn glb_parses_with_nodes_materials_and_animation() {
     let materials: Vec<_> = doc.materials().collect();
     let names: Vec<&str> = materials.iter().filter_map(|m| m.name()).collect();
     assert_eq!(names, ["case", "countershaft", "robot"]);
-    assert_eq!(materials[0].alpha_mode(), ::gltf::material::AlphaMode::Blend);
-    assert_eq!(materials[1].alpha_mode(), ::gltf::material::AlphaMode::Opaque);
+    assert_eq!(
+        materials[0].alpha_mode(),
+        ::gltf::material::AlphaMode::Blend
+    );
+    assert_eq!(
+        materials[1].alpha_mode(),
+        ::gltf::material::AlphaMode::Opaque
+    );
     // 5 boxes (12 each) + 3 cylinders of 48 segments (4 * 48 - 4 each).
     assert_eq!(triangles, 5 * 12 + 3 * (4 * 48 - 4));
     let ch = doc
