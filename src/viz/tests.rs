@@ -59,3 +59,11 @@ fn pictures_are_byte_identical_across_runs_and_thread_counts() {
         assert!(x == y, "{name} differs between runs");
     }
 }
+
+#[test]
+fn a_renderer_has_the_threads_asked_for_and_refuses_a_non_font() {
+    assert_eq!(Renderer::new(3).expect("renderer").threads(), 3);
+    assert!(Renderer::new(0).expect("renderer").threads() >= 1);
+    let err = Renderer::with_font(b"not a font".to_vec(), 1).expect_err("bad font");
+    assert!(matches!(err, super::VizError::Font { .. }), "{err}");
+}

@@ -196,3 +196,60 @@ fn glb_needs_a_path() {
     .expect_err("no poses");
     assert!(matches!(err, VizError::EmptyPath { .. }));
 }
+
+/// A link made of a triangle mesh and a box in two materials: one glTF mesh
+/// with a primitive per material, the mesh's triangles as given.
+#[test]
+fn mesh_solids_export_with_one_primitive_per_material() {
+    use crate::geometry::Geometry;
+    use crate::mesh::TriangleMesh;
+    use crate::viz::scene::Solid;
+    use nalgebra::{Isometry3, Point3, Vector3};
+    let tetra = TriangleMesh {
+        vertices: vec![
+            Point3::new(0.0, 0.0, 0.0),
+            Point3::new(0.1, 0.0, 0.0),
+            Point3::new(0.0, 0.1, 0.0),
+            Point3::new(0.0, 0.0, 0.1),
+        ],
+        triangles: vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]],
+    };
+    let mut scene = test_scene::scene();
+    let bracket = |solid, material| SceneShape {
+        link: "bracket".to_string(),
+        solid,
+        pose: Isometry3::translation(0.0, 0.0, 0.2),
+        material,
+    };
+    scene.world.push(bracket(
+        Solid::Mesh(std::sync::Arc::new(tetra)),
+        Material::rgba([0.9, 0.1, 0.1, 1.0]),
+    ));
+    scene.world.push(bracket(
+        Solid::Primitive(Geometry::Box {
+            size: Vector3::repeat(0.02),
+        }),
+        test_scene::case_material(),
+    ));
+    let dir = tempfile::tempdir().expect("tempdir");
+    let file = dir.path().join("mesh.glb");
+    write_glb(&file, &scene, &test_scene::path()).expect("glb");
+    let bytes = std::fs::read(&file).expect("read");
+    let (doc, buffers, _) = ::gltf::import_slice(&bytes).expect("import");
+    let mesh = doc
+        .meshes()
+        .find(|m| m.name() == Some("bracket"))
+        .expect("bracket mesh");
+    let prims: Vec<_> = mesh.primitives().collect();
+    assert_eq!(prims.len(), 2);
+    let r = prims[0].reader(|b| Some(&buffers[b.index()]));
+    assert_eq!(r.read_indices().expect("indices").into_u32().count(), 12);
+    assert_eq!(prims[0].material().name(), Some("world"));
+    assert_eq!(prims[1].material().name(), Some("case"));
+    // The case material is shared with the case's own links.
+    assert_eq!(doc.materials().count(), 4);
+    if let Ok(keep) = std::env::var("VIZ_KEEP") {
+        let _ = std::fs::create_dir_all(&keep);
+        let _ = std::fs::copy(&file, Path::new(&keep).join("mesh.glb"));
+    }
+}
