@@ -2,7 +2,7 @@
 //! node per link, and the path as an animation of the part's root node.
 //!
 //! The JSON document is built with `gltf-json`; only the GLB container
-//! framing is written by hand ([`container`]).
+//! framing is written by hand (`container`).
 
 mod animation;
 mod container;
