@@ -155,9 +155,13 @@ pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError>
         });
     }
 
-    let materials: HashMap<&str, [f64; 4]> = robot
-        .materials
-        .iter()
+    // As in urdfdom, a material a visual defines with a colour can be named
+    // by other visuals too; robot-level definitions win (inserted last).
+    let inline = robot.links.iter().flat_map(|l| &l.visual);
+    let materials: HashMap<&str, [f64; 4]> = inline
+        .filter_map(|v| v.material.as_ref())
+        .chain(&robot.materials)
+        .filter(|m| !m.name.is_empty())
         .filter_map(|m| m.color.as_ref().map(|c| (m.name.as_str(), c.rgba.0)))
         .collect();
     let mut collisions = Vec::new();

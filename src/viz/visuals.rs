@@ -245,6 +245,22 @@ mod tests {
     }
 
     #[test]
+    fn a_material_defined_in_one_visual_colours_the_others_that_name_it() {
+        let urdf = r#"<robot name="r">
+  <link name="a"><visual><geometry><sphere radius="0.1"/></geometry>
+    <material name="red"><color rgba="1 0 0 1"/></material></visual></link>
+  <link name="b"><visual><geometry><sphere radius="0.1"/></geometry>
+    <material name="red"/></visual></link>
+  <joint name="j" type="fixed"><parent link="a"/><child link="b"/></joint>
+</robot>"#;
+        let t = RigidBodyTree::from_urdf_str(urdf, "r.urdf").expect("urdf");
+        let model = Posed { tree: &t, q: &[] };
+        let s = shapes(model, DEFAULT_ROBOT_RGBA, &mut no_meshes, &mut Vec::new()).expect("shapes");
+        assert_eq!(s[1].material.rgb8(), (255, 0, 0));
+        assert_eq!(s[1].material.name.as_deref(), Some("red"));
+    }
+
+    #[test]
     fn a_wrong_configuration_is_an_error() {
         let t = tree();
         let bad = Posed {
