@@ -8,8 +8,9 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::bounds::Aabb;
+use super::camera::PixelMap;
 use super::camera::{Camera, View};
-use super::raster::{Chart, DrawResult, PixelMap};
+use super::raster::{Chart, DrawResult};
 use super::text::{Label, Typeface};
 
 /// A "nice" tick step (1, 2, 2.5 or 5 times a power of ten) giving about

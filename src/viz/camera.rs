@@ -1,10 +1,13 @@
-//! Where a picture is seen from: the three named views and the orthographic
-//! camera each of them stands for, plus the fixed light of the flat shading.
+//! Where a picture is seen from: the three named views, the orthographic
+//! camera each of them stands for, the map from its projected millimetres to
+//! pixels, and the fixed light of the flat shading.
 
 use std::fmt;
 use std::str::FromStr;
 
 use nalgebra::{Point3, Vector3};
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
 
 /// The camera of a figure or animation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -109,6 +112,44 @@ pub(crate) fn light_dir() -> Vector3<f64> {
 
 /// Share of a face's brightness that does not depend on the light.
 pub(crate) const AMBIENT: f64 = 0.4;
+
+/// Chart coordinates (projected mm) to sub-pixel backend coordinates.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PixelMap {
+    x: (f64, f64),
+    y: (f64, f64),
+    u: (f64, f64),
+    v: (f64, f64),
+}
+
+impl PixelMap {
+    /// `u` and `v`: the projected ranges the plotting area of `chart` shows.
+    pub fn new<DB: DrawingBackend>(
+        chart: &ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+        u: (f64, f64),
+        v: (f64, f64),
+    ) -> PixelMap {
+        let (xr, yr) = chart.plotting_area().get_pixel_range();
+        PixelMap {
+            x: (f64::from(xr.start), f64::from(xr.end)),
+            // Screen y grows downwards.
+            y: (f64::from(yr.end), f64::from(yr.start)),
+            u,
+            v,
+        }
+    }
+
+    pub fn map(&self, (u, v): (f64, f64)) -> (f64, f64) {
+        let f = |t: f64, (t0, t1): (f64, f64), (p0, p1): (f64, f64)| {
+            if t1 == t0 {
+                p0
+            } else {
+                p0 + (t - t0) / (t1 - t0) * (p1 - p0)
+            }
+        };
+        (f(u, self.u, self.x), f(v, self.v, self.y))
+    }
+}
 
 #[cfg(test)]
 mod tests {

@@ -7,7 +7,7 @@ use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
-use super::camera::{AMBIENT, Camera, light_dir};
+use super::camera::{AMBIENT, Camera, PixelMap, light_dir};
 use super::tessellate::Face;
 
 /// An 8-bit sRGB colour.
@@ -109,43 +109,6 @@ enum Item<'a> {
         hull: Vec<(f64, f64)>,
         rings: Vec<&'a PaintFace>,
     },
-}
-
-/// Chart coordinates (projected mm) to sub-pixel backend coordinates.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct PixelMap {
-    x: (f64, f64),
-    y: (f64, f64),
-    u: (f64, f64),
-    v: (f64, f64),
-}
-
-impl PixelMap {
-    pub fn new<DB: DrawingBackend>(
-        chart: &Chart<'_, DB>,
-        u: (f64, f64),
-        v: (f64, f64),
-    ) -> PixelMap {
-        let (xr, yr) = chart.plotting_area().get_pixel_range();
-        PixelMap {
-            x: (f64::from(xr.start), f64::from(xr.end)),
-            // Screen y grows downwards.
-            y: (f64::from(yr.end), f64::from(yr.start)),
-            u,
-            v,
-        }
-    }
-
-    pub fn map(&self, (u, v): (f64, f64)) -> (f64, f64) {
-        let f = |t: f64, (t0, t1): (f64, f64), (p0, p1): (f64, f64)| {
-            if t1 == t0 {
-                p0
-            } else {
-                p0 + (t - t0) / (t1 - t0) * (p1 - p0)
-            }
-        };
-        (f(u, self.u, self.x), f(v, self.v, self.y))
-    }
 }
 
 /// Fills polygons the chosen way.

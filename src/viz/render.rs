@@ -9,10 +9,11 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::VizError;
 use super::axes::{draw_box_axes, draw_flat_axes};
 use super::bounds::Aabb;
+use super::camera::PixelMap;
 use super::camera::{Camera, View};
 use super::legend::{LegendEntry, draw_legend};
 use super::overlay::{Marker, Polyline, draw_line, draw_marker, draw_progress};
-use super::raster::{DrawResult, Fill, PaintFace, Painter, PixelMap, draw_faces};
+use super::raster::{DrawResult, Fill, PaintFace, Painter, draw_faces};
 use super::text::{Label, Typeface};
 
 /// Draws figures and animations: holds the font text is set in and the
