@@ -1,11 +1,6 @@
-//! rrt-planner: motion planning for rigid parts loaded from URDF.
-//!
-//! The pieces, as OMPL separates them: a [`robot::RigidBodyTree`] and a
-//! [`world::World`] (the model, immutable and shareable), collision queries
-//! in [`collision`], the SE(3) [`space`], state and edge checking in
-//! [`validity`], the [`problem`] (start, goal, bounds), the [`planner`]s,
-//! and [`path`] post-processing; [`viz`] draws the results and [`cli`] is
-//! the command line. `examples/sm465.rs` shows them working together.
+//! The crate documentation is the README: its "Using the library" section
+//! is compiled and run as a doctest, so the walkthrough cannot go stale.
+#![doc = include_str!("../README.md")]
 
 pub mod collision;
 pub mod error;
