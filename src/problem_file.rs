@@ -135,12 +135,14 @@ impl ProblemFile {
             message,
         };
         let dir = path.parent().unwrap_or(Path::new(""));
-        let near = |p: &Path| {
-            if p.is_absolute() {
-                p.to_path_buf()
-            } else {
-                dir.join(p)
-            }
+        let near = |name: &'static str, p: &Path| -> Result<PathBuf, ProblemFileError> {
+            let p = expand_env(p).map_err(|var| {
+                field(
+                    name,
+                    format!("environment variable {var} is not set (the path names ${{{var}}})"),
+                )
+            })?;
+            Ok(if p.is_absolute() { p } else { dir.join(p) })
         };
         let finite = |name, v: &[f64]| {
             if v.iter().all(|x| x.is_finite()) {
@@ -218,9 +220,13 @@ impl ProblemFile {
             source: path.to_path_buf(),
             name,
             description: raw.description,
-            robot: near(&raw.robot),
-            world: near(&raw.world),
-            package_paths: raw.package_paths.iter().map(|p| near(p)).collect(),
+            robot: near("robot", &raw.robot)?,
+            world: near("world", &raw.world)?,
+            package_paths: raw
+                .package_paths
+                .iter()
+                .map(|p| near("package_paths", p))
+                .collect::<Result<_, _>>()?,
             joints: raw.joints.into_iter().collect(),
             start: raw.start,
             goal_pose,
@@ -273,4 +279,26 @@ impl ProblemFile {
             ..d
         }
     }
+}
+
+/// Replaces each `${VAR}` in a path with the variable's value (data that
+/// lives where a package manager put it, e.g. example-robot-data); the
+/// name of the first unset variable otherwise.
+fn expand_env(p: &Path) -> Result<PathBuf, String> {
+    let text = p.to_string_lossy();
+    let mut out = String::new();
+    let mut rest = text.as_ref();
+    while let Some(i) = rest.find("${") {
+        out.push_str(&rest[..i]);
+        let Some(j) = rest[i..].find('}') else {
+            out.push_str(&rest[i..]);
+            rest = "";
+            break;
+        };
+        let var = &rest[i + 2..i + j];
+        out.push_str(&std::env::var(var).map_err(|_| var.to_string())?);
+        rest = &rest[i + j + 1..];
+    }
+    out.push_str(rest);
+    Ok(PathBuf::from(out))
 }

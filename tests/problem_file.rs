@@ -135,3 +135,25 @@ fn flags_override_the_file_and_a_bad_file_exits_2() {
         "{msg}"
     );
 }
+
+#[test]
+fn paths_may_name_environment_variables() {
+    let Ok(home) = std::env::var("HOME") else {
+        return;
+    };
+    let f = ProblemFile::parse(
+        "robot = \"${HOME}/r.urdf\"\nworld = \"w.urdf\"\n",
+        Path::new("p.toml"),
+    )
+    .expect("parses");
+    assert_eq!(f.robot, Path::new(&home).join("r.urdf"));
+    let err = ProblemFile::parse(
+        "robot = \"${RRT_PLANNER_UNSET_TEST_VARIABLE}/r.urdf\"\nworld = \"w\"\n",
+        Path::new("p.toml"),
+    )
+    .expect_err("unset variable");
+    assert!(
+        err.to_string().contains("RRT_PLANNER_UNSET_TEST_VARIABLE"),
+        "{err}"
+    );
+}
