@@ -78,6 +78,11 @@ impl StateSpace {
         (self.lower, self.upper)
     }
 
+    /// Which centre coordinates may change (locked ones keep the start's).
+    pub fn free_position(&self) -> [bool; 3] {
+        self.free_position
+    }
+
     pub fn rotations(&self) -> &Rotations {
         &self.rotations
     }

@@ -1,0 +1,162 @@
+//! Moving a path's end within a region goal (OMPL's `findBetterGoal` idea).
+
+use std::time::Instant;
+
+use nalgebra::Vector3;
+use rand::{Rng, RngCore};
+
+use crate::goal::Goal;
+use crate::space::State;
+use crate::validity::{Checker, EdgeCheck};
+
+/// Points along the path from which a new end is tried.
+const POINTS: usize = 64;
+/// Certified connections tried before giving up (the candidates are tried
+/// cheapest first, so later ones gain little).
+const MAX_EDGE_CHECKS: usize = 24;
+
+/// A shorter path to the same region goal, or `None` when no candidate
+/// shortens it (or the goal is a single state, whose end cannot move).
+///
+/// How: the path is cut at [`POINTS`] points spread evenly along its
+/// metric length (every waypoint among them). From each point `p` three
+/// kinds of new ends are proposed:
+/// - `p` itself, when it already satisfies the goal (the path is cut there);
+/// - the shortest way out along each free axis direction: `p` moved along
+///   ±x, ±y or ±z, keeping its orientation, by the smallest shift (found by
+///   bisection up to the space's bounds) that satisfies the goal. A part in
+///   a hole is lifted straight out this way;
+/// - `samples` goal states drawn by the goal's own sampler near late path
+///   points and near the start's orientation.
+///
+/// Candidates are ranked by the cost of the path up to `p` plus the metric
+/// distance from `p` to the new end, and the cheapest one that beats the
+/// current cost and whose edge from `p` is `Free` is kept.
+pub fn improve_goal<R: Rng>(
+    checker: &mut Checker<'_>,
+    goal: &dyn Goal,
+    path: &[State],
+    samples: usize,
+    rng: &mut R,
+    deadline: Instant,
+) -> Option<Vec<State>> {
+    if !goal.is_region() || path.len() < 2 {
+        return None;
+    }
+    let space = checker.space();
+    let current = super::metric_length(space, path);
+    let points = points_along(checker, path);
+
+    // (cost, edge index, point, end)
+    let mut candidates: Vec<(f64, usize, State, State)> = Vec::new();
+    let (lo, hi) = space.bounds();
+    for &(cost, edge, p) in &points {
+        if goal.is_satisfied(checker, &p) {
+            candidates.push((cost, edge, p, p));
+            continue;
+        }
+        for axis in 0..3 {
+            if !space.free_position()[axis] {
+                continue;
+            }
+            for sign in [1.0, -1.0] {
+                let room = if sign > 0.0 {
+                    hi[axis] - p.centre[axis]
+                } else {
+                    p.centre[axis] - lo[axis]
+                };
+                let mut dir = Vector3::zeros();
+                dir[axis] = sign;
+                if let Some(g) = shortest_shift(checker, goal, &p, dir, room) {
+                    candidates.push((cost + space.distance(&p, &g), edge, p, g));
+                }
+            }
+        }
+    }
+    let start = path[0];
+    for k in 0..samples {
+        if Instant::now() >= deadline {
+            break;
+        }
+        // Late points first: the last third of the path.
+        let from = points.len() * 2 / 3 + rng.random_range(0..points.len().div_ceil(3));
+        let (cost, edge, p) = points[from.min(points.len() - 1)];
+        let near = if k % 2 == 0 { p } else { space.with_orientation_of(&p, &start) };
+        if let Some(g) = goal.sample(checker, rng as &mut dyn RngCore, Some(&near), 4) {
+            candidates.push((cost + space.distance(&p, &g), edge, p, g));
+        }
+    }
+    candidates.retain(|c| c.0 < current * (1.0 - 1e-9));
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut checks = 0;
+    for (_, edge, p, g) in candidates {
+        if checks >= MAX_EDGE_CHECKS || Instant::now() >= deadline {
+            break;
+        }
+        let joined = p == g || {
+            checks += 1;
+            space.in_bounds(&g) && checker.check_edge(&p, &g) == EdgeCheck::Free
+        };
+        if joined {
+            let mut out = path[..=edge].to_vec();
+            out.push(p);
+            out.push(g);
+            out.dedup();
+            return Some(out);
+        }
+    }
+    None
+}
+
+/// Evenly spread points along the path by metric length, with the path's
+/// waypoints among them: (cost from the start, edge index, point).
+fn points_along(checker: &Checker<'_>, path: &[State]) -> Vec<(f64, usize, State)> {
+    let space = checker.space();
+    let total = super::metric_length(space, path);
+    let spacing = total / POINTS as f64;
+    let mut out = Vec::new();
+    let mut done = 0.0;
+    for (e, w) in path.windows(2).enumerate() {
+        let d = space.distance(&w[0], &w[1]);
+        let n = if spacing > 0.0 {
+            (d / spacing).ceil().max(1.0) as usize
+        } else {
+            1
+        };
+        for k in 0..n {
+            let t = k as f64 / n as f64;
+            out.push((done + d * t, e, space.interpolate(&w[0], &w[1], t)));
+        }
+        done += d;
+    }
+    out
+}
+
+/// `p` moved by the smallest shift along `dir` (at most `room`) that
+/// satisfies the goal, or `None` when even `room` does not.
+fn shortest_shift(
+    checker: &mut Checker<'_>,
+    goal: &dyn Goal,
+    p: &State,
+    dir: Vector3<f64>,
+    room: f64,
+) -> Option<State> {
+    let at = |s: f64| State {
+        centre: p.centre + dir * s,
+        ..*p
+    };
+    if room <= 0.0 || !goal.is_satisfied(checker, &at(room)) {
+        return None;
+    }
+    let (mut lo, mut hi) = (0.0, room);
+    // 40 halvings: far below any tolerance of the goal.
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if goal.is_satisfied(checker, &at(mid)) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some(at(hi))
+}

@@ -1,0 +1,95 @@
+//! Paths: post-processing (shortcuts, a better goal, smoothing, clearance,
+//! anytime improvement), whole-path re-validation and certification,
+//! resampling, quality measures and the CSV path file.
+//!
+//! A path is a list of states; consecutive states are joined by the space's
+//! interpolation (centre linearly, rotation by slerp about the part's
+//! centre), exactly as the planner's edges are. Every step here that
+//! changes a path keeps only edges the checker's edge mode returns `Free`
+//! for, so the result is certified like a planned path.
+
+mod better_goal;
+mod certify;
+mod clearance;
+mod csv;
+mod optimize;
+mod post;
+mod quality;
+mod shortcut;
+mod smooth;
+
+pub use better_goal::improve_goal;
+pub use certify::{Certificate, Collision, START_TOLERANCE_M, START_TOLERANCE_RAD, certify};
+pub use clearance::{ClearanceReport, edge_keeps, push_clearance};
+pub use csv::{PathFileError, read_csv, write_csv};
+pub use optimize::{OptimizeReport, optimize};
+pub use post::{PostOptions, Processed, StepReport, post_process};
+pub use quality::{PathQuality, quality};
+pub use shortcut::{ShortcutKind, partial_shortcuts, remove_redundant, simplify};
+pub use smooth::smooth;
+
+use crate::space::{State, StateSpace};
+use crate::validity::Checker;
+
+/// Default number of random shortcut attempts.
+pub const DEFAULT_SHORTCUTS: usize = 200;
+
+/// Centre travel (metres) and total rotation (radians) of a path.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct PathLength {
+    pub centre_m: f64,
+    pub rotation_rad: f64,
+}
+
+pub fn length(space: &StateSpace, path: &[State]) -> PathLength {
+    let mut l = PathLength::default();
+    for w in path.windows(2) {
+        l.centre_m += (w[1].centre - w[0].centre).norm();
+        l.rotation_rad += space.angle_between(&w[0], &w[1]);
+    }
+    l
+}
+
+/// Path cost: its length in the state-space metric (|Δcentre| + r·angle
+/// per edge), the quantity every post-processing step lowers.
+pub fn metric_length(space: &StateSpace, path: &[State]) -> f64 {
+    path.windows(2).map(|w| space.distance(&w[0], &w[1])).sum()
+}
+
+/// Re-validates every edge of the path with the checker's edge mode.
+pub fn validate(checker: &mut Checker<'_>, path: &[State]) -> bool {
+    path.first().is_some_and(|s| checker.is_valid(s))
+        && path.windows(2).all(|w| checker.verify_edge(&w[0], &w[1]))
+}
+
+/// Subdivides each edge so no point of the part moves more than
+/// `resolution` between consecutive states.
+pub fn resample(space: &StateSpace, path: &[State], resolution: f64) -> Vec<State> {
+    let mut out = Vec::new();
+    for w in path.windows(2) {
+        let n = (space.distance(&w[0], &w[1]) / resolution).ceil().max(1.0) as usize;
+        for k in 0..n {
+            out.push(space.interpolate(&w[0], &w[1], k as f64 / n as f64));
+        }
+    }
+    if let Some(last) = path.last() {
+        out.push(*last);
+    }
+    out
+}
+
+/// Smallest clearance over the given states.
+pub fn min_clearance(checker: &mut Checker<'_>, states: &[State]) -> f64 {
+    states
+        .iter()
+        .map(|s| checker.clearance(s, f64::INFINITY))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Are all edges from `states[0]` through the rest `Free`? (Each new edge
+/// of a post-processing step goes through here.)
+fn all_free(checker: &mut Checker<'_>, states: &[State]) -> bool {
+    states
+        .windows(2)
+        .all(|w| checker.check_edge(&w[0], &w[1]) == crate::validity::EdgeCheck::Free)
+}

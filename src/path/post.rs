@@ -1,0 +1,164 @@
+//! The post-processing pipeline: from the planner's raw path to the one a
+//! person would take. Order and why:
+//! 1. move the end within a region goal ([`improve_goal`]): a raw path
+//!    often wanders on after it could have left straight, and everything
+//!    after that point is wasted work for the later steps;
+//! 2. whole, translation-only and rotation-only shortcuts
+//!    ([`partial_shortcuts`]), then drop redundant waypoints;
+//! 3. move the end again (the shortened path may now leave earlier), and
+//!    shortcut once more;
+//! 4. corner cutting ([`smooth`]);
+//! 5. a clearance margin, if asked ([`push_clearance`]);
+//! 6. anytime improvement within a budget, if asked ([`optimize`]).
+//!
+//! Every step keeps only `Free` edges; the caller re-validates the result
+//! with [`super::validate`] like any path.
+
+use std::time::{Duration, Instant};
+
+use rand::Rng;
+
+use super::{
+    ClearanceReport, OptimizeReport, PathQuality, improve_goal, optimize, partial_shortcuts,
+    push_clearance, quality, remove_redundant, smooth,
+};
+use crate::problem::Problem;
+use crate::space::State;
+use crate::validity::Checker;
+
+/// Goal states sampled per goal-improvement step, besides the
+/// shortest-way-out candidates.
+const GOAL_SAMPLES: usize = 8;
+/// Corner-cutting passes.
+const SMOOTH_PASSES: usize = 2;
+
+/// What post-processing does.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PostOptions {
+    /// Random shortcut attempts (whole, translation-only, rotation-only).
+    pub shortcuts: usize,
+    /// Move the path's end within a region goal.
+    pub better_goal: bool,
+    /// Corner cutting after shortcutting.
+    pub smooth: bool,
+    /// Keep at least this clearance (metres) where the geometry allows.
+    pub clearance: Option<f64>,
+    /// Keep improving the cost for this long after the other steps.
+    pub optimize: Option<Duration>,
+}
+
+impl Default for PostOptions {
+    fn default() -> Self {
+        PostOptions {
+            shortcuts: super::DEFAULT_SHORTCUTS,
+            better_goal: true,
+            smooth: true,
+            clearance: None,
+            optimize: None,
+        }
+    }
+}
+
+/// One step's effect.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct StepReport {
+    pub step: &'static str,
+    /// The path after the step.
+    pub quality: PathQuality,
+    pub seconds: f64,
+    /// Collision and distance queries the step made.
+    pub queries: u64,
+}
+
+/// The post-processed path and what each step did.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Processed {
+    #[serde(skip)]
+    pub path: Vec<State>,
+    pub raw: PathQuality,
+    pub quality: PathQuality,
+    pub steps: Vec<StepReport>,
+    pub clearance: Option<ClearanceReport>,
+    pub optimize: Option<OptimizeReport>,
+    pub seconds: f64,
+    /// The deadline cut some step short.
+    pub out_of_time: bool,
+}
+
+/// Post-processes a raw planned path (start first, last state in the goal,
+/// every edge `Free`) for `problem`. Every loop stops at `deadline`.
+pub fn post_process<R: Rng>(
+    checker: &mut Checker<'_>,
+    problem: &Problem,
+    raw: &[State],
+    opts: &PostOptions,
+    rng: &mut R,
+    deadline: Instant,
+) -> Processed {
+    let started = Instant::now();
+    let space = checker.space();
+    let goal = &*problem.goal;
+    let mut steps = Vec::new();
+    let mut path = raw.to_vec();
+    let mut clearance = None;
+    let mut optimized = None;
+    let mut step = |name: &'static str, checker: &mut Checker<'_>, path: &[State], t0: Instant, q0: u64| {
+        steps.push(StepReport {
+            step: name,
+            quality: quality(space, path),
+            seconds: t0.elapsed().as_secs_f64(),
+            queries: queries(checker) - q0,
+        });
+    };
+    if path.len() >= 2 {
+        let rounds = [opts.shortcuts, opts.shortcuts / 2];
+        for shortcuts in rounds {
+            if opts.better_goal {
+                let (t0, q0) = (Instant::now(), queries(checker));
+                if let Some(p) = improve_goal(checker, goal, &path, GOAL_SAMPLES, rng, deadline) {
+                    path = p;
+                }
+                step("goal", checker, &path, t0, q0);
+            }
+            let (t0, q0) = (Instant::now(), queries(checker));
+            path = partial_shortcuts(checker, path, shortcuts, rng, deadline);
+            path = remove_redundant(checker, path);
+            step("shortcut", checker, &path, t0, q0);
+        }
+        if opts.smooth {
+            let (t0, q0) = (Instant::now(), queries(checker));
+            path = smooth(checker, path, SMOOTH_PASSES, deadline);
+            step("smooth", checker, &path, t0, q0);
+        }
+        if let Some(target) = opts.clearance {
+            let (t0, q0) = (Instant::now(), queries(checker));
+            let (p, report) = push_clearance(checker, path, target, rng, deadline);
+            path = p;
+            clearance = Some(report);
+            step("clearance", checker, &path, t0, q0);
+        }
+        if let Some(budget) = opts.optimize {
+            let (t0, q0) = (Instant::now(), queries(checker));
+            let until = deadline.min(Instant::now() + budget);
+            let (p, report) = optimize(checker, goal, path, rng, until);
+            path = p;
+            optimized = Some(report);
+            step("optimize", checker, &path, t0, q0);
+        }
+    }
+    let out_of_time = Instant::now() >= deadline;
+    Processed {
+        raw: quality(space, raw),
+        quality: quality(space, &path),
+        path,
+        steps,
+        clearance,
+        optimize: optimized,
+        seconds: started.elapsed().as_secs_f64(),
+        out_of_time,
+    }
+}
+
+fn queries(checker: &Checker<'_>) -> u64 {
+    checker.counts.collision + checker.counts.distance
+}
