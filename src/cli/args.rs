@@ -34,6 +34,8 @@ pub enum Command {
     Check(CheckArgs),
     /// Run many seeded plans per planner and goal; print a table and CSV.
     Bench(Box<BenchArgs>),
+    /// Certify a path file (x,y,z,qx,qy,qz,qw rows) as the planner certifies its edges.
+    Verify(Box<VerifyArgs>),
 }
 
 /// A 6-number pose flag: X,Y,Z,ROLL,PITCH,YAW (metres, radians).
@@ -332,4 +334,37 @@ pub struct BenchArgs {
     /// Also write the per-run results as CSV.
     #[arg(long, value_name = "FILE.csv")]
     pub csv: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct VerifyArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The path file: header x,y,z,qx,qy,qz,qw, one root-link world pose per row.
+    #[arg(long, value_name = "FILE.csv")]
+    pub path: PathBuf,
+    /// Start: root-link pose X,Y,Z,ROLL,PITCH,YAW row 0 must be [default: 0,0,0,0,0,0, as modelled].
+    #[arg(long, value_name = "POSE", value_parser = parse_pose, allow_hyphen_values = true)]
+    pub start: Option<PoseArg>,
+    /// Goal the last row must be in: `extracted` or a root-link pose [default: extracted].
+    #[arg(long, value_name = "extracted|POSE", value_parser = parse_goal, allow_hyphen_values = true)]
+    pub goal: Option<GoalArg>,
+    /// Growth of the world's box for the `extracted` goal (metres) [default: 0.01].
+    #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
+    pub goal_margin: Option<f64>,
+    /// Pose-goal tolerance: POSITION (metres) [,ANGLE (radians)] [default: 0.001,0.01].
+    #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance)]
+    pub goal_tolerance: Option<(f64, Option<f64>)>,
+    /// Bounds of the part's centre XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX [default: as when planning].
+    #[arg(long, value_name = "BOX", value_parser = parse_bounds, allow_hyphen_values = true)]
+    pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// Free degrees of freedom (decides the interpolation: slerp, or Euler angles when a rotation is locked).
+    #[arg(long, value_name = "LIST", default_value = "x,y,z,roll,pitch,yaw")]
+    pub dof: Dof,
+    /// Clearance every state of every motion must keep (metres) [default: 0.0001].
+    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    pub floor: Option<f64>,
+    /// Print the report as one JSON object.
+    #[arg(long)]
+    pub json: bool,
 }

@@ -1,11 +1,12 @@
-//! The `rrt-planner` command line: planning (the default), `fk`, `check`
-//! and `bench`. Input errors exit with 2, a plan without a path with 1.
+//! The `rrt-planner` command line: planning (the default), `fk`, `check`,
+//! `bench` and `verify`. Input errors exit with 2, a plan without a path with 1.
 
 mod args;
 mod bench;
 mod inspect;
 mod plan;
 mod setup;
+mod verify;
 mod visual;
 
 use std::process::ExitCode;
@@ -50,6 +51,7 @@ pub fn main() -> ExitCode {
         Some(args::Command::Fk(a)) => inspect::fk(&a),
         Some(args::Command::Check(a)) => inspect::check(&a),
         Some(args::Command::Bench(a)) => bench::run(&a),
+        Some(args::Command::Verify(a)) => verify::run(&a),
         None => plan::run(&cli.plan),
     };
     match result {

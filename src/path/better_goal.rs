@@ -7,13 +7,13 @@ use rand::{Rng, RngCore};
 
 use crate::goal::Goal;
 use crate::space::State;
-use crate::validity::{Checker, EdgeCheck};
+use crate::validity::Checker;
 
 /// Points along the path from which a new end is tried.
 const POINTS: usize = 64;
 /// Certified connections tried before giving up (the candidates are tried
 /// cheapest first, so later ones gain little).
-const MAX_EDGE_CHECKS: usize = 24;
+const MAX_EDGE_CHECKS: usize = 48;
 
 /// A shorter path to the same region goal, or `None` when no candidate
 /// shortens it (or the goal is a single state, whose end cannot move).
@@ -26,12 +26,16 @@ const MAX_EDGE_CHECKS: usize = 24;
 ///   ±x, ±y or ±z, keeping its orientation, by the smallest shift (found by
 ///   bisection up to the space's bounds) that satisfies the goal. A part in
 ///   a hole is lifted straight out this way;
+/// - the path's end with `p`'s orientation, when that satisfies the goal
+///   (the path then does not turn back to an orientation it need not keep);
 /// - `samples` goal states drawn by the goal's own sampler near late path
 ///   points and near the start's orientation.
 ///
-/// Candidates are ranked by the cost of the path up to `p` plus the metric
-/// distance from `p` to the new end, and the cheapest one that beats the
-/// current cost and whose edge from `p` is `Free` is kept.
+/// A candidate costs the path up to `p` plus the metric distance from `p`
+/// to the new end. Points are visited from the path's end backwards (at
+/// most two candidates each, cheapest first, [`MAX_EDGE_CHECKS`] edge
+/// checks in all); a candidate whose edge from `p` is `Free` and which
+/// beats the cheapest path so far becomes the new end.
 pub fn improve_goal<R: Rng>(
     checker: &mut Checker<'_>,
     goal: &dyn Goal,
@@ -73,6 +77,15 @@ pub fn improve_goal<R: Rng>(
             }
         }
     }
+    // The end's centre reached without turning from `p`: a region goal does
+    // not care about the orientation the part leaves with.
+    let end = path[path.len() - 1];
+    for &(cost, edge, p) in &points {
+        let g = space.with_orientation_of(&end, &p);
+        if goal.is_satisfied(checker, &g) {
+            candidates.push((cost + space.distance(&p, &g), edge, p, g));
+        }
+    }
     let start = path[0];
     for k in 0..samples {
         if Instant::now() >= deadline {
@@ -86,26 +99,42 @@ pub fn improve_goal<R: Rng>(
             candidates.push((cost + space.distance(&p, &g), edge, p, g));
         }
     }
+    // Late points first: their connections are short and usually free,
+    // which gives an incumbent; earlier points are tried only with
+    // candidates that beat it. At most two candidates per point.
     candidates.retain(|c| c.0 < current * (1.0 - 1e-9));
-    candidates.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut checks = 0;
-    for (_, edge, p, g) in candidates {
+    candidates.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.total_cmp(&b.0)));
+    let mut best: Option<(f64, usize, State, State)> = None;
+    let (mut checks, mut tried_here, mut here) = (0, 0, None);
+    for (cost, edge, p, g) in candidates {
         if checks >= MAX_EDGE_CHECKS || Instant::now() >= deadline {
             break;
         }
+        if best.is_some_and(|b| cost >= b.0 * (1.0 - 1e-9)) {
+            continue;
+        }
+        if here != Some(p) {
+            (here, tried_here) = (Some(p), 0);
+        }
+        if tried_here >= 2 {
+            continue;
+        }
+        tried_here += 1;
         let joined = p == g || {
             checks += 1;
-            space.in_bounds(&g) && checker.check_edge(&p, &g) == EdgeCheck::Free
+            space.in_bounds(&g) && super::all_free(checker, &[p, g])
         };
         if joined {
-            let mut out = path[..=edge].to_vec();
-            out.push(p);
-            out.push(g);
-            out.dedup();
-            return Some(out);
+            best = Some((cost, edge, p, g));
         }
     }
-    None
+    best.map(|(_, edge, p, g)| {
+        let mut out = path[..=edge].to_vec();
+        out.push(p);
+        out.push(g);
+        out.dedup();
+        out
+    })
 }
 
 /// Evenly spread points along the path by metric length, with the path's
@@ -149,8 +178,8 @@ fn shortest_shift(
         return None;
     }
     let (mut lo, mut hi) = (0.0, room);
-    // 40 halvings: far below any tolerance of the goal.
-    for _ in 0..40 {
+    // 30 halvings: a billionth of the room, far below any goal tolerance.
+    for _ in 0..30 {
         let mid = 0.5 * (lo + hi);
         if goal.is_satisfied(checker, &at(mid)) {
             hi = mid;

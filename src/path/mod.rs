@@ -87,9 +87,24 @@ pub fn min_clearance(checker: &mut Checker<'_>, states: &[State]) -> f64 {
 }
 
 /// Are all edges from `states[0]` through the rest `Free`? (Each new edge
-/// of a post-processing step goes through here.)
+/// of a post-processing step goes through here.) Most candidate edges of a
+/// shortcut collide, and a collision query at a few interior states finds
+/// that far cheaper than certification, so those go first; only edges that
+/// pass them are certified.
 fn all_free(checker: &mut Checker<'_>, states: &[State]) -> bool {
-    states
-        .windows(2)
-        .all(|w| checker.check_edge(&w[0], &w[1]) == crate::validity::EdgeCheck::Free)
+    plausible(checker, states)
+        && states
+            .windows(2)
+            .all(|w| checker.check_edge(&w[0], &w[1]) == crate::validity::EdgeCheck::Free)
+}
+
+/// No collision at the middle, quarter and three-quarter states of each
+/// edge (a necessary condition for `Free`, not a proof).
+fn plausible(checker: &mut Checker<'_>, states: &[State]) -> bool {
+    let space = checker.space();
+    [0.5, 0.25, 0.75].iter().all(|&t| {
+        states
+            .windows(2)
+            .all(|w| checker.is_valid(&space.interpolate(&w[0], &w[1], t)))
+    })
 }
