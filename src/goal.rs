@@ -3,7 +3,8 @@
 
 use std::fmt::Debug;
 
-use rand::RngCore;
+use nalgebra::Vector3;
+use rand::{Rng, RngCore};
 
 use crate::space::State;
 use crate::validity::Checker;
@@ -49,6 +50,12 @@ pub struct ExtractedGoal {
 /// part pulled out without turning is what an engineer would do first.
 const NEAR_ORIENTATION_SHARE: f64 = 0.5;
 
+/// Fraction of region samples (with a `near` state) that take the shortest
+/// straight way out from it: `near` moved along one axis, unturned, just
+/// far enough to satisfy the goal. For a part that can be lifted out, a
+/// goal tree rooted there connects at once.
+const WAY_OUT_SHARE: f64 = 0.25;
+
 impl Goal for ExtractedGoal {
     fn is_satisfied(&self, checker: &mut Checker<'_>, s: &State) -> bool {
         checker.outside_world(s, self.margin)
@@ -62,6 +69,23 @@ impl Goal for ExtractedGoal {
         tries: usize,
     ) -> Option<State> {
         let space = checker.space();
+        if let Some(n) = near
+            && rng.random::<f64>() < WAY_OUT_SHARE
+        {
+            let mut ways = ways_out(checker, self, n);
+            ways.sort_by(|a, b| a.0.total_cmp(&b.0));
+            // The shortest way half of the time, else any other.
+            let pick = if ways.len() > 1 && rng.random::<bool>() {
+                rng.random_range(1..ways.len())
+            } else {
+                0
+            };
+            if let Some(&(_, s)) = ways.get(pick)
+                && checker.is_valid(&s)
+            {
+                return Some(s);
+            }
+        }
         (0..tries).find_map(|_| {
             let mut s = space.sample(rng);
             if let Some(n) = near
@@ -110,4 +134,61 @@ impl Goal for PoseGoal {
     fn describe(&self) -> String {
         format!("pose (within {} m, {} rad)", self.position, self.angle)
     }
+}
+
+/// `p` moved along each free axis direction (±x, ±y, ±z) by the smallest
+/// shift that satisfies `goal`, within the space's bounds: (shift, state).
+pub fn ways_out(checker: &mut Checker<'_>, goal: &dyn Goal, p: &State) -> Vec<(f64, State)> {
+    let space = checker.space();
+    let (lo, hi) = space.bounds();
+    let mut out = Vec::new();
+    for axis in 0..3 {
+        if !space.free_position()[axis] {
+            continue;
+        }
+        for sign in [1.0, -1.0] {
+            let room = if sign > 0.0 {
+                hi[axis] - p.centre[axis]
+            } else {
+                p.centre[axis] - lo[axis]
+            };
+            let mut dir = Vector3::zeros();
+            dir[axis] = sign;
+            if let Some(s) = shortest_shift(checker, goal, p, dir, room) {
+                out.push(s);
+            }
+        }
+    }
+    out
+}
+
+/// `p` moved by the smallest shift along `dir` (at most `room`) that
+/// satisfies the goal, found by bisection, or `None` when even `room` does
+/// not. (For the extracted goal the predicate only flips once along an
+/// axis; for other goals this finds some boundary point, still satisfied.)
+fn shortest_shift(
+    checker: &mut Checker<'_>,
+    goal: &dyn Goal,
+    p: &State,
+    dir: Vector3<f64>,
+    room: f64,
+) -> Option<(f64, State)> {
+    let at = |s: f64| State {
+        centre: p.centre + dir * s,
+        ..*p
+    };
+    if room <= 0.0 || !goal.is_satisfied(checker, &at(room)) {
+        return None;
+    }
+    let (mut lo, mut hi) = (0.0, room);
+    // 30 halvings: a billionth of the room, far below any goal tolerance.
+    for _ in 0..30 {
+        let mid = 0.5 * (lo + hi);
+        if goal.is_satisfied(checker, &at(mid)) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Some((hi, at(hi)))
 }

@@ -2,10 +2,9 @@
 
 use std::time::Instant;
 
-use nalgebra::Vector3;
 use rand::{Rng, RngCore};
 
-use crate::goal::Goal;
+use crate::goal::{Goal, ways_out};
 use crate::space::State;
 use crate::validity::Checker;
 
@@ -53,28 +52,13 @@ pub fn improve_goal<R: Rng>(
 
     // (cost, edge index, point, end)
     let mut candidates: Vec<(f64, usize, State, State)> = Vec::new();
-    let (lo, hi) = space.bounds();
     for &(cost, edge, p) in &points {
         if goal.is_satisfied(checker, &p) {
             candidates.push((cost, edge, p, p));
             continue;
         }
-        for axis in 0..3 {
-            if !space.free_position()[axis] {
-                continue;
-            }
-            for sign in [1.0, -1.0] {
-                let room = if sign > 0.0 {
-                    hi[axis] - p.centre[axis]
-                } else {
-                    p.centre[axis] - lo[axis]
-                };
-                let mut dir = Vector3::zeros();
-                dir[axis] = sign;
-                if let Some(g) = shortest_shift(checker, goal, &p, dir, room) {
-                    candidates.push((cost + space.distance(&p, &g), edge, p, g));
-                }
-            }
+        for (_, g) in ways_out(checker, goal, &p) {
+            candidates.push((cost + space.distance(&p, &g), edge, p, g));
         }
     }
     // The end's centre reached without turning from `p`: a region goal does
@@ -161,31 +145,3 @@ fn points_along(checker: &Checker<'_>, path: &[State]) -> Vec<(f64, usize, State
     out
 }
 
-/// `p` moved by the smallest shift along `dir` (at most `room`) that
-/// satisfies the goal, or `None` when even `room` does not.
-fn shortest_shift(
-    checker: &mut Checker<'_>,
-    goal: &dyn Goal,
-    p: &State,
-    dir: Vector3<f64>,
-    room: f64,
-) -> Option<State> {
-    let at = |s: f64| State {
-        centre: p.centre + dir * s,
-        ..*p
-    };
-    if room <= 0.0 || !goal.is_satisfied(checker, &at(room)) {
-        return None;
-    }
-    let (mut lo, mut hi) = (0.0, room);
-    // 30 halvings: a billionth of the room, far below any goal tolerance.
-    for _ in 0..30 {
-        let mid = 0.5 * (lo + hi);
-        if goal.is_satisfied(checker, &at(mid)) {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-    }
-    Some(at(hi))
-}
