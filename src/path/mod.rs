@@ -25,7 +25,7 @@ pub use csv::{PathFileError, read_csv, write_csv};
 pub use optimize::{OptimizeReport, optimize};
 pub use post::{PostOptions, Processed, StepReport, post_process};
 pub use quality::{PathQuality, quality};
-pub use shortcut::{ShortcutKind, partial_shortcuts, remove_redundant, simplify};
+pub use shortcut::{ShortcutKind, partial_shortcuts, remove_redundant, simplify, untwist_suffixes};
 pub use smooth::smooth;
 
 use crate::space::{State, StateSpace};

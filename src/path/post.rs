@@ -3,7 +3,8 @@
 //! 1. move the end within a region goal ([`improve_goal`]): a raw path
 //!    often wanders on after it could have left straight, and everything
 //!    after that point is wasted work for the later steps;
-//! 2. whole, translation-only and rotation-only shortcuts
+//! 2. twist removal from suffixes ([`untwist_suffixes`]), then whole,
+//!    translation-only, rotation-only and twist shortcuts
 //!    ([`partial_shortcuts`]), then drop redundant waypoints;
 //! 3. move the end again (the shortened path may now leave earlier), and
 //!    shortcut once more;
@@ -20,7 +21,7 @@ use rand::Rng;
 
 use super::{
     ClearanceReport, OptimizeReport, PathQuality, improve_goal, optimize, partial_shortcuts,
-    push_clearance, quality, remove_redundant, smooth,
+    push_clearance, quality, remove_redundant, smooth, untwist_suffixes,
 };
 use crate::problem::Problem;
 use crate::space::State;
@@ -121,6 +122,7 @@ pub fn post_process<R: Rng>(
                 step("goal", checker, &path, t0, q0);
             }
             let (t0, q0) = (Instant::now(), queries(checker));
+            path = untwist_suffixes(checker, goal, path, deadline);
             path = partial_shortcuts(checker, path, shortcuts, rng, deadline);
             path = remove_redundant(checker, path);
             step("shortcut", checker, &path, t0, q0);

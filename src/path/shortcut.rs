@@ -11,18 +11,31 @@ use std::time::Instant;
 use rand::Rng;
 
 use super::{all_free, metric_length};
-use crate::space::{State, StateSpace};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+
+use crate::goal::Goal;
+use crate::space::{Rotations, State, StateSpace};
 use crate::validity::{Checker, EdgeCheck};
 
 /// Which coordinates a shortcut straightens.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ShortcutKind {
     /// One straight edge between the two points.
     Whole,
-    /// Centres on the straight line, rotations kept.
-    Translation,
-    /// Rotations on the shortest arc, centres kept.
-    Rotation,
+    /// Centres moved onto the straight line, rotations kept. The value is
+    /// the share of each centre's offset from the line that is kept (0:
+    /// onto the line; between 0 and 1: part of the way, which often still
+    /// fits where the full move does not).
+    Translation(f64),
+    /// Rotations turned towards the shortest arc, centres kept; the value
+    /// is the share of each rotation's deviation from the arc kept.
+    Rotation(f64),
+    /// Each rotation loses its twist about one axis of the part's own
+    /// frame (0: x, 1: y, 2: z) relative to the shortest arc, keeping the
+    /// swing that tilts that axis; centres kept. A shaft spun about its own
+    /// axis gains nothing from the spin, which a plain rotation shortcut
+    /// keeps whenever the segment's ends carry it.
+    Twist(usize),
 }
 
 /// Random shortcuts (each new edge checked by the checker's edge mode),
@@ -87,8 +100,8 @@ fn splice(path: &[State], i: usize, middle: &[State], j: usize) -> Vec<State> {
     next
 }
 
-/// Random whole-state, translation-only and rotation-only shortcuts, in
-/// equal shares, `attempts` of them or until `deadline`. A candidate is
+/// Random whole-state, translation-only, rotation-only and (with full
+/// rotations) twist-removing shortcuts, in equal shares, `attempts` of them or until `deadline`. A candidate is
 /// kept when it is shorter in the metric and every new edge is `Free`.
 /// The path's ends never move.
 pub fn partial_shortcuts<R: Rng>(
@@ -99,14 +112,24 @@ pub fn partial_shortcuts<R: Rng>(
     deadline: Instant,
 ) -> Vec<State> {
     let space = checker.space();
+    // Twists are taken in SO(3); with locked Euler angles they could leave
+    // the allowed rotations.
+    let full = matches!(space.rotations(), Rotations::Full);
     for _ in 0..attempts {
         if path.len() < 3 || Instant::now() >= deadline {
             break;
         }
-        let kind = match rng.random_range(0..3) {
+        // Half the partial moves go all the way, half part of the way.
+        let keep = if rng.random::<bool>() {
+            0.0
+        } else {
+            rng.random_range(0.2..0.8)
+        };
+        let kind = match rng.random_range(0..if full { 4 } else { 3 }) {
             0 => ShortcutKind::Whole,
-            1 => ShortcutKind::Translation,
-            _ => ShortcutKind::Rotation,
+            1 => ShortcutKind::Translation(keep),
+            2 => ShortcutKind::Rotation(keep),
+            _ => ShortcutKind::Twist(rng.random_range(0..3)),
         };
         let Some((i, a, j, b)) = pick(space, &path, rng) else {
             continue;
@@ -128,7 +151,7 @@ pub fn partial_shortcuts<R: Rng>(
 /// The segment `pts` (first and last kept) with the chosen coordinates
 /// straightened: interior point k gets the straight line's value at the
 /// fraction of the old segment's metric length it had reached.
-fn straighten(space: &StateSpace, pts: &[State], kind: ShortcutKind) -> Vec<State> {
+pub(super) fn straighten(space: &StateSpace, pts: &[State], kind: ShortcutKind) -> Vec<State> {
     let (a, b) = (pts[0], pts[pts.len() - 1]);
     if kind == ShortcutKind::Whole {
         return vec![a, b];
@@ -141,12 +164,90 @@ fn straighten(space: &StateSpace, pts: &[State], kind: ShortcutKind) -> Vec<Stat
         let s = if total > 0.0 { done / total } else { 0.0 };
         let line = space.interpolate(&a, &b, s);
         out.push(match kind {
-            ShortcutKind::Translation => space.with_orientation_of(&line, &w[1]),
+            ShortcutKind::Translation(keep) => State {
+                centre: line.centre + (w[1].centre - line.centre) * keep,
+                ..w[1]
+            },
+            ShortcutKind::Rotation(keep) if keep > 0.0 => {
+                let part = space.interpolate(&line, &space.with_orientation_of(&line, &w[1]), keep);
+                space.with_orientation_of(&w[1], &part)
+            }
+            ShortcutKind::Twist(axis) => State {
+                rotation: line.rotation * swing(line.rotation.inverse() * w[1].rotation, axis),
+                ..w[1]
+            },
             _ => space.with_orientation_of(&w[1], &line),
         });
     }
     out.push(b);
     out
+}
+
+/// Removes twist about each axis of the part's frame from whole suffixes
+/// of the path, including its end when the goal still holds there: from
+/// waypoint `i` on, every rotation keeps only its swing relative to
+/// waypoint `i`'s rotation. This is how a spin the planner picked up on
+/// the way to a region goal, and carried into the goal, goes away (a
+/// partial shortcut never moves the path's end). Kept when cheaper and
+/// every edge of the new suffix is `Free`; with locked rotations, nothing.
+pub fn untwist_suffixes(
+    checker: &mut Checker<'_>,
+    goal: &dyn Goal,
+    mut path: Vec<State>,
+    deadline: Instant,
+) -> Vec<State> {
+    let space = checker.space();
+    if !matches!(space.rotations(), Rotations::Full) {
+        return path;
+    }
+    for axis in 0..3 {
+        let mut i = 0;
+        while i + 1 < path.len() {
+            if Instant::now() >= deadline {
+                return path;
+            }
+            let base = path[i].rotation;
+            let mut suffix: Vec<State> = path[i..]
+                .iter()
+                .map(|s| State {
+                    rotation: base * swing(base.inverse() * s.rotation, axis),
+                    ..*s
+                })
+                .collect();
+            suffix[0] = path[i];
+            let end_ok = suffix
+                .last()
+                .is_some_and(|e| goal.is_satisfied(checker, e));
+            if !end_ok {
+                // Keep the end as it is; the edge into it changes instead.
+                if let (Some(e), Some(&old)) = (suffix.last_mut(), path.last()) {
+                    *e = old;
+                }
+            }
+            if metric_length(space, &suffix) < metric_length(space, &path[i..]) * (1.0 - 1e-9)
+                && all_free(checker, &suffix)
+            {
+                path.truncate(i);
+                path.extend(suffix);
+            }
+            i += 1;
+        }
+    }
+    path
+}
+
+/// The swing of `q` about the unit axis `axis` (of the frame `q` acts in):
+/// `q` = swing · twist with the twist about `axis` (swing-twist
+/// decomposition). A twist of exactly a half turn has no unique swing; the
+/// rotation is then kept.
+fn swing(q: UnitQuaternion<f64>, axis: usize) -> UnitQuaternion<f64> {
+    let c = q.quaternion();
+    let mut v = Vector3::zeros();
+    v[axis] = c.imag()[axis];
+    match UnitQuaternion::try_new(Quaternion::from_parts(c.w, v), 1e-12) {
+        Some(twist) => q * twist.inverse(),
+        None => q,
+    }
 }
 
 /// Drops waypoints whose neighbours are joined by a `Free` edge.

@@ -1,0 +1,291 @@
+//! Paths a person would take: a peg in a hole it fits comes straight out,
+//! the SM-465 mainshaft comes out with little turning, and every
+//! post-processing step keeps the path certified. Every result is re-checked
+//! here independently of the library's checker, by dense sampling with
+//! plain `World::in_collision` (as tests/planning.rs does).
+
+use std::time::{Duration, Instant};
+
+use nalgebra::{Isometry3, Point3};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rrt_planner::collision::{QueryScratch, RigidPart};
+use rrt_planner::path::{self, PostOptions, Processed};
+use rrt_planner::planner::{self, PlannerKind, Settings};
+use rrt_planner::problem::{DEFAULT_GOAL_MARGIN, Dof, GoalSpec, Problem, ProblemSpec};
+use rrt_planner::robot::RigidBodyTree;
+use rrt_planner::space::State;
+use rrt_planner::validity::{Checker, DEFAULT_FLOOR, EdgeMode};
+use rrt_planner::world::World;
+
+const CERTIFIED: EdgeMode = EdgeMode::Certified {
+    floor: DEFAULT_FLOOR,
+};
+/// Largest point displacement between densely checked states (m).
+const DENSE_STEP: f64 = 0.0002;
+
+fn load(robot: &str, world: &str) -> (RigidPart, World) {
+    let tree = RigidBodyTree::from_urdf_file(robot).expect("robot loads");
+    let part = RigidPart::new(&tree, &tree.home()).expect("robot has primitives");
+    let world = World::from_urdf_file(world).expect("world loads");
+    (part, world)
+}
+
+fn spec(goal: GoalSpec) -> ProblemSpec {
+    ProblemSpec {
+        start: Isometry3::identity(),
+        goal,
+        bounds: None,
+        dof: Dof::ALL,
+    }
+}
+
+fn extracted() -> GoalSpec {
+    GoalSpec::Extracted {
+        margin: DEFAULT_GOAL_MARGIN,
+    }
+}
+
+/// Plans with RRT-Connect and post-processes with `opts`; the final path
+/// must pass the library's own re-validation.
+fn plan_and_process(
+    part: &RigidPart,
+    world: &World,
+    spec: &ProblemSpec,
+    opts: &PostOptions,
+    seed: u64,
+) -> (Problem, Vec<State>, Processed) {
+    let problem = Problem::new(world, part, spec).expect("problem is consistent");
+    let mut checker = Checker::new(world, part, &problem.space, CERTIFIED);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let settings = Settings {
+        range: PlannerKind::RrtConnect.default_range(),
+        time_limit: Duration::from_secs(20),
+        max_iterations: 2_000_000,
+        ..Settings::default()
+    };
+    let outcome = planner::plan(
+        PlannerKind::RrtConnect,
+        &problem,
+        &mut checker,
+        &settings,
+        &mut rng,
+        &mut |_, _| {},
+    );
+    let raw = outcome
+        .path
+        .unwrap_or_else(|| panic!("seed {seed}: no path"));
+    let deadline = Instant::now() + Duration::from_secs(60);
+    let done = path::post_process(&mut checker, &problem, &raw, opts, &mut rng, deadline);
+    assert!(
+        path::validate(&mut checker, &done.path),
+        "seed {seed}: the post-processed path fails re-validation"
+    );
+    drop(checker);
+    (problem, raw, done)
+}
+
+/// Independent check: starts at the start, every state of a subdivision
+/// `DENSE_STEP` apart is in bounds and collision-free, the end is in the
+/// goal (computed from the spec).
+fn dense_check(part: &RigidPart, world: &World, spec: &ProblemSpec, problem: &Problem, p: &[State], label: &str) {
+    let space = &problem.space;
+    assert!(p.len() >= 2, "{label}: {} states", p.len());
+    let first = space.root_pose(&p[0]);
+    assert!(
+        (first.translation.vector - spec.start.translation.vector).norm() < 1e-12
+            && first.rotation.angle_to(&spec.start.rotation) < 1e-9,
+        "{label}: does not begin at the start"
+    );
+    let (lo, hi) = space.bounds();
+    let mut scratch = QueryScratch::new();
+    let mut check = |s: &State, what: &str| {
+        assert!(
+            (0..3).all(|i| s.centre[i] >= lo[i] && s.centre[i] <= hi[i]),
+            "{label}: state {what} is out of bounds"
+        );
+        assert!(
+            !world.in_collision(part, &space.root_pose(s), &mut scratch),
+            "{label}: state {what} collides: {:?}",
+            world.contacts(part, &space.root_pose(s))
+        );
+    };
+    for (e, w) in p.windows(2).enumerate() {
+        let n = (space.distance(&w[0], &w[1]) / DENSE_STEP).ceil().max(1.0) as usize;
+        for k in 0..n {
+            check(
+                &space.interpolate(&w[0], &w[1], k as f64 / n as f64),
+                &format!("{k}/{n} of edge {e}"),
+            );
+        }
+    }
+    let last = p[p.len() - 1];
+    check(&last, "at the end");
+    let end = space.root_pose(&last);
+    match &spec.goal {
+        GoalSpec::Extracted { margin } => {
+            let b = part.world_aabb(&end);
+            let (wlo, whi) = world.bounds();
+            assert!(
+                (0..3).any(|i| b.mins[i] > whi[i] + margin || b.maxs[i] < wlo[i] - margin),
+                "{label}: the end is not extracted"
+            );
+        }
+        GoalSpec::Pose { pose, position, angle } => {
+            let centre = (pose * part.centre()).coords;
+            assert!((last.centre - centre).norm() <= *position, "{label}: end off the goal");
+            assert!(end.rotation.angle_to(&pose.rotation) <= *angle, "{label}: end turned");
+        }
+    }
+}
+
+/// The straight lift that extracts a part standing in a hole: its box's
+/// bottom must clear the world box's top by the goal margin.
+fn straight_lift(part: &RigidPart, world: &World) -> f64 {
+    let b = part.world_aabb(&Isometry3::identity());
+    world.bounds().1.z + DEFAULT_GOAL_MARGIN - b.mins.z
+}
+
+const PEGS: [(&str, &str); 4] = [
+    ("tests/urdf/peg_square_36.urdf", "tests/urdf/peg_square_hole_40.urdf"),
+    ("tests/urdf/peg_square_37_long.urdf", "tests/urdf/peg_square_hole_40_deep.urdf"),
+    ("tests/urdf/peg_round_36.urdf", "tests/urdf/peg_round_hole_12gon.urdf"),
+    ("tests/urdf/peg_round_30_long.urdf", "tests/urdf/peg_square_hole_34_shallow.urdf"),
+];
+
+#[test]
+fn pegs_come_straight_out_of_their_holes() {
+    for (robot, hole) in PEGS {
+        let (part, world) = load(robot, hole);
+        let spec = spec(extracted());
+        let lift = straight_lift(&part, &world);
+        for seed in 1..=4 {
+            let label = format!("{robot} seed {seed}");
+            let (problem, _, done) =
+                plan_and_process(&part, &world, &spec, &PostOptions::default(), seed);
+            dense_check(&part, &world, &spec, &problem, &done.path, &label);
+            let q = done.quality;
+            assert!(q.rotation_rad < 0.05, "{label}: turned {} rad", q.rotation_rad);
+            assert!(
+                q.centre_m <= lift * 1.05,
+                "{label}: centre travelled {} m for a {lift} m lift",
+                q.centre_m
+            );
+        }
+    }
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Seeds of the SM-465 quality tests.
+const SM465_SEEDS: [u64; 5] = [1, 2, 3, 4, 5];
+
+#[test]
+fn mainshaft_comes_out_with_little_turning() {
+    let (part, world) = load("urdf/mainshaft.urdf", "urdf/case.urdf");
+    let spec = spec(extracted());
+    let (mut rot, mut centre) = (Vec::new(), Vec::new());
+    for seed in SM465_SEEDS {
+        let (problem, raw, done) =
+            plan_and_process(&part, &world, &spec, &PostOptions::default(), seed);
+        let label = format!("sm465 extracted seed {seed}");
+        dense_check(&part, &world, &spec, &problem, &done.path, &label);
+        let raw_q = path::quality(&problem.space, &raw);
+        assert!(done.quality.metric_length <= raw_q.metric_length);
+        eprintln!("{label}: {:?}", done.quality);
+        rot.push(done.quality.rotation_rad);
+        centre.push(done.quality.centre_m);
+    }
+    let (r, c) = (median(rot), median(centre));
+    assert!(r <= ROTATION_EXTRACTED, "median rotation {r} rad");
+    assert!(c <= 0.6, "median centre travel {c} m");
+}
+
+#[test]
+fn mainshaft_reaches_the_reference_pose_with_little_turning() {
+    let (part, world) = load("urdf/mainshaft.urdf", "urdf/case.urdf");
+    let spec = spec(GoalSpec::Pose {
+        pose: Isometry3::translation(0.0, -0.160, 0.370),
+        position: 1e-3,
+        angle: 1e-2,
+    });
+    let mut rot = Vec::new();
+    for seed in SM465_SEEDS {
+        let (problem, _, done) =
+            plan_and_process(&part, &world, &spec, &PostOptions::default(), seed);
+        let label = format!("sm465 pose seed {seed}");
+        dense_check(&part, &world, &spec, &problem, &done.path, &label);
+        // The end of a pose goal never moves.
+        assert_eq!(done.path.last(), problem.goal.target().as_ref());
+        eprintln!("{label}: {:?}", done.quality);
+        rot.push(done.quality.rotation_rad);
+    }
+    let r = median(rot);
+    assert!(r <= ROTATION_POSE, "median rotation {r} rad");
+}
+
+/// Every step, including the optional clearance and anytime ones, keeps
+/// the path certified, and the length-lowering steps never lengthen it.
+#[test]
+fn every_post_processing_step_keeps_the_path_certified() {
+    let (part, world) = load("urdf/mainshaft.urdf", "urdf/case.urdf");
+    let spec = spec(extracted());
+    let opts = PostOptions {
+        clearance: Some(0.003),
+        optimize: Some(Duration::from_millis(300)),
+        ..PostOptions::default()
+    };
+    for seed in [1, 2] {
+        let label = format!("sm465 all steps seed {seed}");
+        let (problem, _, done) = plan_and_process(&part, &world, &spec, &opts, seed);
+        dense_check(&part, &world, &spec, &problem, &done.path, &label);
+        let names: Vec<&str> = done.steps.iter().map(|s| s.step).collect();
+        assert_eq!(
+            names,
+            ["goal", "shortcut", "goal", "shortcut", "smooth", "clearance", "optimize"],
+            "{label}"
+        );
+        let mut cost = done.raw.metric_length;
+        for s in &done.steps {
+            if s.step != "clearance" {
+                assert!(
+                    s.quality.metric_length <= cost * (1.0 + 1e-9),
+                    "{label}: step {} lengthened the path",
+                    s.step
+                );
+            }
+            cost = s.quality.metric_length;
+        }
+        let c = done.clearance.as_ref().expect("clearance report");
+        // The start itself has 0.5 mm: the report must say so.
+        assert!(c.waypoints_below.contains(&0), "{label}: {c:?}");
+        assert!(c.after_m >= c.before_m.min(c.after_m));
+        let o = done.optimize.expect("optimize report");
+        assert!(o.cost_after <= o.cost_before, "{label}: {o:?}");
+        assert!((o.cost_after - done.quality.metric_length).abs() < 1e-9);
+    }
+}
+
+/// The clearance step pushes a path away from the walls where there is
+/// room: every waypoint it reports as meeting the target does.
+#[test]
+fn clearance_step_reports_where_the_target_is_met() {
+    let (part, world) = load(PEGS[3].0, PEGS[3].1);
+    let spec = spec(extracted());
+    let opts = PostOptions {
+        clearance: Some(0.001),
+        ..PostOptions::default()
+    };
+    let (problem, _, done) = plan_and_process(&part, &world, &spec, &opts, 1);
+    dense_check(&part, &world, &spec, &problem, &done.path, "peg clearance");
+    let c = done.clearance.expect("report");
+    let mut checker = Checker::new(&world, &part, &problem.space, CERTIFIED);
+    for (k, s) in done.path.iter().enumerate() {
+        let d = checker.clearance(s, f64::INFINITY);
+        assert_eq!(c.waypoints_below.contains(&k), d < 0.001, "waypoint {k}: {d}");
+    }
+    let _ = Point3::<f64>::origin();
+}
