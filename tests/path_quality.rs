@@ -6,7 +6,7 @@
 
 use std::time::{Duration, Instant};
 
-use nalgebra::{Isometry3, Point3};
+use nalgebra::Isometry3;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rrt_planner::collision::{QueryScratch, RigidPart};
@@ -180,6 +180,12 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
+/// Median total rotation the SM-465 may keep (a hand-found extraction
+/// turns the mainshaft 0.6 rad).
+const ROTATION_EXTRACTED: f64 = 0.7;
+/// Reaching the level reference pose means turning back as well.
+const ROTATION_POSE: f64 = 0.9;
+
 /// Seeds of the SM-465 quality tests.
 const SM465_SEEDS: [u64; 5] = [1, 2, 3, 4, 5];
 
@@ -245,7 +251,7 @@ fn every_post_processing_step_keeps_the_path_certified() {
         let names: Vec<&str> = done.steps.iter().map(|s| s.step).collect();
         assert_eq!(
             names,
-            ["goal", "shortcut", "goal", "shortcut", "smooth", "clearance", "optimize"],
+            ["goal", "shortcut", "goal", "smooth", "clearance", "optimize"],
             "{label}"
         );
         let mut cost = done.raw.metric_length;
@@ -285,7 +291,13 @@ fn clearance_step_reports_where_the_target_is_met() {
     let mut checker = Checker::new(&world, &part, &problem.space, CERTIFIED);
     for (k, s) in done.path.iter().enumerate() {
         let d = checker.clearance(s, f64::INFINITY);
-        assert_eq!(c.waypoints_below.contains(&k), d < 0.001, "waypoint {k}: {d}");
+        // Far from the boundary the report and a fresh query agree.
+        if (d - 0.001).abs() > 1e-6 {
+            assert_eq!(c.waypoints_below.contains(&k), d < 0.001, "waypoint {k}: {d}");
+        }
     }
-    let _ = Point3::<f64>::origin();
+    // The peg starts 2 mm from the walls and is lifted into the open: no
+    // waypoint needs to stay closer than 1 mm.
+    assert!(c.waypoints_below.is_empty(), "{c:?}");
+    assert!(c.after_m >= 0.001, "{c:?}");
 }

@@ -9,7 +9,7 @@ use crate::space::State;
 use crate::validity::Checker;
 
 /// Points along the path from which a new end is tried.
-const POINTS: usize = 64;
+const POINTS: usize = 32;
 /// Certified connections tried before giving up (the candidates are tried
 /// cheapest first, so later ones gain little).
 const MAX_EDGE_CHECKS: usize = 48;
@@ -138,7 +138,7 @@ fn points_along(checker: &Checker<'_>, path: &[State]) -> Vec<(f64, usize, State
         };
         for k in 0..n {
             let t = k as f64 / n as f64;
-            out.push((done + d * t, e, space.interpolate(&w[0], &w[1], t)));
+            out.push((done + d * t, e, super::unit(space.interpolate(&w[0], &w[1], t))));
         }
         done += d;
     }

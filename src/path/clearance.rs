@@ -8,7 +8,7 @@ use nalgebra::Vector3;
 use rand::Rng;
 
 use crate::space::{State, StateSpace, uniform_rotation};
-use crate::validity::{Checker, EdgeCheck};
+use crate::validity::{Checker, EdgeCheck, GJK_RELATIVE_TOLERANCE};
 
 /// Random moves tried per waypoint and round.
 const TRIES: usize = 12;
@@ -42,7 +42,9 @@ pub fn edge_keeps(checker: &mut Checker<'_>, a: &State, b: &State, margin: f64) 
     loop {
         let s = space.interpolate(a, b, t.min(1.0));
         let cap = (1.0 - t).max(0.0) * length + margin + min_step;
-        let d = checker.clearance(&s, cap);
+        // Asked above the need by the checker's shrink factor, so that a
+        // capped answer (shrunk like any other) still reaches `cap`.
+        let d = checker.clearance(&s, cap / (1.0 - GJK_RELATIVE_TOLERANCE));
         if d >= cap {
             return true;
         }
@@ -83,10 +85,15 @@ pub fn push_clearance<R: Rng>(
             if Instant::now() >= deadline {
                 break;
             }
-            if !edge_keeps(checker, &path[k], &path[k + 1], target) {
+            // Only edges between waypoints that keep the target are split:
+            // elsewhere pushing the waypoints comes first.
+            if above(checker, &path[k], target)
+                && above(checker, &path[k + 1], target)
+                && !edge_keeps(checker, &path[k], &path[k + 1], target)
+            {
                 // The midpoint lies on a certified edge: a valid waypoint
                 // to push.
-                let mid = space.interpolate(&path[k], &path[k + 1], 0.5);
+                let mid = super::unit(space.interpolate(&path[k], &path[k + 1], 0.5));
                 if space.distance(&path[k], &mid) > target * 0.5 {
                     path.insert(k + 1, mid);
                     splits += 1;
@@ -107,7 +114,7 @@ pub fn push_clearance<R: Rng>(
     }
     let after = waypoint_min(checker, &path);
     let waypoints_below = (0..path.len())
-        .filter(|&k| checker.clearance(&path[k], target) < target)
+        .filter(|&k| !above(checker, &path[k], target))
         .collect();
     let edges_below = (0..path.len().saturating_sub(1))
         .filter(|&k| !edge_keeps(checker, &path[k], &path[k + 1], target))
@@ -120,6 +127,11 @@ pub fn push_clearance<R: Rng>(
         edges_below,
     };
     (path, report)
+}
+
+/// Does `s` keep at least `target`? (The query may stop at twice that.)
+fn above(checker: &mut Checker<'_>, s: &State, target: f64) -> bool {
+    checker.clearance(s, 2.0 * target) >= target
 }
 
 fn waypoint_min(checker: &mut Checker<'_>, path: &[State]) -> f64 {
@@ -136,7 +148,7 @@ fn push<R: Rng>(
     target: f64,
     rng: &mut R,
 ) -> bool {
-    let current = checker.clearance(&path[k], target);
+    let current = checker.clearance(&path[k], 2.0 * target);
     if current >= target {
         return false;
     }
@@ -163,10 +175,11 @@ fn push<R: Rng>(
             let t = (step / space.radius() / angle).min(1.0) * rng.random::<f64>();
             cand = space.with_orientation_of(&cand, &space.interpolate(&cand, &with_turn, t));
         }
+        let cand = super::unit(cand);
         if !space.in_bounds(&cand) {
             continue;
         }
-        let d = checker.clearance(&cand, target);
+        let d = checker.clearance(&cand, 2.0 * target);
         if d > current && best.is_none_or(|(b, _)| d > b) {
             best = Some((d, cand));
         }

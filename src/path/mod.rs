@@ -86,6 +86,19 @@ pub fn min_clearance(checker: &mut Checker<'_>, states: &[State]) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// `s` with its quaternion re-normalised. Slerp and quaternion products
+/// let the norm drift by rounding, and the drift compounds over generations
+/// of derived states; nalgebra's slerp treats a dot product >= 1 as "same
+/// rotation" and would then not turn at all, so the checked motion would
+/// differ from the intended one. Every state a step creates goes through
+/// here before it is checked.
+pub(crate) fn unit(s: State) -> State {
+    State {
+        rotation: nalgebra::UnitQuaternion::new_normalize(s.rotation.into_inner()),
+        ..s
+    }
+}
+
 /// Are all edges from `states[0]` through the rest `Free`? (Each new edge
 /// of a post-processing step goes through here.) Most candidate edges of a
 /// shortcut collide, and a collision query at a few interior states finds

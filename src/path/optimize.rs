@@ -75,7 +75,7 @@ fn perturb<R: Rng>(checker: &mut Checker<'_>, path: &[State], rng: &mut R) -> Ve
         return out;
     }
     if out.len() == 2 {
-        out.insert(1, space.interpolate(&path[0], &path[1], rng.random::<f64>()));
+        out.insert(1, super::unit(space.interpolate(&path[0], &path[1], rng.random::<f64>())));
     }
     let k = rng.random_range(1..out.len() - 1);
     let local = space.distance(&out[k - 1], &out[k]).min(space.distance(&out[k], &out[k + 1]));
@@ -90,6 +90,7 @@ fn perturb<R: Rng>(checker: &mut Checker<'_>, path: &[State], rng: &mut R) -> Ve
             moved.centre[i] = out[k].centre[i];
         }
     }
+    let moved = super::unit(moved);
     if space.in_bounds(&moved) && all_free(checker, &[out[k - 1], moved, out[k + 1]]) {
         out[k] = moved;
     }

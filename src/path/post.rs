@@ -6,8 +6,8 @@
 //! 2. twist removal from suffixes ([`untwist_suffixes`]), then whole,
 //!    translation-only, rotation-only and twist shortcuts
 //!    ([`partial_shortcuts`]), then drop redundant waypoints;
-//! 3. move the end again (the shortened path may now leave earlier), and
-//!    shortcut once more;
+//! 3. move the end and untwist again (the shortened path may now leave
+//!    earlier);
 //! 4. corner cutting ([`smooth`]);
 //! 5. a clearance margin, if asked ([`push_clearance`]);
 //! 6. anytime improvement within a budget, if asked ([`optimize`]).
@@ -112,21 +112,27 @@ pub fn post_process<R: Rng>(
         });
     };
     if path.len() >= 2 {
-        let rounds = [opts.shortcuts, opts.shortcuts / 2];
-        for shortcuts in rounds {
-            if opts.better_goal {
-                let (t0, q0) = (Instant::now(), queries(checker));
-                if let Some(p) = improve_goal(checker, goal, &path, GOAL_SAMPLES, rng, deadline) {
-                    path = p;
-                }
-                step("goal", checker, &path, t0, q0);
-            }
+        if opts.better_goal {
             let (t0, q0) = (Instant::now(), queries(checker));
-            path = untwist_suffixes(checker, goal, path, deadline);
-            path = partial_shortcuts(checker, path, shortcuts, rng, deadline);
-            path = remove_redundant(checker, path);
-            step("shortcut", checker, &path, t0, q0);
+            if let Some(p) = improve_goal(checker, goal, &path, GOAL_SAMPLES, rng, deadline) {
+                path = p;
+            }
+            step("goal", checker, &path, t0, q0);
         }
+        let (t0, q0) = (Instant::now(), queries(checker));
+        path = untwist_suffixes(checker, goal, path, deadline);
+        path = partial_shortcuts(checker, path, opts.shortcuts, rng, deadline);
+        path = remove_redundant(checker, path);
+        step("shortcut", checker, &path, t0, q0);
+        // The shortened path may leave earlier, or untwist further, now.
+        let (t0, q0) = (Instant::now(), queries(checker));
+        if opts.better_goal
+            && let Some(p) = improve_goal(checker, goal, &path, GOAL_SAMPLES, rng, deadline)
+        {
+            path = p;
+        }
+        path = untwist_suffixes(checker, goal, path, deadline);
+        step("goal", checker, &path, t0, q0);
         if opts.smooth {
             let (t0, q0) = (Instant::now(), queries(checker));
             path = smooth(checker, path, SMOOTH_PASSES, deadline);

@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use rand::Rng;
 
-use super::{all_free, metric_length};
+use super::{all_free, metric_length, unit};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use crate::goal::Goal;
@@ -86,8 +86,8 @@ fn pick<R: Rng>(
         std::mem::swap(&mut i, &mut j);
     }
     let (ti, tj) = (rng.random::<f64>(), rng.random::<f64>());
-    let a = space.interpolate(&path[i], &path[i + 1], ti);
-    let b = space.interpolate(&path[j], &path[j + 1], tj);
+    let a = unit(space.interpolate(&path[i], &path[i + 1], ti));
+    let b = unit(space.interpolate(&path[j], &path[j + 1], tj));
     Some((i, a, j, b))
 }
 
@@ -163,7 +163,7 @@ pub(super) fn straighten(space: &StateSpace, pts: &[State], kind: ShortcutKind) 
         done += space.distance(&w[0], &w[1]);
         let s = if total > 0.0 { done / total } else { 0.0 };
         let line = space.interpolate(&a, &b, s);
-        out.push(match kind {
+        out.push(unit(match kind {
             ShortcutKind::Translation(keep) => State {
                 centre: line.centre + (w[1].centre - line.centre) * keep,
                 ..w[1]
@@ -177,7 +177,7 @@ pub(super) fn straighten(space: &StateSpace, pts: &[State], kind: ShortcutKind) 
                 ..w[1]
             },
             _ => space.with_orientation_of(&w[1], &line),
-        });
+        }));
     }
     out.push(b);
     out
@@ -209,15 +209,19 @@ pub fn untwist_suffixes(
             let base = path[i].rotation;
             let mut suffix: Vec<State> = path[i..]
                 .iter()
-                .map(|s| State {
-                    rotation: base * swing(base.inverse() * s.rotation, axis),
-                    ..*s
+                .map(|s| {
+                    unit(State {
+                        rotation: base * swing(base.inverse() * s.rotation, axis),
+                        ..*s
+                    })
                 })
                 .collect();
             suffix[0] = path[i];
-            let end_ok = suffix
-                .last()
-                .is_some_and(|e| goal.is_satisfied(checker, e));
+            // A single-state goal's end never moves, even within tolerance.
+            let end_ok = goal.is_region()
+                && suffix
+                    .last()
+                    .is_some_and(|e| goal.is_satisfied(checker, e));
             if !end_ok {
                 // Keep the end as it is; the edge into it changes instead.
                 if let (Some(e), Some(&old)) = (suffix.last_mut(), path.last()) {

@@ -35,8 +35,8 @@ pub fn smooth(
             let (p, v, n) = (path[k - 1], path[k], path[k + 1]);
             let old = space.distance(&p, &v) + space.distance(&v, &n);
             let cut = CUTS.iter().find_map(|&h| {
-                let c1 = space.interpolate(&p, &v, 1.0 - h);
-                let c2 = space.interpolate(&v, &n, h);
+                let c1 = super::unit(space.interpolate(&p, &v, 1.0 - h));
+                let c2 = super::unit(space.interpolate(&v, &n, h));
                 let new = space.distance(&p, &c1)
                     + space.distance(&c1, &c2)
                     + space.distance(&c2, &n);
