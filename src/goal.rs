@@ -181,8 +181,8 @@ fn shortest_shift(
         return None;
     }
     let (mut lo, mut hi) = (0.0, room);
-    // 30 halvings: a billionth of the room, far below any goal tolerance.
-    for _ in 0..30 {
+    // 24 halvings: ~1e-7 of the room, far below any goal tolerance.
+    for _ in 0..24 {
         let mid = 0.5 * (lo + hi);
         if goal.is_satisfied(checker, &at(mid)) {
             hi = mid;

@@ -65,8 +65,8 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
         certificate: &cert,
     };
     if a.json {
-        let text = serde_json::to_string(&report)
-            .unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+        let text =
+            serde_json::to_string(&report).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
         let _ = writeln!(std::io::stdout(), "{text}");
     } else {
         let _ = std::io::stdout().write_all(text(&report).as_bytes());

@@ -78,7 +78,11 @@ pub fn improve_goal<R: Rng>(
         // Late points first: the last third of the path.
         let from = points.len() * 2 / 3 + rng.random_range(0..points.len().div_ceil(3));
         let (cost, edge, p) = points[from.min(points.len() - 1)];
-        let near = if k % 2 == 0 { p } else { space.with_orientation_of(&p, &start) };
+        let near = if k % 2 == 0 {
+            p
+        } else {
+            space.with_orientation_of(&p, &start)
+        };
         if let Some(g) = goal.sample(checker, rng as &mut dyn RngCore, Some(&near), 4) {
             candidates.push((cost + space.distance(&p, &g), edge, p, g));
         }
@@ -138,10 +142,13 @@ fn points_along(checker: &Checker<'_>, path: &[State]) -> Vec<(f64, usize, State
         };
         for k in 0..n {
             let t = k as f64 / n as f64;
-            out.push((done + d * t, e, super::unit(space.interpolate(&w[0], &w[1], t))));
+            out.push((
+                done + d * t,
+                e,
+                super::unit(space.interpolate(&w[0], &w[1], t)),
+            ));
         }
         done += d;
     }
     out
 }
-

@@ -188,7 +188,9 @@ mod tests {
         };
         assert_eq!(err("x,y,z\n"), "header x,y,z");
         assert_eq!(err("x,y,z,qx,qy,qz,qw\n\n"), "empty");
-        assert!(err("x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1\n0,0,0,0,0,1\n").starts_with("3: expected 7"));
+        assert!(
+            err("x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1\n0,0,0,0,0,1\n").starts_with("3: expected 7")
+        );
         assert!(err("x,y,z,qx,qy,qz,qw\n0,0,nan,0,0,0,1\n").starts_with("2: z: 'nan'"));
         assert!(err("x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1.1\n").contains("norm 1.1"));
         // Rounded quaternions are accepted and normalised.

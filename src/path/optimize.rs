@@ -75,10 +75,15 @@ fn perturb<R: Rng>(checker: &mut Checker<'_>, path: &[State], rng: &mut R) -> Ve
         return out;
     }
     if out.len() == 2 {
-        out.insert(1, super::unit(space.interpolate(&path[0], &path[1], rng.random::<f64>())));
+        out.insert(
+            1,
+            super::unit(space.interpolate(&path[0], &path[1], rng.random::<f64>())),
+        );
     }
     let k = rng.random_range(1..out.len() - 1);
-    let local = space.distance(&out[k - 1], &out[k]).min(space.distance(&out[k], &out[k + 1]));
+    let local = space
+        .distance(&out[k - 1], &out[k])
+        .min(space.distance(&out[k], &out[k + 1]));
     let size = 0.2 * local * rng.random::<f64>();
     let dir: Vector3<f64> = uniform_rotation(rng) * Vector3::x();
     let mut moved = State {

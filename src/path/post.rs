@@ -103,14 +103,15 @@ pub fn post_process<R: Rng>(
     let mut path = raw.to_vec();
     let mut clearance = None;
     let mut optimized = None;
-    let mut step = |name: &'static str, checker: &mut Checker<'_>, path: &[State], t0: Instant, q0: u64| {
-        steps.push(StepReport {
-            step: name,
-            quality: quality(space, path),
-            seconds: t0.elapsed().as_secs_f64(),
-            queries: queries(checker) - q0,
-        });
-    };
+    let mut step =
+        |name: &'static str, checker: &mut Checker<'_>, path: &[State], t0: Instant, q0: u64| {
+            steps.push(StepReport {
+                step: name,
+                quality: quality(space, path),
+                seconds: t0.elapsed().as_secs_f64(),
+                queries: queries(checker) - q0,
+            });
+        };
     if path.len() >= 2 {
         if opts.better_goal {
             let (t0, q0) = (Instant::now(), queries(checker));

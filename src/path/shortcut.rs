@@ -218,10 +218,8 @@ pub fn untwist_suffixes(
                 .collect();
             suffix[0] = path[i];
             // A single-state goal's end never moves, even within tolerance.
-            let end_ok = goal.is_region()
-                && suffix
-                    .last()
-                    .is_some_and(|e| goal.is_satisfied(checker, e));
+            let end_ok =
+                goal.is_region() && suffix.last().is_some_and(|e| goal.is_satisfied(checker, e));
             if !end_ok {
                 // Keep the end as it is; the edge into it changes instead.
                 if let (Some(e), Some(&old)) = (suffix.last_mut(), path.last()) {

@@ -37,11 +37,9 @@ pub fn smooth(
             let cut = CUTS.iter().find_map(|&h| {
                 let c1 = super::unit(space.interpolate(&p, &v, 1.0 - h));
                 let c2 = super::unit(space.interpolate(&v, &n, h));
-                let new = space.distance(&p, &c1)
-                    + space.distance(&c1, &c2)
-                    + space.distance(&c2, &n);
-                (old - new > MIN_GAIN * total
-                    && checker.check_edge(&c1, &c2) == EdgeCheck::Free)
+                let new =
+                    space.distance(&p, &c1) + space.distance(&c1, &c2) + space.distance(&c2, &n);
+                (old - new > MIN_GAIN * total && checker.check_edge(&c1, &c2) == EdgeCheck::Free)
                     .then_some((c1, c2))
             });
             if let Some((c1, c2)) = cut {

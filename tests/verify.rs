@@ -1,0 +1,170 @@
+//! `rrt-planner verify`: certifies path files as the planner certifies its
+//! edges. Exit 0: valid; 1: not valid (the message names the rows and the
+//! touching links); 2: bad input.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+
+const ROBOT: &str = "urdf/mainshaft.urdf";
+const WORLD: &str = "urdf/case.urdf";
+
+fn bin() -> Command {
+    Command::cargo_bin("rrt-planner").expect("binary builds")
+}
+
+fn verify(path: &std::path::Path) -> Command {
+    let mut c = bin();
+    c.args(["verify", "--robot", ROBOT, "--world", WORLD, "--path"])
+        .arg(path);
+    c
+}
+
+/// A path written by the planner, seed 1, default flags.
+fn planned(dir: &std::path::Path) -> std::path::PathBuf {
+    let file = dir.join("planned.csv");
+    bin()
+        .args([
+            "--robot", ROBOT, "--world", WORLD, "--seed", "1", "--quiet", "--path",
+        ])
+        .arg(&file)
+        .assert()
+        .success();
+    file
+}
+
+#[test]
+fn a_planned_path_is_valid() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = planned(dir.path());
+    let out = verify(&file)
+        .arg("--json")
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    assert_eq!(v["valid"], true);
+    assert_eq!(v["motions_certified"], true);
+    assert_eq!(v["starts_at_start"], true);
+    assert_eq!(v["ends_in_goal"], true);
+    assert!(v["collision"].is_null());
+    // The start's 0.5 mm gap bounds the smallest clearance from above.
+    let c = v["min_clearance_m"].as_f64().expect("number");
+    assert!(c > 1e-4 && c <= 0.0005 + 1e-9, "{c}");
+}
+
+#[test]
+fn a_path_through_the_case_wall_is_not_valid_and_names_the_links() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("wall.csv");
+    // From the start, lift 2 cm, then straight out sideways through the
+    // rear wall's opening: the output shaft hits the opening's side.
+    std::fs::write(
+        &file,
+        "x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1\n0,0,0.02,0,0,0,1\n0.6,0,0.02,0,0,0,1\n",
+    )
+    .expect("write");
+    verify(&file)
+        .assert()
+        .code(1)
+        .stdout(predicate::str::contains("NOT valid"))
+        .stderr(predicate::str::contains("rows 1-2 (lines 3-4) collides"))
+        .stderr(predicate::str::contains("mainshaft_output_1 touches"));
+    let out = verify(&file)
+        .arg("--json")
+        .assert()
+        .code(1)
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    assert_eq!(v["collision"]["from_row"], 1);
+    assert_eq!(v["collision"]["in_collision"], true);
+    assert!(
+        !v["collision"]["contacts"]
+            .as_array()
+            .expect("array")
+            .is_empty()
+    );
+}
+
+#[test]
+fn a_path_that_does_not_start_at_the_start_is_not_valid() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = planned(dir.path());
+    // Drop the first rows: the rest is certified and ends in the goal, but
+    // begins a few millimetres from the start.
+    let text = std::fs::read_to_string(&file).expect("read");
+    let mut lines: Vec<&str> = text.lines().collect();
+    lines.drain(1..6);
+    let moved = dir.path().join("moved.csv");
+    std::fs::write(&moved, lines.join("\n")).expect("write");
+    verify(&moved)
+        .assert()
+        .code(1)
+        .stdout(predicate::str::contains("row 0 is NOT the start"))
+        .stdout(predicate::str::contains("every motion certified"))
+        .stderr(predicate::str::contains("row 0 is not the start"));
+    // Against the start it does begin at, it is valid.
+    let first: Vec<f64> = lines[1]
+        .split(',')
+        .map(|v| v.parse().expect("number"))
+        .collect();
+    let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+        first[6], first[3], first[4], first[5],
+    ));
+    let (r, p, y) = q.euler_angles();
+    verify(&moved)
+        .arg(format!(
+            "--start={},{},{},{r},{p},{y}",
+            first[0], first[1], first[2]
+        ))
+        .assert()
+        .success();
+}
+
+#[test]
+fn bad_files_exit_2_naming_the_file_and_line() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let cases = [
+        ("header.csv", "x,y,z\n0,0,0\n", "line 1: expected header"),
+        (
+            "short.csv",
+            "x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1\n0,0,0,0,1\n",
+            "line 3: expected 7",
+        ),
+        (
+            "nan.csv",
+            "x,y,z,qx,qy,qz,qw\n0,0,NaN,0,0,0,1\n",
+            "line 2: z: 'NaN' is not a finite number",
+        ),
+        (
+            "norm.csv",
+            "x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,2\n",
+            "line 2: quaternion (qx,qy,qz,qw) has norm 2",
+        ),
+        (
+            "empty.csv",
+            "x,y,z,qx,qy,qz,qw\n",
+            "no rows after the header",
+        ),
+    ];
+    for (name, text, message) in cases {
+        let file = dir.path().join(name);
+        std::fs::write(&file, text).expect("write");
+        verify(&file)
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(name))
+            .stderr(predicate::str::contains(message));
+    }
+    verify(&dir.path().join("missing.csv"))
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("missing.csv: cannot read file"));
+    verify(&dir.path().join("x.csv"))
+        .args(["--goal", "1,2,3"])
+        .assert()
+        .code(2);
+}
