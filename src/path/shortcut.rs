@@ -264,3 +264,31 @@ pub fn remove_redundant(checker: &mut Checker<'_>, mut path: Vec<State>) -> Vec<
     }
     path
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+
+    #[test]
+    fn swing_and_twist_recompose_and_the_twist_keeps_the_axis() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for _ in 0..200 {
+            let q = crate::space::uniform_rotation(&mut rng);
+            for axis in 0..3 {
+                let s = swing(q, axis);
+                let twist = s.inverse() * q;
+                let mut e = Vector3::zeros();
+                e[axis] = 1.0;
+                // The twist turns about the axis only, so it leaves it be;
+                // swing and twist give back q.
+                assert!((twist * e - e).norm() < 1e-9);
+                assert!((s * twist).angle_to(&q) < 1e-9);
+                // The swing moves the axis where q moves it, by the least
+                // rotation that does (never more than q's own angle).
+                assert!((s * e - q * e).norm() < 1e-9);
+                assert!(s.angle() <= q.angle() + 1e-9);
+            }
+        }
+    }
+}
