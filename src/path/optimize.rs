@@ -9,7 +9,7 @@ use std::time::Instant;
 use nalgebra::Vector3;
 use rand::Rng;
 
-use super::{all_free, metric_length, partial_shortcuts, remove_redundant};
+use super::{all_free, metric_length, partial_shortcuts};
 use crate::goal::Goal;
 use crate::space::{State, uniform_rotation};
 use crate::validity::Checker;
@@ -48,7 +48,7 @@ pub fn optimize<R: Rng>(
         if let Some(g) = super::improve_goal(checker, goal, &cand, 4, rng, deadline) {
             cand = g;
         }
-        cand = remove_redundant(checker, cand);
+        cand = super::shortcut::remove_redundant_until(checker, cand, Some(deadline));
         let cost = metric_length(space, &cand);
         if cost < best_cost * (1.0 - 1e-9) {
             best = cand;

@@ -21,7 +21,7 @@ use rand::Rng;
 
 use super::{
     ClearanceReport, OptimizeReport, PathQuality, improve_goal, optimize, partial_shortcuts,
-    push_clearance, quality, remove_redundant, smooth, untwist_suffixes,
+    push_clearance, quality, smooth, untwist_suffixes,
 };
 use crate::problem::Problem;
 use crate::space::State;
@@ -123,7 +123,7 @@ pub fn post_process<R: Rng>(
         let (t0, q0) = (Instant::now(), queries(checker));
         path = untwist_suffixes(checker, goal, path, deadline);
         path = partial_shortcuts(checker, path, opts.shortcuts, rng, deadline);
-        path = remove_redundant(checker, path);
+        path = super::shortcut::remove_redundant_until(checker, path, Some(deadline));
         step("shortcut", checker, &path, t0, q0);
         // The shortened path may leave earlier, or untwist further, now.
         let (t0, q0) = (Instant::now(), queries(checker));

@@ -253,9 +253,18 @@ fn swing(q: UnitQuaternion<f64>, axis: usize) -> UnitQuaternion<f64> {
 }
 
 /// Drops waypoints whose neighbours are joined by a `Free` edge.
-pub fn remove_redundant(checker: &mut Checker<'_>, mut path: Vec<State>) -> Vec<State> {
+pub fn remove_redundant(checker: &mut Checker<'_>, path: Vec<State>) -> Vec<State> {
+    remove_redundant_until(checker, path, None)
+}
+
+/// [`remove_redundant`], stopping at `deadline` if given.
+pub(super) fn remove_redundant_until(
+    checker: &mut Checker<'_>,
+    mut path: Vec<State>,
+    deadline: Option<Instant>,
+) -> Vec<State> {
     let mut i = 0;
-    while i + 2 < path.len() {
+    while i + 2 < path.len() && deadline.is_none_or(|d| Instant::now() < d) {
         if checker.check_edge(&path[i], &path[i + 2]) == EdgeCheck::Free {
             path.remove(i + 1);
         } else {
