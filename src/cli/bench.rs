@@ -26,6 +26,7 @@ struct Run {
     queries: u64,
     length_m: f64,
     rotation_rad: f64,
+    max_rotation_rad: f64,
 }
 
 fn goal_name(g: &GoalChoice) -> String {
@@ -148,10 +149,10 @@ fn bench_problem(
 }
 
 fn record(s: &Setup<'_>, sol: &Solution, problem: &str, planner: &str, goal: String) -> Run {
-    let length = sol
+    let q = sol
         .simplified
         .as_ref()
-        .map(|p| path::length(&s.problem().space, p));
+        .map(|p| path::quality(&s.problem().space, p));
     Run {
         problem: problem.to_string(),
         planner: planner.to_string(),
@@ -163,8 +164,9 @@ fn record(s: &Setup<'_>, sol: &Solution, problem: &str, planner: &str, goal: Str
         post_s: sol.post_seconds,
         total_s: sol.total_seconds,
         queries: sol.stats().queries.total() + sol.post_queries.total(),
-        length_m: length.map_or(f64::NAN, |l| l.centre_m),
-        rotation_rad: length.map_or(f64::NAN, |l| l.rotation_rad),
+        length_m: q.map_or(f64::NAN, |l| l.centre_m),
+        rotation_rad: q.map_or(f64::NAN, |l| l.rotation_rad),
+        max_rotation_rad: q.map_or(f64::NAN, |l| l.max_rotation_rad),
     }
 }
 
@@ -184,7 +186,7 @@ fn sorted(v: impl Iterator<Item = f64>) -> Vec<f64> {
 
 fn print_table(runs: &[Run], rows: &[Row]) {
     println!(
-        "{:<16} {:<12} {:<40} {:>7} {:>8} {:>10} {:>9} {:>10} {:>9} {:>12} {:>9} {:>8}",
+        "{:<16} {:<12} {:<40} {:>7} {:>8} {:>10} {:>9} {:>10} {:>9} {:>12} {:>9} {:>8} {:>8}",
         "problem",
         "planner",
         "goal",
@@ -196,7 +198,8 @@ fn print_table(runs: &[Run], rows: &[Row]) {
         "post ms",
         "queries/run",
         "length m",
-        "turn rad"
+        "turn rad",
+        "max turn"
     );
     for (problem, goal, p) in rows {
         {
@@ -212,8 +215,9 @@ fn print_table(runs: &[Run], rows: &[Row]) {
             let solved: Vec<&&Run> = rs.iter().filter(|r| r.solved).collect();
             let length = sorted(solved.iter().map(|r| r.length_m));
             let turn = sorted(solved.iter().map(|r| r.rotation_rad));
+            let max_turn = sorted(solved.iter().map(|r| r.max_rotation_rad));
             println!(
-                "{:<16} {:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>12.0} {:>9.3} {:>8.3}",
+                "{:<16} {:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>12.0} {:>9.3} {:>8.3} {:>8.3}",
                 problem,
                 p,
                 goal,
@@ -226,7 +230,8 @@ fn print_table(runs: &[Run], rows: &[Row]) {
                 quantile(&post, 0.5),
                 quantile(&queries, 0.5),
                 quantile(&length, 0.5),
-                quantile(&turn, 0.5)
+                quantile(&turn, 0.5),
+                quantile(&max_turn, 0.5)
             );
         }
     }
@@ -234,11 +239,11 @@ fn print_table(runs: &[Run], rows: &[Row]) {
 
 fn to_csv(runs: &[Run]) -> String {
     let mut s = String::from(
-        "problem,planner,goal,seed,solved,verified,planning_s,post_s,total_s,queries,length_m,rotation_rad\n",
+        "problem,planner,goal,seed,solved,verified,planning_s,post_s,total_s,queries,length_m,rotation_rad,max_rotation_rad\n",
     );
     for r in runs {
         s += &format!(
-            "\"{}\",{},\"{}\",{},{},{},{},{},{},{},{},{}\n",
+            "\"{}\",{},\"{}\",{},{},{},{},{},{},{},{},{},{}\n",
             r.problem,
             r.planner,
             r.goal,
@@ -250,7 +255,8 @@ fn to_csv(runs: &[Run]) -> String {
             r.total_s,
             r.queries,
             r.length_m,
-            r.rotation_rad
+            r.rotation_rad,
+            r.max_rotation_rad
         );
     }
     s

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use rrt_planner::path::{self, PathLength};
+use rrt_planner::path::{self, PathQuality, Processed};
 use rrt_planner::planner::{Outcome, Stats};
 use rrt_planner::setup::Setup;
 use rrt_planner::validity::QueryCounts;
@@ -45,6 +45,8 @@ struct Report {
     post_queries: QueryCounts,
     raw: Option<PathSummary>,
     simplified: Option<PathSummary>,
+    /// What each post-processing step did.
+    post: Option<Processed>,
     verified: bool,
     min_clearance_m: Option<f64>,
     /// Spacing (point displacement) of the states the clearance was taken at.
@@ -60,7 +62,7 @@ struct Report {
 #[derive(Debug, Serialize)]
 struct PathSummary {
     waypoints: usize,
-    length: PathLength,
+    quality: PathQuality,
 }
 
 fn model_summary(
@@ -243,6 +245,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         post_queries: solution.post_queries,
         raw: None,
         simplified: None,
+        post: None,
         verified: solution.verified,
         min_clearance_m: solution.min_clearance,
         clearance_sampling_m: setup.path_resolution(),
@@ -276,13 +279,14 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     };
     report.raw = Some(PathSummary {
         waypoints: raw.len(),
-        length: path::length(&problem.space, raw),
+        quality: path::quality(&problem.space, raw),
     });
-    if !a.search.no_simplify {
+    if let Some(p) = &solution.processed {
         report.simplified = Some(PathSummary {
             waypoints: simplified.len(),
-            length: path::length(&problem.space, simplified),
+            quality: path::quality(&problem.space, simplified),
         });
+        report.post = Some(p.clone());
     }
     if !report.verified {
         if let (Some(file), true) = (&a.path, a.write_unverified) {
@@ -338,7 +342,7 @@ fn report_title(r: &Report) -> String {
         .simplified
         .as_ref()
         .or(r.raw.as_ref())
-        .map(|p| p.length.centre_m)
+        .map(|p| p.quality.centre_m)
         .unwrap_or(0.0);
     format!("{}, seed {}, path {:.3} m", r.planner, r.seed, len)
 }
@@ -402,15 +406,42 @@ fn print_report(r: &Report, json: bool) {
     );
     let p = |p: &PathSummary| {
         format!(
-            "{} waypoints, centre {:.4} m, rotation {:.4} rad",
-            p.waypoints, p.length.centre_m, p.length.rotation_rad
+            "{} waypoints, centre {:.4} m, rotation {:.4} rad (largest turn {:.4} rad)",
+            p.waypoints, p.quality.centre_m, p.quality.rotation_rad, p.quality.max_rotation_rad
         )
     };
     if let Some(raw) = &r.raw {
         s += &format!("path raw    {}\n", p(raw));
     }
     if let Some(simple) = &r.simplified {
-        s += &format!("simplified  {}\n", p(simple));
+        s += &format!("final       {}\n", p(simple));
+    }
+    if let Some(post) = &r.post {
+        s += &format!(
+            "post        {:.1} ms{}\n",
+            r.post_time_s * 1e3,
+            if post.out_of_time {
+                ", cut short by --time-limit"
+            } else {
+                ""
+            }
+        );
+        if let Some(o) = &post.optimize {
+            s += &format!(
+                "optimize    cost {:.4} -> {:.4} m ({} of {} rounds improved)\n",
+                o.cost_before, o.cost_after, o.improved, o.rounds
+            );
+        }
+        if let Some(c) = &post.clearance {
+            s += &format!(
+                "clearance   target {:.4} mm: smallest waypoint {:.4} -> {:.4} mm; {} waypoints and {} edges still below\n",
+                c.target_m * 1e3,
+                c.before_m * 1e3,
+                c.after_m * 1e3,
+                c.waypoints_below.len(),
+                c.edges_below.len()
+            );
+        }
     }
     if r.solved {
         s += &format!(

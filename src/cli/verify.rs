@@ -1,0 +1,185 @@
+//! `verify`: certify any path file against a robot and a world, as the
+//! planner certifies its own edges. Exit 0: valid; 1: not valid; 2: bad
+//! input.
+
+use std::io::Write;
+
+use serde::Serialize;
+
+use rrt_planner::path::{self, Certificate};
+use rrt_planner::setup::{Edges, GoalChoice, Options, Setup};
+
+use super::CliError;
+use super::args::{GoalArg, VerifyArgs};
+use super::setup;
+
+#[derive(Debug, Serialize)]
+struct Report<'a> {
+    path_file: String,
+    edges: String,
+    goal: String,
+    valid: bool,
+    #[serde(flatten)]
+    certificate: &'a Certificate,
+}
+
+pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
+    let models = setup::load(&a.model.robot, &a.model.world, &a.model.joints)?;
+    let goal = match a.goal {
+        None | Some(GoalArg::Extracted) => GoalChoice::Extracted {
+            margin: a.goal_margin,
+        },
+        Some(GoalArg::Pose(p)) => GoalChoice::Pose {
+            pose: p.isometry(),
+            position: a.goal_tolerance.map(|t| t.0),
+            angle: a.goal_tolerance.and_then(|t| t.1),
+        },
+    };
+    if a.goal_margin.is_some() && matches!(goal, GoalChoice::Pose { .. }) {
+        return Err(CliError::Input(
+            "--goal-margin applies to --goal extracted, not to a goal pose".into(),
+        ));
+    }
+    if a.goal_tolerance.is_some() && matches!(goal, GoalChoice::Extracted { .. }) {
+        return Err(CliError::Input(
+            "--goal-tolerance applies to a goal pose, not to --goal extracted".into(),
+        ));
+    }
+    let options = Options {
+        start: a.start.map(|p| p.isometry()).unwrap_or_default(),
+        goal,
+        bounds: a.bounds,
+        dof: a.dof,
+        edges: Edges::Certified { floor: a.floor },
+        ..Options::default()
+    };
+    let s = Setup::new(&models, options).map_err(CliError::from_setup)?;
+    let problem = s.problem();
+    let states = path::read_csv(&a.path, &problem.space)?;
+    let mut checker = s.checker();
+    // The start and the goal are checked when they are given.
+    let cert = path::certify(
+        &mut checker,
+        &states,
+        a.start.map(|_| &problem.start),
+        a.goal.map(|_| &*problem.goal),
+    );
+    let edges = s.edges();
+    let file = a.path.display().to_string();
+    let report = Report {
+        path_file: file.clone(),
+        edges,
+        goal: problem.goal.describe(),
+        valid: cert.is_valid(),
+        certificate: &cert,
+    };
+    if a.json {
+        let text =
+            serde_json::to_string(&report).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"));
+        let _ = writeln!(std::io::stdout(), "{text}");
+    } else {
+        let _ = std::io::stdout().write_all(text(&report).as_bytes());
+    }
+    if cert.is_valid() {
+        Ok(())
+    } else {
+        Err(CliError::Failed(format!(
+            "{file}: not a valid path: {}",
+            problems(&cert).join("; ")
+        )))
+    }
+}
+
+/// Row `i` of the data (0-based) is on line `i + 2` of the file.
+fn rows(from: usize, to: usize) -> String {
+    if from == to {
+        format!("row {from} (line {})", from + 2)
+    } else {
+        format!("rows {from}-{to} (lines {}-{})", from + 2, to + 2)
+    }
+}
+
+fn problems(c: &Certificate) -> Vec<String> {
+    let mut out = Vec::new();
+    if let Some(r) = c.out_of_bounds_row {
+        out.push(format!("{} has its centre outside the bounds", rows(r, r)));
+    }
+    if let Some(col) = &c.collision {
+        out.push(if col.in_collision {
+            let touching = col
+                .contacts
+                .iter()
+                .map(|(p, w)| format!("{p} touches {w}"))
+                .collect::<Vec<_>>()
+                .join(", ");
+            format!(
+                "the motion of {} collides at {:.1}% of the way: {}",
+                rows(col.from_row, col.to_row),
+                col.fraction * 100.0,
+                if touching.is_empty() {
+                    "touches the world".into()
+                } else {
+                    touching
+                }
+            )
+        } else {
+            format!(
+                "the motion of {} comes closer than the checker's floor at {:.1}% of the way (not proven free)",
+                rows(col.from_row, col.to_row),
+                col.fraction * 100.0
+            )
+        });
+    }
+    if c.starts_at_start == Some(false) {
+        out.push("row 0 is not the start".into());
+    }
+    if c.ends_in_goal == Some(false) {
+        out.push(format!(
+            "the last row, {}, is not in the goal",
+            rows(c.rows - 1, c.rows - 1)
+        ));
+    }
+    out
+}
+
+fn text(r: &Report<'_>) -> String {
+    let c = r.certificate;
+    let mut s = format!("path        {}: {} rows\n", r.path_file, c.rows);
+    s += &format!(
+        "motions     {}, edges {}\n",
+        if c.motions_certified {
+            "every motion certified"
+        } else {
+            "NOT certified"
+        },
+        r.edges
+    );
+    if c.min_clearance_m.is_finite() {
+        s += &format!(
+            "clearance   smallest {:.4} mm, at {}\n",
+            c.min_clearance_m.max(0.0) * 1e3,
+            rows(c.min_clearance_row, c.min_clearance_row)
+        );
+    }
+    if let Some(at) = c.starts_at_start {
+        s += &format!(
+            "start       row 0 {} the start\n",
+            if at { "is" } else { "is NOT" }
+        );
+    }
+    if let Some(inside) = c.ends_in_goal {
+        s += &format!(
+            "goal        the last row {} in the goal, {}\n",
+            if inside { "is" } else { "is NOT" },
+            r.goal
+        );
+    }
+    for p in problems(c) {
+        s += &format!("problem     {p}\n");
+    }
+    s += &format!(
+        "verdict     {}\n",
+        if r.valid { "valid" } else { "NOT valid" }
+    );
+    s
+}
