@@ -195,7 +195,7 @@ fn plan_summarises_and_writes_a_csv_path() {
         "seed 3",
         "rrt-connect",
         "queries",
-        "simplified",
+        "final",
         "clearance",
         "path.csv",
     ] {
