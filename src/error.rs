@@ -118,8 +118,32 @@ pub enum ModelError {
         link: String,
         filename: String,
     },
+    #[error("{path}: link '{link}' has mesh collision geometry '{filename}' that cannot be used: {defect}", path = .path.display())]
+    InvalidMesh {
+        path: PathBuf,
+        link: String,
+        filename: String,
+        defect: MeshDefect,
+    },
     #[error("{path}: the robot has no collision geometry", path = .path.display())]
     NoCollisionGeometry { path: PathBuf },
+}
+
+/// What makes a triangle mesh unusable for collision checking.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum MeshDefect {
+    #[error("it has no triangles")]
+    NoTriangles,
+    #[error("vertex {index} is not finite")]
+    NonFiniteVertex { index: usize },
+    #[error("triangle {triangle} refers to vertex {index}, but there are only {vertices}")]
+    IndexOutOfRange {
+        triangle: usize,
+        index: u32,
+        vertices: usize,
+    },
+    #[error("the collision library rejected it: {0}")]
+    Rejected(String),
 }
 
 fn known_joints(known: &[String]) -> String {

@@ -18,6 +18,11 @@ pub enum Geometry {
     Sphere {
         radius: f64,
     },
+    /// Axis along local z, centred on the origin; `length` excludes the caps.
+    Capsule {
+        radius: f64,
+        length: f64,
+    },
     /// Kept as a reference only: kinematics work, collision shapes do not yet.
     Mesh {
         filename: String,

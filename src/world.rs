@@ -9,7 +9,8 @@ use parry3d_f64::math::Pose;
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::collision::{
-    QueryScratch, RigidPart, ScratchParts, WarmStart, aabb_distance, distance_capped, intersects,
+    MeshSource, QueryScratch, RigidPart, ScratchParts, Shape, WarmStart, aabb_distance,
+    distance_capped, intersects,
 };
 use crate::error::LoadError;
 use crate::math::aabb_from_parry;
@@ -19,11 +20,12 @@ use crate::robot::RigidBodyTree;
 /// AABB pre-filter is faster (measured on the 26-shape SM-465 case).
 pub const BVH_MIN_SHAPES: usize = 64;
 
-/// One world shape, placed.
+/// One world shape, placed. A mesh is one shape here, with its own BVH
+/// inside.
 #[derive(Debug, Clone)]
 pub struct WorldShape {
     pub link: String,
-    pub primitive: crate::collision::Primitive,
+    pub shape: Shape,
     pub pose: Pose,
     pub aabb: Aabb,
 }
@@ -56,17 +58,32 @@ impl World {
         Self::from_tree(tree)
     }
 
-    /// The world at its home configuration with its root at the origin.
+    /// The world of a primitive-only tree at its home configuration with
+    /// its root at the origin; a mesh is an error naming the link and file.
     pub fn from_tree(tree: RigidBodyTree) -> Result<Self, LoadError> {
         let part = RigidPart::new(&tree, &tree.home())?;
+        Ok(Self::from_part(tree, &part))
+    }
+
+    /// The world at its home configuration, the triangles of each mesh
+    /// element coming from `meshes` (see [`RigidPart::with_meshes`]).
+    pub fn from_tree_with_meshes(
+        tree: RigidBodyTree,
+        meshes: &mut MeshSource<'_>,
+    ) -> Result<Self, LoadError> {
+        let part = RigidPart::with_meshes(&tree, &tree.home(), meshes)?;
+        Ok(Self::from_part(tree, &part))
+    }
+
+    fn from_part(tree: RigidBodyTree, part: &RigidPart) -> Self {
         let shapes: Vec<WorldShape> = part
             .shapes()
             .iter()
             .map(|s| WorldShape {
                 link: s.link.clone(),
-                primitive: s.primitive,
+                shape: s.shape.clone(),
                 pose: s.pose,
-                aabb: s.primitive.aabb(&s.pose),
+                aabb: s.shape.aabb(&s.pose),
             })
             .collect();
         let mut aabb = shapes[0].aabb;
@@ -80,12 +97,12 @@ impl World {
         } else {
             BroadPhase::Flat
         };
-        Ok(World {
+        World {
             tree,
             shapes,
             aabb,
             broad,
-        })
+        }
     }
 
     pub fn tree(&self) -> &RigidBodyTree {
@@ -137,13 +154,7 @@ impl World {
             aabbs[i].intersects(&self.aabb)
                 && self.any_candidate(&aabbs[i], |j| {
                     let w = &self.shapes[j];
-                    intersects(
-                        &shapes[i].primitive,
-                        &poses[i],
-                        &w.primitive,
-                        &w.pose,
-                        simplex,
-                    )
+                    intersects(&shapes[i].shape, &poses[i], &w.shape, &w.pose, simplex)
                 })
         })
     }
@@ -218,9 +229,9 @@ impl World {
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
             distance_capped(
-                &shapes[i].primitive,
+                &shapes[i].shape,
                 &poses[i],
-                &w.primitive,
+                &w.shape,
                 &w.pose,
                 best,
                 simplex,
@@ -260,7 +271,7 @@ impl World {
         let mut out = Vec::new();
         for (i, s) in part.shapes().iter().enumerate() {
             for w in &self.shapes {
-                if intersects(&s.primitive, &poses[i], &w.primitive, &w.pose, simplex) {
+                if intersects(&s.shape, &poses[i], &w.shape, &w.pose, simplex) {
                     out.push((s.link.clone(), w.link.clone()));
                 }
             }

@@ -148,9 +148,9 @@ fn a_large_world_uses_the_bvh_and_agrees_with_every_pair() {
             for w in world.shapes() {
                 let mut warm = rrt_planner::collision::WarmStart::default();
                 brute = brute.min(distance_capped(
-                    &r.primitive,
+                    &r.shape,
                     &(b * r.pose),
-                    &w.primitive,
+                    &w.shape,
                     &w.pose,
                     1.0,
                     &mut simplex,

@@ -6,7 +6,6 @@ use std::path::Path;
 use indicatif::{ProgressBar, ProgressStyle};
 use nalgebra::{Isometry3, Point3};
 
-use crate::collision::Primitive;
 use crate::planner::Outcome;
 use crate::problem::Problem;
 use crate::robot::RigidBodyTree;
@@ -41,7 +40,7 @@ fn shapes(tree: &RigidBodyTree, q: &[f64]) -> Vec<SceneShape> {
     }
     tree.collisions()
         .iter()
-        .filter(|s| Primitive::from_geometry(&s.geometry).is_some())
+        .filter(|s| !matches!(s.geometry, crate::geometry::Geometry::Mesh { .. }))
         .map(|s| SceneShape {
             link: tree.bodies()[s.body].name.clone(),
             geometry: s.geometry.clone(),

@@ -71,6 +71,9 @@ pub(crate) fn tessellate(shape: &SceneShape, detail: Detail) -> Result<Vec<Face>
         Geometry::Box { size } => box_faces(size),
         Geometry::Cylinder { radius, length } => cylinder_faces(*radius, *length, detail.segments),
         Geometry::Sphere { radius } => sphere_faces(*radius, detail.segments, detail.rings),
+        Geometry::Capsule { radius, length } => {
+            capsule_faces(*radius, *length, detail.segments, detail.rings)
+        }
         Geometry::Mesh { filename, .. } => {
             return Err(VizError::MeshUnsupported {
                 link: shape.link.clone(),
@@ -155,6 +158,23 @@ fn cylinder_faces(radius: f64, length: f64, segments: usize) -> Vec<Face> {
         .map(|k| Point3::from(radial(angle(k)) * r - Vector3::z() * hz))
         .collect();
     faces.push(flat(bottom, -Vector3::z(), true));
+    faces
+}
+
+/// A sphere (even ring count, so one ring is the equator) whose two halves
+/// are pulled apart along z: the bands across the equator become the side.
+fn capsule_faces(radius: f64, length: f64, segments: usize, rings: usize) -> Vec<Face> {
+    let hz = length.abs() / 2.0;
+    let mut faces = sphere_faces(radius, segments, rings.max(2).next_multiple_of(2));
+    for f in &mut faces {
+        for v in &mut f.verts {
+            v.z += if v.z >= -1e-12 * radius.abs() {
+                hz
+            } else {
+                -hz
+            };
+        }
+    }
     faces
 }
 
@@ -331,6 +351,7 @@ pub(crate) fn robot_radius(scene: &Scene) -> f64 {
             Geometry::Box { size } => size.norm() / 2.0,
             Geometry::Cylinder { radius, length } => radius.hypot(length / 2.0),
             Geometry::Sphere { radius } => radius.abs(),
+            Geometry::Capsule { radius, length } => radius.abs() + length.abs() / 2.0,
             Geometry::Mesh { .. } => 0.0,
         };
         let d = (shape.pose.translation.vector - scene.robot_centre.coords).norm();

@@ -1,0 +1,234 @@
+//! Convex primitives and the GJK routines every exact query ends in: a pair
+//! of convex shapes (a primitive or one mesh triangle on each side).
+
+use nalgebra::Isometry3;
+use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::details::intersection_test_support_map_support_map_with_params;
+use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
+use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SupportMap};
+
+use super::WarmStart;
+use crate::geometry::Geometry;
+
+/// A convex primitive as parry holds it. `Copy`, and matched in a closed
+/// enum so every GJK call is monomorphised (no `dyn SupportMap`).
+#[derive(Debug, Clone, Copy)]
+pub enum Convex {
+    Cuboid(Cuboid),
+    /// Parry cylinders run along local y; the URDF-z to parry-y turn lives in
+    /// the shape's pose (see [`Convex::from_geometry`]).
+    Cylinder(Cylinder),
+    Ball(Ball),
+    /// Along local z, as URDF capsules are (no pose correction).
+    Capsule(Capsule),
+}
+
+/// Expands `$body` once per concrete shape type.
+macro_rules! with_one {
+    ($a:expr, |$g:ident| $body:expr) => {
+        match $a {
+            Convex::Cuboid($g) => $body,
+            Convex::Cylinder($g) => $body,
+            Convex::Ball($g) => $body,
+            Convex::Capsule($g) => $body,
+        }
+    };
+}
+pub(crate) use with_one;
+
+/// Expands `$body` once per pair of concrete shape types.
+macro_rules! with_pair {
+    ($a:expr, $b:expr, |$g1:ident, $g2:ident| $body:expr) => {
+        with_one!($a, |$g1| with_one!($b, |$g2| $body))
+    };
+}
+
+impl Convex {
+    /// The parry shape for a URDF geometry, and the pose correction to
+    /// compose after the URDF shape pose. `None` for meshes.
+    pub fn from_geometry(g: &Geometry) -> Option<(Convex, Isometry3<f64>)> {
+        let plain = |c| Some((c, Isometry3::identity()));
+        match g {
+            Geometry::Box { size } => plain(Convex::Cuboid(Cuboid::new(Vector::new(
+                size.x / 2.0,
+                size.y / 2.0,
+                size.z / 2.0,
+            )))),
+            Geometry::Cylinder { radius, length } => Some((
+                Convex::Cylinder(Cylinder::new(length / 2.0, *radius)),
+                // Rx(+90°) maps parry's y axis onto URDF's z axis.
+                Isometry3::rotation(nalgebra::Vector3::x() * std::f64::consts::FRAC_PI_2),
+            )),
+            Geometry::Sphere { radius } => plain(Convex::Ball(Ball::new(*radius))),
+            Geometry::Capsule { radius, length } => {
+                plain(Convex::Capsule(Capsule::new_z(length / 2.0, *radius)))
+            }
+            Geometry::Mesh { .. } => None,
+        }
+    }
+
+    pub fn aabb(&self, pose: &Pose) -> Aabb {
+        match self {
+            Convex::Cuboid(s) => s.aabb(pose),
+            // Exact and closed-form: along each world axis k the cylinder
+            // reaches h·|a_k| + r·sqrt(1 − a_k²) from its centre. (Parry's
+            // version goes through six support-point queries.)
+            Convex::Cylinder(s) => {
+                let a = pose.rotation * Vector::Y;
+                let reach =
+                    |ak: f64| s.half_height * ak.abs() + s.radius * (1.0 - ak * ak).max(0.0).sqrt();
+                let half = Vector::new(reach(a.x), reach(a.y), reach(a.z));
+                Aabb::new(pose.translation - half, pose.translation + half)
+            }
+            Convex::Ball(s) => s.aabb(pose),
+            Convex::Capsule(s) => s.aabb(pose),
+        }
+    }
+
+    /// Upper bound of |x − c| over the placed shape: its bounding sphere
+    /// about its own centre, plus the centre offset.
+    pub fn reach_from(&self, pose: &Pose, c: Vector) -> f64 {
+        let own = match self {
+            Convex::Cuboid(s) => s.half_extents.length(),
+            Convex::Cylinder(s) => s.radius.hypot(s.half_height),
+            Convex::Ball(s) => s.radius,
+            Convex::Capsule(s) => s.half_height() + s.radius,
+        };
+        (pose.translation - c).length() + own
+    }
+}
+
+/// Do two placed primitives overlap (touching counts)?
+pub fn intersects(
+    a: &Convex,
+    pa: &Pose,
+    b: &Convex,
+    pb: &Pose,
+    simplex: &mut VoronoiSimplex,
+) -> bool {
+    let pos12 = pa.inv_mul(pb);
+    with_pair!(a, b, |g1, g2| support_maps_intersect(
+        &pos12, g1, g2, simplex
+    ))
+}
+
+/// A lower bound on the distance between two placed primitives (tight to
+/// f64 rounding when GJK converges): 0 when they touch or overlap, and `cap`
+/// whenever the distance is at least `cap` (GJK stops early).
+pub fn distance_capped(
+    a: &Convex,
+    pa: &Pose,
+    b: &Convex,
+    pb: &Pose,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> f64 {
+    let pos12 = pa.inv_mul(pb);
+    with_pair!(a, b, |g1, g2| support_maps_distance(
+        &pos12, g1, g2, cap, simplex, warm
+    ))
+}
+
+/// GJK intersection test of `g1` (at the identity) and `g2` at `pos12`.
+#[inline]
+pub(crate) fn support_maps_intersect<G1: SupportMap, G2: SupportMap>(
+    pos12: &Pose,
+    g1: &G1,
+    g2: &G2,
+    simplex: &mut VoronoiSimplex,
+) -> bool {
+    let dir = initial_dir(pos12);
+    simplex.reset(CsoPoint::from_shapes(pos12, g1, g2, dir));
+    intersection_test_support_map_support_map_with_params(pos12, g1, g2, simplex, Some(dir)).0
+}
+
+/// [`distance_capped`] for any two convex support maps, `g1` at the
+/// identity and `g2` at `pos12`; `warm` is this pair's cache.
+#[inline]
+pub(crate) fn support_maps_distance<G1: SupportMap, G2: SupportMap>(
+    pos12: &Pose,
+    g1: &G1,
+    g2: &G2,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> f64 {
+    let WarmStart { axis, last, .. } = warm;
+    // Along any unit axis n, the support points of the two shapes give a
+    // proven lower bound (the separating-axis gap) and an upper bound (their
+    // distance: both are points of the shapes).
+    let probe = |n: Vector| {
+        let (s1, s2) = (g1.local_support_point(n), g2.support_point(pos12, -n));
+        (n.dot(s2) - n.dot(s1), (s2 - s1).length())
+    };
+    // The axis that separated this pair at the previous query usually still
+    // brackets the distance tightly after the small moves along an edge;
+    // then GJK is not needed at all.
+    if *axis != Vector::ZERO {
+        let (lower, upper) = probe(*axis);
+        if lower >= cap {
+            return cap;
+        }
+        // Accepted when the bracket is tight, or, away from contact, when
+        // the bound has not dropped since this pair's last answer. Both are
+        // proven bounds; a loose one only shortens steps, which near contact
+        // could stall an edge, hence GJK there.
+        let slack = 1.0 - WARM_AXIS_SLACK;
+        if lower > 0.0 && (lower >= upper * slack || (lower >= WARM_FAR && lower >= *last * slack))
+        {
+            *last = lower;
+            return lower;
+        }
+    }
+    let start = if *axis != Vector::ZERO {
+        *axis
+    } else {
+        initial_dir(pos12)
+    };
+    simplex.reset(CsoPoint::from_shapes(pos12, g1, g2, start));
+    match gjk::closest_points(pos12, g1, g2, cap, true, simplex) {
+        GJKResult::Intersection => 0.0,
+        // GJK's witness distance is an upper bound, and parry returns it
+        // unconverged when GJK stalls (up to 1.2 % high in f64 on
+        // near-parallel cylinder faces; millimetres in f32, which is why
+        // queries run in f64). The separating-axis bound along GJK's axis,
+        // or along the witness direction, is a proven lower bound and, in
+        // f64, tight to ~1e-7 m in those cases.
+        GJKResult::ClosestPoints(p1, p2, dir) => {
+            let upper = (p2 - p1).length();
+            let (mut lower, _) = probe(dir);
+            *axis = dir;
+            if let Some(n) = (p2 - p1).try_normalize() {
+                let (l, _) = probe(n);
+                if l > lower {
+                    (lower, *axis) = (l, n);
+                }
+            }
+            *last = lower.clamp(0.0, upper);
+            lower.clamp(0.0, upper).min(cap)
+        }
+        GJKResult::Proximity(dir) | GJKResult::NoIntersection(dir) => {
+            *axis = dir;
+            *last = f64::INFINITY;
+            cap
+        }
+    }
+}
+
+/// Below this gap (metres) a cached axis is used only when its bracket is
+/// tight.
+const WARM_FAR: f64 = 1e-3;
+
+/// How far below the upper bound a cached axis's lower bound may be and
+/// still be used without GJK (a relative loss of step length, never of
+/// safety).
+const WARM_AXIS_SLACK: f64 = 0.02;
+
+/// The CSO (A − B) point nearest the origin is its support point along the
+/// direction from A to B, so start GJK there.
+fn initial_dir(pos12: &Pose) -> Vector {
+    let d = pos12.translation;
+    d.try_normalize().unwrap_or(Vector::X)
+}

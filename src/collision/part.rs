@@ -1,0 +1,170 @@
+//! The robot as one rigid part: its collision shapes at a fixed joint
+//! configuration, relative to the root link.
+
+use std::collections::HashMap;
+use std::sync::Arc;
+
+use nalgebra::{Isometry3, Point3};
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::math::Pose;
+
+use super::{Convex, MeshShape, QueryScratch, Shape};
+use crate::error::ModelError;
+use crate::geometry::Geometry;
+use crate::math::{aabb_from_parry, to_parry};
+use crate::mesh::TriangleMesh;
+use crate::robot::{RigidBodyTree, ShapeSpec};
+
+/// Supplies the triangles of a `<mesh>` collision element, given the
+/// element and its link's name (the file loader lives elsewhere).
+pub type MeshSource<'a> = dyn FnMut(&ShapeSpec, &str) -> Result<Arc<TriangleMesh>, ModelError> + 'a;
+
+/// One collision shape of the robot, posed relative to the root link.
+#[derive(Debug, Clone)]
+pub struct PartShape {
+    /// Name of the body (link) the shape belongs to.
+    pub link: String,
+    pub shape: Shape,
+    /// Pose in the root-link frame, parry convention (cylinder along y).
+    pub pose: Pose,
+}
+
+/// The robot as one rigid part. Immutable and shareable.
+#[derive(Debug, Clone)]
+pub struct RigidPart {
+    shapes: Vec<PartShape>,
+    /// Centre of the shapes' bounding box in the root-link frame.
+    centre: Point3<f64>,
+    /// Largest distance from the centre to any point of the part.
+    radius: f64,
+    /// Bounding box in the root-link frame.
+    bounds: (Point3<f64>, Point3<f64>),
+}
+
+impl RigidPart {
+    /// Collision shapes of a primitive-only `tree` at configuration `q`;
+    /// a mesh is an error naming the link and file.
+    pub fn new(tree: &RigidBodyTree, q: &[f64]) -> Result<Self, ModelError> {
+        Self::with_meshes(tree, q, &mut |spec, link| {
+            let Geometry::Mesh { filename, .. } = &spec.geometry else {
+                unreachable!("asked for the triangles of a primitive")
+            };
+            Err(ModelError::MeshUnsupported {
+                path: tree.source().to_path_buf(),
+                link: link.to_string(),
+                filename: filename.clone(),
+            })
+        })
+    }
+
+    /// Collision shapes of `tree` at configuration `q`, the triangles of
+    /// each mesh element coming from `meshes`. A mesh handed out twice (the
+    /// same `Arc`) gets one BVH.
+    pub fn with_meshes(
+        tree: &RigidBodyTree,
+        q: &[f64],
+        meshes: &mut MeshSource<'_>,
+    ) -> Result<Self, ModelError> {
+        let mut poses = Vec::new();
+        tree.body_poses(&Isometry3::identity(), q, &mut poses)?;
+        let mut built: HashMap<*const TriangleMesh, Arc<MeshShape>> = HashMap::new();
+        let mut shapes = Vec::new();
+        for spec in tree.collisions() {
+            let link = tree.bodies()[spec.body].name.clone();
+            let (shape, fix) = match Convex::from_geometry(&spec.geometry) {
+                Some((c, fix)) => (Shape::Convex(c), fix),
+                None => {
+                    let mesh = meshes(spec, &link)?;
+                    let shape = match built.get(&Arc::as_ptr(&mesh)) {
+                        Some(s) => s.clone(),
+                        None => {
+                            let s = Arc::new(MeshShape::new(&mesh).map_err(|defect| {
+                                ModelError::InvalidMesh {
+                                    path: tree.source().to_path_buf(),
+                                    link: link.clone(),
+                                    filename: mesh_filename(&spec.geometry),
+                                    defect,
+                                }
+                            })?);
+                            built.insert(Arc::as_ptr(&mesh), s.clone());
+                            s
+                        }
+                    };
+                    (Shape::Mesh(shape), Isometry3::identity())
+                }
+            };
+            let pose = to_parry(&(poses[spec.body] * spec.origin * fix));
+            shapes.push(PartShape { link, shape, pose });
+        }
+        if shapes.is_empty() {
+            return Err(ModelError::NoCollisionGeometry {
+                path: tree.source().to_path_buf(),
+            });
+        }
+        let mut aabb = shapes[0].shape.aabb(&shapes[0].pose);
+        for s in &shapes[1..] {
+            aabb.merge(&s.shape.aabb(&s.pose));
+        }
+        let (lo, hi) = aabb_from_parry(&aabb);
+        let centre = nalgebra::center(&lo, &hi);
+        let c = to_parry(&Isometry3::translation(centre.x, centre.y, centre.z)).translation;
+        let radius = shapes
+            .iter()
+            .map(|s| s.shape.reach_from(&s.pose, c))
+            .fold(0.0_f64, f64::max);
+        Ok(RigidPart {
+            shapes,
+            centre,
+            radius,
+            bounds: (lo, hi),
+        })
+    }
+
+    pub fn shapes(&self) -> &[PartShape] {
+        &self.shapes
+    }
+
+    pub fn centre(&self) -> Point3<f64> {
+        self.centre
+    }
+
+    /// Bounds |x − centre| over every point of the part (every mesh vertex
+    /// included): the state-space metric and edge certification rely on it.
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+
+    /// Bounding box in the root-link frame (min, max).
+    pub fn local_bounds(&self) -> (Point3<f64>, Point3<f64>) {
+        self.bounds
+    }
+
+    /// World bounding box of the part at a root-link pose.
+    pub fn world_aabb(&self, base: &Isometry3<f64>) -> Aabb {
+        let b = to_parry(base);
+        let mut aabb = Aabb::new_invalid();
+        for s in &self.shapes {
+            aabb.merge(&s.shape.aabb(&(b * s.pose)));
+        }
+        aabb
+    }
+
+    /// Fills the scratch with world poses and boxes of every shape.
+    pub(crate) fn place(&self, base: &Isometry3<f64>, scratch: &mut QueryScratch) {
+        let b = to_parry(base);
+        scratch.poses.clear();
+        scratch.aabbs.clear();
+        for s in &self.shapes {
+            let p = b * s.pose;
+            scratch.aabbs.push(s.shape.aabb(&p));
+            scratch.poses.push(p);
+        }
+    }
+}
+
+fn mesh_filename(g: &Geometry) -> String {
+    match g {
+        Geometry::Mesh { filename, .. } => filename.clone(),
+        _ => String::new(),
+    }
+}

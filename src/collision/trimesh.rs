@@ -1,0 +1,244 @@
+//! Exact queries on triangle meshes: every answer comes from the actual
+//! triangles (per-triangle GJK), with the mesh's own BVH only deciding which
+//! triangles to look at. A mesh is a surface, not a solid: a shape wholly
+//! inside a closed mesh touches no triangle and so does not collide.
+
+use std::cell::{Cell, RefCell};
+
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::partitioning::Bvh;
+use parry3d_f64::query::gjk::VoronoiSimplex;
+use parry3d_f64::shape::{TriMesh, Triangle};
+
+use super::convex::{Convex, support_maps_distance, support_maps_intersect, with_one};
+use super::{WarmStart, aabb_distance};
+use crate::error::MeshDefect;
+use crate::mesh::TriangleMesh;
+
+/// A triangle mesh with its BVH, in the geometry element's frame: built once
+/// per model and shared (behind an `Arc`) by every query and thread.
+#[derive(Debug, Clone)]
+pub struct MeshShape {
+    mesh: TriMesh,
+    /// Centre of the vertices' box, and the largest vertex distance from it:
+    /// a sphere around the surface, for tighter boxes of rotated meshes.
+    centre: Vector,
+    radius: f64,
+}
+
+/// No triangle is "unknown" in a warm start.
+const NO_TRIANGLE: u32 = u32::MAX;
+
+impl MeshShape {
+    /// Checks the mesh (at least one triangle, finite vertices, indices in
+    /// range) and builds its BVH. Degenerate (zero-area) triangles are kept:
+    /// a segment or a point is still part of the surface.
+    pub fn new(m: &TriangleMesh) -> Result<Self, MeshDefect> {
+        if m.triangles.is_empty() {
+            return Err(MeshDefect::NoTriangles);
+        }
+        if let Some(index) = m
+            .vertices
+            .iter()
+            .position(|v| !v.coords.iter().all(|c| c.is_finite()))
+        {
+            return Err(MeshDefect::NonFiniteVertex { index });
+        }
+        let n = m.vertices.len();
+        for (triangle, t) in m.triangles.iter().enumerate() {
+            if let Some(&index) = t.iter().find(|&&i| i as usize >= n) {
+                return Err(MeshDefect::IndexOutOfRange {
+                    triangle,
+                    index,
+                    vertices: n,
+                });
+            }
+        }
+        let vertices: Vec<Vector> = m
+            .vertices
+            .iter()
+            .map(|p| Vector::new(p.x, p.y, p.z))
+            .collect();
+        let mesh = TriMesh::new(vertices, m.triangles.clone())
+            .map_err(|e| MeshDefect::Rejected(e.to_string()))?;
+        let centre = mesh.local_aabb().center();
+        let radius = mesh
+            .vertices()
+            .iter()
+            .map(|v| (*v - centre).length())
+            .fold(0.0, f64::max);
+        Ok(MeshShape {
+            mesh,
+            centre,
+            radius,
+        })
+    }
+
+    pub fn num_triangles(&self) -> usize {
+        self.mesh.num_triangles()
+    }
+
+    pub fn triangle(&self, i: u32) -> Triangle {
+        self.mesh.triangle(i)
+    }
+
+    pub fn vertices(&self) -> &[Vector] {
+        self.mesh.vertices()
+    }
+
+    fn bvh(&self) -> &Bvh {
+        self.mesh.bvh()
+    }
+
+    /// Box of the placed mesh: the rotated local box, cut down to the box of
+    /// the bounding sphere (both contain every vertex, so their overlap does).
+    pub fn aabb(&self, pose: &Pose) -> Aabb {
+        let rotated = self.mesh.local_aabb().transform_by(pose);
+        let c = pose * self.centre;
+        let r = Vector::splat(self.radius);
+        let sphere = Aabb::new(c - r, c + r);
+        rotated.intersection(&sphere).unwrap_or(rotated)
+    }
+
+    /// Largest |v − c| over the placed vertices: exact for a surface.
+    pub fn reach_from(&self, pose: &Pose, c: Vector) -> f64 {
+        self.vertices()
+            .iter()
+            .map(|v| (pose * *v - c).length())
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Does any triangle of the mesh touch the convex shape?
+pub fn mesh_convex_intersects(
+    m: &MeshShape,
+    pm: &Pose,
+    c: &Convex,
+    pc: &Pose,
+    simplex: &mut VoronoiSimplex,
+) -> bool {
+    // Everything in the mesh's frame: the triangles are used as stored.
+    let pos = pm.inv_mul(pc);
+    let bb = c.aabb(&pos);
+    with_one!(c, |g| m
+        .bvh()
+        .intersect_aabb(&bb)
+        .any(|t| support_maps_intersect(&pos, &m.triangle(t), g, simplex)))
+}
+
+/// Proven lower bound on the mesh-to-shape distance, capped like
+/// [`super::convex::distance_capped`]. Best-first over the BVH: a node is
+/// opened only while its box is nearer than the best triangle so far, and
+/// the triangle that was nearest at the previous query is tried first.
+pub fn mesh_convex_distance(
+    m: &MeshShape,
+    pm: &Pose,
+    c: &Convex,
+    pc: &Pose,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> f64 {
+    let pos = pm.inv_mul(pc);
+    let bb = c.aabb(&pos);
+    with_one!(c, |g| {
+        let mut best = cap;
+        let seed = warm.tri[0];
+        if seed != NO_TRIANGLE && (seed as usize) < m.num_triangles() {
+            best = support_maps_distance(&pos, &m.triangle(seed), g, best, simplex, warm);
+            if best <= 0.0 {
+                return 0.0;
+            }
+        }
+        let scratch = RefCell::new((simplex, WarmStart::default()));
+        let found = m.bvh().find_best(
+            best,
+            |node, _| aabb_distance(&node.aabb(), &bb),
+            |t, best| {
+                let (simplex, w) = &mut *scratch.borrow_mut();
+                *w = WarmStart::default();
+                let d = support_maps_distance(&pos, &m.triangle(t), g, best, simplex, w);
+                Some((d, w.axis))
+            },
+        );
+        if let Some((t, (d, axis))) = found
+            && d < best
+        {
+            best = d;
+            *warm = WarmStart {
+                axis,
+                last: d,
+                tri: [t, NO_TRIANGLE],
+            };
+        }
+        best
+    })
+}
+
+/// Does any triangle of `a` touch any triangle of `b`? Both BVHs are walked
+/// together; `b`'s boxes are carried into `a`'s frame conservatively.
+pub fn mesh_mesh_intersects(
+    a: &MeshShape,
+    pa: &Pose,
+    b: &MeshShape,
+    pb: &Pose,
+    simplex: &mut VoronoiSimplex,
+) -> bool {
+    let pos = pa.inv_mul(pb);
+    a.bvh()
+        .leaf_pairs(b.bvh(), |na, nb| {
+            na.aabb().intersects(&nb.aabb().transform_by(&pos))
+        })
+        .any(|(i, j)| support_maps_intersect(&pos, &a.triangle(i), &b.triangle(j), simplex))
+}
+
+/// Proven lower bound on the distance between two meshes, capped. Node
+/// pairs are pruned against the best triangle pair so far, seeded with the
+/// pair that was nearest at the previous query.
+pub fn mesh_mesh_distance(
+    a: &MeshShape,
+    pa: &Pose,
+    b: &MeshShape,
+    pb: &Pose,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> f64 {
+    let pos = pa.inv_mul(pb);
+    let mut best = cap;
+    let [si, sj] = warm.tri;
+    if si != NO_TRIANGLE && (si as usize) < a.num_triangles() && (sj as usize) < b.num_triangles() {
+        best = support_maps_distance(&pos, &a.triangle(si), &b.triangle(sj), best, simplex, warm);
+        if best <= 0.0 {
+            return 0.0;
+        }
+    }
+    let bound = Cell::new(best);
+    let pairs = a.bvh().leaf_pairs(b.bvh(), |na, nb| {
+        aabb_distance(&na.aabb(), &nb.aabb().transform_by(&pos)) < bound.get()
+    });
+    for (i, j) in pairs {
+        let mut w = WarmStart::default();
+        let d = support_maps_distance(
+            &pos,
+            &a.triangle(i),
+            &b.triangle(j),
+            bound.get(),
+            simplex,
+            &mut w,
+        );
+        if d < bound.get() {
+            bound.set(d);
+            *warm = WarmStart {
+                axis: w.axis,
+                last: d,
+                tri: [i, j],
+            };
+            if d <= 0.0 {
+                return 0.0;
+            }
+        }
+    }
+    bound.get()
+}
