@@ -18,6 +18,7 @@ pub mod planner;
 pub mod problem;
 pub mod robot;
 pub mod space;
+pub mod tessellate;
 pub mod validity;
 pub mod viz;
 pub mod world;

@@ -146,6 +146,7 @@ pub fn mesh_convex_distance(
         let mut best = cap;
         let seed = warm.tri[0];
         if seed != NO_TRIANGLE && (seed as usize) < m.num_triangles() {
+            forget_last(warm);
             best = support_maps_distance(&pos, &m.triangle(seed), g, best, simplex, warm);
             if best <= 0.0 {
                 return 0.0;
@@ -209,6 +210,7 @@ pub fn mesh_mesh_distance(
     let mut best = cap;
     let [si, sj] = warm.tri;
     if si != NO_TRIANGLE && (si as usize) < a.num_triangles() && (sj as usize) < b.num_triangles() {
+        forget_last(warm);
         best = support_maps_distance(&pos, &a.triangle(si), &b.triangle(sj), best, simplex, warm);
         if best <= 0.0 {
             return 0.0;
@@ -241,4 +243,12 @@ pub fn mesh_mesh_distance(
         }
     }
     bound.get()
+}
+
+/// The seed triangle's bound prunes the whole search, so its cached axis is
+/// trusted only when it brackets the distance tightly, never merely because
+/// the answer has not dropped since the last query (which the primitive
+/// pairs allow, and which after a large move can be far below the truth).
+fn forget_last(warm: &mut WarmStart) {
+    warm.last = f64::INFINITY;
 }
