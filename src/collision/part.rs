@@ -67,7 +67,10 @@ impl RigidPart {
     ) -> Result<Self, ModelError> {
         let mut poses = Vec::new();
         tree.body_poses(&Isometry3::identity(), q, &mut poses)?;
-        let mut built: HashMap<*const TriangleMesh, Arc<MeshShape>> = HashMap::new();
+        // Keyed by address; each entry keeps its mesh alive so that no later
+        // mesh can be allocated at the same address.
+        let mut built: HashMap<*const TriangleMesh, (Arc<TriangleMesh>, Arc<MeshShape>)> =
+            HashMap::new();
         let mut shapes = Vec::new();
         for spec in tree.collisions() {
             let link = tree.bodies()[spec.body].name.clone();
@@ -76,7 +79,7 @@ impl RigidPart {
                 None => {
                     let mesh = meshes(spec, &link)?;
                     let shape = match built.get(&Arc::as_ptr(&mesh)) {
-                        Some(s) => s.clone(),
+                        Some((_, s)) => s.clone(),
                         None => {
                             let s = Arc::new(MeshShape::new(&mesh).map_err(|defect| {
                                 ModelError::InvalidMesh {
@@ -86,7 +89,7 @@ impl RigidPart {
                                     defect,
                                 }
                             })?);
-                            built.insert(Arc::as_ptr(&mesh), s.clone());
+                            built.insert(Arc::as_ptr(&mesh), (mesh.clone(), s.clone()));
                             s
                         }
                     };

@@ -1,0 +1,107 @@
+//! The SM-465 from the STL files examples/sm465_meshes.rs writes, read with
+//! the test's own minimal STL reader (mesh file loading proper belongs to
+//! the model loader): the mesh model contains the primitive one and keeps
+//! its half-millimetre gap, less the documented tessellation tolerance.
+
+mod support;
+
+use std::path::Path;
+use std::sync::Arc;
+
+use nalgebra::Isometry3;
+use rrt_planner::collision::{QueryScratch, RigidPart};
+use rrt_planner::error::ModelError;
+use rrt_planner::geometry::Geometry;
+use rrt_planner::robot::{RigidBodyTree, ShapeSpec};
+use rrt_planner::world::World;
+
+/// What the generator promises: no vertex more than this outside a circle.
+const TOLERANCE: f64 = 1e-5;
+
+fn stl_source(
+    urdf: &Path,
+) -> impl FnMut(&ShapeSpec, &str) -> Result<Arc<rrt_planner::mesh::TriangleMesh>, ModelError> {
+    let dir = urdf.parent().expect("a directory").to_path_buf();
+    move |spec, link| {
+        let Geometry::Mesh { filename, .. } = &spec.geometry else {
+            unreachable!()
+        };
+        let bytes = std::fs::read(dir.join(filename)).expect("generated STL exists");
+        let mesh =
+            support::read_binary_stl(&bytes).unwrap_or_else(|e| panic!("{link}: {filename}: {e}"));
+        Ok(Arc::new(mesh))
+    }
+}
+
+fn meshes() -> (RigidPart, World) {
+    let r = Path::new("urdf/mesh/mainshaft_mesh.urdf");
+    let tree = RigidBodyTree::from_urdf_file(r).expect("mesh mainshaft parses");
+    let part = RigidPart::with_meshes(&tree, &tree.home(), &mut stl_source(r)).expect("part");
+    let w = Path::new("urdf/mesh/case_mesh.urdf");
+    let wtree = RigidBodyTree::from_urdf_file(w).expect("mesh case parses");
+    let world = World::from_tree_with_meshes(wtree, &mut stl_source(w)).expect("world");
+    (part, world)
+}
+
+fn primitives() -> (RigidPart, World) {
+    let tree = RigidBodyTree::from_urdf_file("urdf/mainshaft.urdf").unwrap();
+    let part = RigidPart::new(&tree, &tree.home()).unwrap();
+    (part, World::from_urdf_file("urdf/case.urdf").unwrap())
+}
+
+#[test]
+fn installed_mesh_mainshaft_keeps_its_gap_less_the_tolerance() {
+    let (part, world) = meshes();
+    assert_eq!(world.shapes().len(), 26);
+    let mut s = QueryScratch::new();
+    let home = Isometry3::identity();
+    assert!(!world.in_collision(&part, &home, &mut s));
+    let d = world.distance(&part, &home, f64::INFINITY, &mut s);
+    // Two round surfaces face each other across the gap; STL's f32
+    // vertices add ~1e-7 m.
+    let allowed = 0.0005 - 2.0 * TOLERANCE - 1e-7..=0.0005 + 1e-7;
+    assert!(allowed.contains(&d), "gap {d}");
+    println!("installed gap on the meshes: {d:.7} m");
+    let down = Isometry3::translation(0.0, 0.0, -0.001);
+    assert!(world.in_collision(&part, &down, &mut s));
+    assert!(world.contacts(&part, &down).contains(&(
+        "mainshaft_hub_3".to_string(),
+        "countershaft_gear_4".to_string()
+    )));
+}
+
+#[test]
+fn mesh_distances_bracket_the_primitive_ones() {
+    let (mp, mw) = meshes();
+    let (pp, pw) = primitives();
+    let (mut s1, mut s2) = (QueryScratch::new(), QueryScratch::new());
+    let mut rng = support::rng(5);
+    let mut compared = 0;
+    for k in 0..200 {
+        // Poses around the installed one and on the way out.
+        let mut pose = support::random_pose(&mut rng, 0.05);
+        pose.rotation =
+            nalgebra::UnitQuaternion::from_scaled_axis(pose.rotation.scaled_axis() * 0.05);
+        pose.translation.vector.z += 0.4 * (k as f64 / 200.0);
+        // Cold scratch: after a random jump a cached axis gives a valid but
+        // possibly loose bound.
+        let dp = pw.distance(&pp, &pose, 0.05, &mut QueryScratch::new());
+        let dm = mw.distance(&mp, &pose, 0.05, &mut QueryScratch::new());
+        // The meshes contain the primitives: never further apart, and at
+        // most the tolerance of two round surfaces nearer.
+        assert!(dm <= dp + 1e-6, "pose {k}: mesh {dm} > primitive {dp}");
+        if dp < 0.05 {
+            assert!(
+                dm >= dp - 2.0 * TOLERANCE - 1e-6 || dm == 0.0 && dp < 2.0 * TOLERANCE + 1e-6,
+                "pose {k}: mesh {dm} primitive {dp}"
+            );
+        }
+        if dp > 0.0 {
+            compared += 1;
+        }
+        if pw.in_collision(&pp, &pose, &mut s1) {
+            assert!(mw.in_collision(&mp, &pose, &mut s2), "pose {k}");
+        }
+    }
+    assert!(compared > 20, "{compared}");
+}
