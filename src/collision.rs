@@ -16,7 +16,7 @@ use parry3d_f64::query::gjk::VoronoiSimplex;
 
 pub use convex::Convex;
 pub use part::{MeshSource, PartShape, RigidPart};
-pub use trimesh::MeshShape;
+pub use trimesh::{MESH_PRUNE_SLACK, MeshShape};
 
 /// One collision shape: a convex primitive, or a triangle surface shared by
 /// every copy of the model.
@@ -86,8 +86,9 @@ pub fn intersects(
 }
 
 /// A proven lower bound on the distance between two placed shapes (tight
-/// to f64 rounding when GJK converges): 0 when they touch or overlap, and
-/// `cap` whenever the distance is at least `cap`.
+/// to f64 rounding when GJK converges, and for meshes within
+/// [`MESH_PRUNE_SLACK`] of it): 0 when they touch or overlap, and `cap`
+/// whenever the distance is at least `cap`.
 pub fn distance_capped(
     a: &Shape,
     pa: &Pose,
@@ -97,10 +98,26 @@ pub fn distance_capped(
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
 ) -> f64 {
+    let (seen, skipped) = distance_split(a, pa, b, pb, cap, simplex, warm);
+    seen.min(skipped)
+}
+
+/// [`distance_capped`] as a [`trimesh::Split`]: what GJK saw, and the
+/// bound of what the mesh traversal skipped.
+pub(crate) fn distance_split(
+    a: &Shape,
+    pa: &Pose,
+    b: &Shape,
+    pb: &Pose,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> trimesh::Split {
     match (a, b) {
-        (Shape::Convex(a), Shape::Convex(b)) => {
-            convex::distance_capped(a, pa, b, pb, cap, simplex, warm)
-        }
+        (Shape::Convex(a), Shape::Convex(b)) => (
+            convex::distance_capped(a, pa, b, pb, cap, simplex, warm),
+            f64::INFINITY,
+        ),
         (Shape::Mesh(m), Shape::Convex(c)) => {
             trimesh::mesh_convex_distance(m, pa, c, pb, cap, simplex, warm)
         }

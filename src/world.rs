@@ -10,7 +10,7 @@ use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::collision::{
     MeshSource, QueryScratch, RigidPart, ScratchParts, Shape, WarmStart, aabb_distance,
-    distance_capped, intersects,
+    distance_split, intersects,
 };
 use crate::error::LoadError;
 use crate::math::aabb_from_parry;
@@ -225,10 +225,13 @@ impl World {
         }
         let shapes = part.shapes();
         let mut best = cap;
+        // What mesh traversals skipped as unable to improve much (see
+        // `MESH_PRUNE_SLACK`): part of the answer, never a cap for others.
+        let mut skipped = f64::INFINITY;
         let mut eval = |k: u128, best: f64, simplex: &mut _| {
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
-            distance_capped(
+            distance_split(
                 &shapes[i].shape,
                 &poses[i],
                 &w.shape,
@@ -243,7 +246,8 @@ impl World {
         let Some(first) = pairs.iter().copied().min() else {
             return best;
         };
-        best = best.min(eval(first, best, simplex));
+        let (seen, skip) = eval(first, best, simplex);
+        (best, skipped) = (best.min(seen), skipped.min(skip));
         if best <= 0.0 {
             return 0.0;
         }
@@ -254,12 +258,13 @@ impl World {
             if lb_of(k) >= best {
                 break;
             }
-            best = best.min(eval(k, best, simplex));
+            let (seen, skip) = eval(k, best, simplex);
+            (best, skipped) = (best.min(seen), skipped.min(skip));
             if best <= 0.0 {
                 return 0.0;
             }
         }
-        best
+        best.min(skipped)
     }
 
     /// Every (robot link, world link) pair in contact at this pose, for

@@ -26,6 +26,8 @@ use support::*;
 /// proven lower bounds, so they may sit below it by that much, never above.
 const GJK_REL: f64 = 0.015;
 const ABS: f64 = 1e-7;
+/// How far below the nearest triangle a mesh answer may be by design.
+const SLACK: f64 = rrt_planner::collision::MESH_PRUNE_SLACK;
 
 fn convex(g: &Geometry) -> (Shape, Isometry3<f64>) {
     let (c, fix) = Convex::from_geometry(g).expect("a primitive");
@@ -129,11 +131,14 @@ fn mesh_versus_primitive_agrees_with_every_triangle() {
                     );
                     if brute < cap {
                         assert!(
-                            d >= brute * (1.0 - GJK_REL) - ABS,
+                            d >= brute * (1.0 - GJK_REL - SLACK) - ABS,
                             "{g:?} pose {k}: {d} far below {brute}"
                         );
                     } else {
-                        assert!(d >= cap * (1.0 - GJK_REL) - ABS, "{g:?} pose {k}: {d}");
+                        assert!(
+                            d >= cap * (1.0 - GJK_REL - SLACK) - ABS,
+                            "{g:?} pose {k}: {d}"
+                        );
                     }
                     if brute_hit {
                         assert_eq!(d, 0.0);
@@ -172,12 +177,13 @@ fn mesh_versus_mesh_agrees_with_closed_form_triangle_pairs() {
                 let d = distance_capped(&sa, &ppa, &sb, &ppb, 10.0, &mut simplex, &mut warm);
                 assert!(d <= brute + ABS, "pose {k}: {d} above the truth {brute}");
                 assert!(
-                    d >= brute - 1e-6,
+                    d >= brute * (1.0 - SLACK) - 1e-6,
                     "pose {k}: {d} far below the truth {brute}"
                 );
                 let capped = distance_capped(&sb, &ppb, &sa, &ppa, 0.03, &mut simplex, &mut warm);
+                let truth = brute.min(0.03);
                 assert!(
-                    (capped - brute.min(0.03)).abs() < 1e-6,
+                    capped <= truth + ABS && capped >= truth * (1.0 - SLACK) - 1e-6,
                     "pose {k}: {capped} vs {brute}"
                 );
             }
@@ -244,7 +250,10 @@ fn a_mesh_box_agrees_with_the_primitive_box() {
         );
         // Both are lower bounds on the same distance; GJK on a round shape
         // converges to within ~1e-4 relative here (see GJK_REL for the worst).
-        assert!((d1 - d2).abs() < 1e-4 * d1 + ABS, "pose {k}: {d1} vs {d2}");
+        assert!(
+            (d1 - d2).abs() < (1e-4 + SLACK) * d1 + ABS,
+            "pose {k}: {d1} vs {d2}"
+        );
     }
     assert!(hits > 30 && hits < 270, "{hits} hits");
 }

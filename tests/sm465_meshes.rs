@@ -9,7 +9,7 @@ use std::path::Path;
 use std::sync::Arc;
 
 use nalgebra::Isometry3;
-use rrt_planner::collision::{QueryScratch, RigidPart};
+use rrt_planner::collision::{MESH_PRUNE_SLACK, QueryScratch, RigidPart};
 use rrt_planner::error::ModelError;
 use rrt_planner::geometry::Geometry;
 use rrt_planner::robot::{RigidBodyTree, ShapeSpec};
@@ -92,7 +92,8 @@ fn mesh_distances_bracket_the_primitive_ones() {
         assert!(dm <= dp + 1e-6, "pose {k}: mesh {dm} > primitive {dp}");
         if dp < 0.05 {
             assert!(
-                dm >= dp - 2.0 * TOLERANCE - 1e-6 || dm == 0.0 && dp < 2.0 * TOLERANCE + 1e-6,
+                dm >= (dp - 2.0 * TOLERANCE) * (1.0 - MESH_PRUNE_SLACK) - 1e-6
+                    || dm == 0.0 && dp < 2.0 * TOLERANCE + 1e-6,
                 "pose {k}: mesh {dm} primitive {dp}"
             );
         }

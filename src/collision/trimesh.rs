@@ -139,7 +139,7 @@ pub fn mesh_convex_distance(
     cap: f64,
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
-) -> f64 {
+) -> Split {
     let pos = pm.inv_mul(pc);
     let bb = c.aabb(&pos);
     with_one!(c, |g| {
@@ -149,13 +149,14 @@ pub fn mesh_convex_distance(
             forget_last(warm);
             best = support_maps_distance(&pos, &m.triangle(seed), g, best, simplex, warm);
             if best <= 0.0 {
-                return 0.0;
+                return (0.0, f64::INFINITY);
             }
         }
         let scratch = RefCell::new((simplex, WarmStart::default()));
+        let pruned = Cell::new(f64::INFINITY);
         let found = m.bvh().find_best(
             best,
-            |node, _| aabb_distance(&node.aabb(), &bb),
+            |node, best| prune(aabb_distance(&node.aabb(), &bb), best, &pruned),
             |t, best| {
                 let (simplex, w) = &mut *scratch.borrow_mut();
                 *w = WarmStart::default();
@@ -173,7 +174,7 @@ pub fn mesh_convex_distance(
                 tri: [t, NO_TRIANGLE],
             };
         }
-        best
+        (best, pruned.get())
     })
 }
 
@@ -205,7 +206,7 @@ pub fn mesh_mesh_distance(
     cap: f64,
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
-) -> f64 {
+) -> Split {
     let pos = pa.inv_mul(pb);
     let mut best = cap;
     let [si, sj] = warm.tri;
@@ -213,12 +214,14 @@ pub fn mesh_mesh_distance(
         forget_last(warm);
         best = support_maps_distance(&pos, &a.triangle(si), &b.triangle(sj), best, simplex, warm);
         if best <= 0.0 {
-            return 0.0;
+            return (0.0, f64::INFINITY);
         }
     }
     let bound = Cell::new(best);
+    let pruned = Cell::new(f64::INFINITY);
     let pairs = a.bvh().leaf_pairs(b.bvh(), |na, nb| {
-        aabb_distance(&na.aabb(), &nb.aabb().transform_by(&pos)) < bound.get()
+        let lb = aabb_distance(&na.aabb(), &nb.aabb().transform_by(&pos));
+        prune(lb, bound.get(), &pruned) < f64::MAX
     });
     for (i, j) in pairs {
         let mut w = WarmStart::default();
@@ -238,11 +241,40 @@ pub fn mesh_mesh_distance(
                 tri: [i, j],
             };
             if d <= 0.0 {
-                return 0.0;
+                return (0.0, f64::INFINITY);
             }
         }
     }
-    bound.get()
+    (bound.get(), pruned.get())
+}
+
+/// A mesh distance in two parts: the least bound of the triangles GJK saw
+/// (capped) and the least box distance of the nodes skipped in the slack
+/// band (infinite if none). The distance is at least the smaller of the two.
+/// Callers that go on to other shapes cap them with the first part only, so
+/// the slack never compounds from one shape to the next.
+pub type Split = (f64, f64);
+
+/// Nodes whose box is nearly as far as the best triangle so far are not
+/// opened: near-parallel faces (a cylinder's end cap against a wall) put
+/// hundreds of triangles within rounding of the same distance. Their box
+/// distance is remembered, so the answer stays a proven lower bound, at
+/// most this fraction below the nearest triangle's.
+pub const MESH_PRUNE_SLACK: f64 = 0.01;
+
+/// The cost of opening a node with box distance `lb` against the best
+/// answer so far: `lb`, or `f64::MAX` (do not open) when it cannot improve
+/// the answer by more than the slack.
+#[inline]
+fn prune(lb: f64, best: f64, pruned: &Cell<f64>) -> f64 {
+    if lb >= best {
+        f64::MAX
+    } else if lb >= best * (1.0 - MESH_PRUNE_SLACK) {
+        pruned.set(pruned.get().min(lb));
+        f64::MAX
+    } else {
+        lb
+    }
 }
 
 /// The seed triangle's bound prunes the whole search, so its cached axis is
