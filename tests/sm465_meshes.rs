@@ -106,3 +106,44 @@ fn mesh_distances_bracket_the_primitive_ones() {
     }
     assert!(compared > 20, "{compared}");
 }
+
+/// The whole pipeline on the STL model: a certified extraction, which is
+/// then also a certified path for the primitive model the meshes contain.
+#[test]
+fn the_mesh_sm465_plans_a_certified_extraction() {
+    use rand::SeedableRng;
+    use rrt_planner::planner::{self, PlannerKind, Settings};
+    use rrt_planner::problem::{DEFAULT_GOAL_MARGIN, Dof, GoalSpec, Problem, ProblemSpec};
+    use rrt_planner::validity::{Checker, DEFAULT_FLOOR, EdgeMode};
+    let (part, world) = meshes();
+    let spec = ProblemSpec {
+        start: Isometry3::identity(),
+        goal: GoalSpec::Extracted {
+            margin: DEFAULT_GOAL_MARGIN,
+        },
+        bounds: None,
+        dof: Dof::ALL,
+    };
+    let mode = EdgeMode::Certified {
+        floor: DEFAULT_FLOOR,
+    };
+    let problem = Problem::new(&world, &part, &spec).expect("problem");
+    let mut checker = Checker::new(&world, &part, &problem.space, mode);
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+    let t = std::time::Instant::now();
+    let outcome = planner::plan(
+        PlannerKind::RrtConnect,
+        &problem,
+        &mut checker,
+        &Settings::default(),
+        &mut rng,
+        &mut |_, _| {},
+    );
+    let path = outcome.path.expect("the mesh mainshaft comes out");
+    println!("planned on meshes in {:.2} s", t.elapsed().as_secs_f64());
+    assert!(rrt_planner::path::validate(&mut checker, &path));
+    let (pp, pw) = primitives();
+    let pproblem = Problem::new(&pw, &pp, &spec).expect("problem");
+    let mut pchecker = Checker::new(&pw, &pp, &pproblem.space, mode);
+    assert!(rrt_planner::path::validate(&mut pchecker, &path));
+}

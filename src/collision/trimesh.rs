@@ -9,7 +9,7 @@ use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::partitioning::Bvh;
 use parry3d_f64::query::gjk::VoronoiSimplex;
-use parry3d_f64::shape::{TriMesh, Triangle};
+use parry3d_f64::shape::{SupportMap, TriMesh, Triangle};
 
 use super::convex::{Convex, support_maps_distance, support_maps_intersect, with_one};
 use super::{WarmStart, aabb_distance};
@@ -154,13 +154,21 @@ pub fn mesh_convex_distance(
         }
         let scratch = RefCell::new((simplex, WarmStart::default()));
         let pruned = Cell::new(f64::INFINITY);
+        let axis = Cell::new(warm.axis);
         let found = m.bvh().find_best(
             best,
             |node, best| prune(aabb_distance(&node.aabb(), &bb), best, &pruned),
             |t, best| {
+                let tri = m.triangle(t);
+                if axis_gap(&pos, &tri, g, axis.get()) >= best {
+                    return None;
+                }
                 let (simplex, w) = &mut *scratch.borrow_mut();
                 *w = WarmStart::default();
-                let d = support_maps_distance(&pos, &m.triangle(t), g, best, simplex, w);
+                let d = support_maps_distance(&pos, &tri, g, best, simplex, w);
+                if d < best {
+                    axis.set(w.axis);
+                }
                 Some((d, w.axis))
             },
         );
@@ -195,9 +203,12 @@ pub fn mesh_mesh_intersects(
         .any(|(i, j)| support_maps_intersect(&pos, &a.triangle(i), &b.triangle(j), simplex))
 }
 
-/// Proven lower bound on the distance between two meshes, capped. Node
-/// pairs are pruned against the best triangle pair so far, seeded with the
-/// pair that was nearest at the previous query.
+/// Proven lower bound on the distance between two meshes, capped: each
+/// triangle of `a` near `b`'s box, nearest first, searches `b`'s BVH best-
+/// first (its box taken into `b`'s frame, so it stays tight). Seeded with
+/// the pair that was nearest at the previous query. (Walking both BVHs
+/// together, depth-first, was several times slower on large caps: it
+/// cannot visit the nearest pairs first.)
 pub fn mesh_mesh_distance(
     a: &MeshShape,
     pa: &Pose,
@@ -217,35 +228,49 @@ pub fn mesh_mesh_distance(
             return (0.0, f64::INFINITY);
         }
     }
-    let bound = Cell::new(best);
+    let b_box = b.aabb(&pos);
+    let inv = pos.inverse();
+    let axis = Cell::new(warm.axis);
     let pruned = Cell::new(f64::INFINITY);
-    let pairs = a.bvh().leaf_pairs(b.bvh(), |na, nb| {
-        let lb = aabb_distance(&na.aabb(), &nb.aabb().transform_by(&pos));
-        prune(lb, bound.get(), &pruned) < f64::MAX
-    });
-    for (i, j) in pairs {
-        let mut w = WarmStart::default();
-        let d = support_maps_distance(
-            &pos,
-            &a.triangle(i),
-            &b.triangle(j),
-            bound.get(),
-            simplex,
-            &mut w,
-        );
-        if d < bound.get() {
-            bound.set(d);
-            *warm = WarmStart {
-                axis: w.axis,
-                last: d,
-                tri: [i, j],
-            };
-            if d <= 0.0 {
-                return (0.0, f64::INFINITY);
-            }
-        }
+    let simplex = RefCell::new(simplex);
+    let found = a.bvh().find_best(
+        best,
+        |node, best| prune(aabb_distance(&node.aabb(), &b_box), best, &pruned),
+        |i, best| {
+            let ta = a.triangle(i);
+            let in_b = Aabb::from_points([inv * ta.a, inv * ta.b, inv * ta.c]);
+            b.bvh()
+                .find_best(
+                    best,
+                    |node, best| prune(aabb_distance(&node.aabb(), &in_b), best, &pruned),
+                    |j, best| {
+                        let tb = b.triangle(j);
+                        if axis_gap(&pos, &ta, &tb, axis.get()) >= best {
+                            return None;
+                        }
+                        let mut w = WarmStart::default();
+                        let s = &mut **simplex.borrow_mut();
+                        let d = support_maps_distance(&pos, &ta, &tb, best, s, &mut w);
+                        if d < best {
+                            axis.set(w.axis);
+                        }
+                        Some((d, (i, w.axis)))
+                    },
+                )
+                .map(|(j, (d, (i, axis)))| (d, (i, j, axis)))
+        },
+    );
+    if let Some((_, (d, (i, j, axis)))) = found
+        && d < best
+    {
+        best = d;
+        *warm = WarmStart {
+            axis,
+            last: d,
+            tri: [i, j],
+        };
     }
-    (bound.get(), pruned.get())
+    (best, pruned.get())
 }
 
 /// A mesh distance in two parts: the least bound of the triangles GJK saw
@@ -283,4 +308,15 @@ fn prune(lb: f64, best: f64, pruned: &Cell<f64>) -> f64 {
 /// pairs allow, and which after a large move can be far below the truth).
 fn forget_last(warm: &mut WarmStart) {
     warm.last = f64::INFINITY;
+}
+
+/// The separating-axis lower bound on the distance of `g1` (identity) and
+/// `g2` (at `pos12`) along the unit axis `n` of the best pair so far: it
+/// rules out most neighbouring triangles without GJK. −∞ for no axis.
+#[inline]
+fn axis_gap<G1: SupportMap, G2: SupportMap>(pos12: &Pose, g1: &G1, g2: &G2, n: Vector) -> f64 {
+    if n == Vector::ZERO {
+        return f64::NEG_INFINITY;
+    }
+    n.dot(g2.support_point(pos12, -n)) - n.dot(g1.local_support_point(n))
 }
