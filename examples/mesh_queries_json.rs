@@ -57,10 +57,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         (hit, d)
     };
     for (i, a) in mesh_shapes.iter().enumerate() {
-        for j in i..mesh_shapes.len() {
+        for (j, b) in mesh_shapes.iter().enumerate().skip(i) {
             for _ in 0..POSES_PER_PAIR {
                 let (pa, pb) = (pose(&mut rng, 0.05), pose(&mut rng, 0.25));
-                let (hit, d) = query((a, pa), (&mesh_shapes[j], pb, Isometry3::identity()));
+                let (hit, d) = query((a, pa), (b, pb, Isometry3::identity()));
                 cases.push(
                     json!({"a": {"mesh": i}, "b": {"mesh": j}, "pose_a": pose_json(&pa),
                     "pose_b": pose_json(&pb), "intersects": hit, "distance": d}),
