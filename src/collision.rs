@@ -66,6 +66,7 @@ impl QueryScratch {
 
 /// Do two placed shapes touch or overlap? For meshes this means a triangle
 /// touches: a shape enclosed by a mesh does not.
+#[inline]
 pub fn intersects(
     a: &Shape,
     pa: &Pose,
@@ -104,6 +105,7 @@ pub fn distance_capped(
 
 /// [`distance_capped`] as a [`trimesh::Split`]: what GJK saw, and the
 /// bound of what the mesh traversal skipped.
+#[inline]
 pub(crate) fn distance_split(
     a: &Shape,
     pa: &Pose,

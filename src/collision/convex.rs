@@ -100,6 +100,7 @@ impl Convex {
 }
 
 /// Do two placed primitives overlap (touching counts)?
+#[inline]
 pub fn intersects(
     a: &Convex,
     pa: &Pose,
@@ -116,6 +117,7 @@ pub fn intersects(
 /// A lower bound on the distance between two placed primitives (tight to
 /// f64 rounding when GJK converges): 0 when they touch or overlap, and `cap`
 /// whenever the distance is at least `cap` (GJK stops early).
+#[inline]
 pub fn distance_capped(
     a: &Convex,
     pa: &Pose,
