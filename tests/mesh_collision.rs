@@ -414,3 +414,39 @@ fn contacts_name_mesh_links() {
     let d = world.distance(&robot, &up, f64::INFINITY, &mut s);
     assert!((d - (0.1 - 0.025 - (-0.05 + 0.01))).abs() < 1e-9, "{d}");
 }
+
+/// Each mesh element gets its own triangles even when the source hands out
+/// a fresh `Arc` per element (the allocator may reuse a freed address).
+#[test]
+fn every_link_gets_its_own_mesh() {
+    let text = urdf(&[
+        ("small", "<mesh filename=\"small.stl\"/>", [0.0; 3]),
+        ("big", "<mesh filename=\"big.stl\"/>", [1.0, 0.0, 0.0]),
+        ("other", "<mesh filename=\"other.stl\"/>", [2.0, 0.0, 0.0]),
+    ]);
+    let tree = RigidBodyTree::from_urdf_str(&text, "part.urdf").unwrap();
+    let p = RigidPart::with_meshes(&tree, &tree.home(), &mut |_, link| {
+        Ok(Arc::new(match link {
+            "small" => tessellate::box_mesh(&Vector3::new(0.1, 0.1, 0.1)),
+            "big" => tessellate::cylinder_mesh(0.1, 0.2, 20, Fit::Inscribed),
+            _ => tessellate::sphere_mesh(0.1, 8, 4, Fit::Inscribed),
+        }))
+    })
+    .unwrap();
+    let counts: Vec<(String, usize)> = p
+        .shapes()
+        .iter()
+        .map(|s| match &s.shape {
+            Shape::Mesh(m) => (s.link.clone(), m.num_triangles()),
+            Shape::Convex(_) => (s.link.clone(), 0),
+        })
+        .collect();
+    assert_eq!(
+        counts,
+        vec![
+            ("small".to_string(), 12),
+            ("big".to_string(), 80),
+            ("other".to_string(), 48)
+        ]
+    );
+}

@@ -140,7 +140,11 @@ fn the_mesh_sm465_plans_a_certified_extraction() {
         &mut |_, _| {},
     );
     let path = outcome.path.expect("the mesh mainshaft comes out");
-    println!("planned on meshes in {:.2} s", t.elapsed().as_secs_f64());
+    println!(
+        "planned on meshes in {:.2} s, {} distance queries",
+        t.elapsed().as_secs_f64(),
+        outcome.stats.queries.distance
+    );
     assert!(rrt_planner::path::validate(&mut checker, &path));
     let (pp, pw) = primitives();
     let pproblem = Problem::new(&pw, &pp, &spec).expect("problem");

@@ -203,13 +203,10 @@ pub fn mesh_mesh_intersects(
         .any(|(i, j)| support_maps_intersect(&pos, &a.triangle(i), &b.triangle(j), simplex))
 }
 
-/// Proven lower bound on the distance between two meshes, capped: each
-/// triangle of `a` near `b`'s box, nearest first, searches `b`'s BVH best-
-/// first (its box taken into `b`'s frame, so it stays tight). Seeded with
-/// the pair that was nearest at the previous query. (Walking both BVHs
-/// together, depth-first, was several times slower on large caps: it
-/// cannot visit the nearest pairs first.)
-pub fn mesh_mesh_distance(
+/// Best-first mesh-mesh distance: each triangle of `a` near `b`'s box,
+/// nearest first, searches `b`'s BVH best-first (its box taken into `b`'s
+/// frame, so it stays tight). Seeded with the pair in `warm`.
+fn mesh_mesh_nested(
     a: &MeshShape,
     pa: &Pose,
     b: &MeshShape,
@@ -271,6 +268,74 @@ pub fn mesh_mesh_distance(
         };
     }
     (best, pruned.get())
+}
+
+/// Leaf pairs the joint walk of two BVHs may visit before handing over to
+/// the best-first search. The joint walk is depth-first, so it is fast only
+/// when the seed (last query's nearest pair) already bounds the answer
+/// tightly, which shows as few pairs; after a jump elsewhere it would visit
+/// pairs in no useful order.
+const DUAL_WALK_BUDGET: usize = 16;
+
+/// Proven lower bound on the distance between two meshes, capped. Small
+/// moves (an edge being certified): the previous nearest pair seeds the
+/// bound and both BVHs are walked together, node pairs pruned against it.
+/// When that takes more than [`DUAL_WALK_BUDGET`] leaf pairs, the rest is
+/// left to [`mesh_mesh_nested`]'s best-first search. Measured on the SM-465
+/// meshes: near the start pose the joint walk was 4 to 20 times faster
+/// than best-first; in planning (jumps between tree nodes) best-first was
+/// 5 times faster than the joint walk.
+pub fn mesh_mesh_distance(
+    a: &MeshShape,
+    pa: &Pose,
+    b: &MeshShape,
+    pb: &Pose,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> Split {
+    let pos = pa.inv_mul(pb);
+    let mut best = cap;
+    let [si, sj] = warm.tri;
+    if si != NO_TRIANGLE && (si as usize) < a.num_triangles() && (sj as usize) < b.num_triangles() {
+        forget_last(warm);
+        best = support_maps_distance(&pos, &a.triangle(si), &b.triangle(sj), best, simplex, warm);
+        if best <= 0.0 {
+            return (0.0, f64::INFINITY);
+        }
+    }
+    let bound = Cell::new(best);
+    let pruned = Cell::new(f64::INFINITY);
+    let mut axis = warm.axis;
+    let pairs = a.bvh().leaf_pairs(b.bvh(), |na, nb| {
+        let lb = aabb_distance(&na.aabb(), &nb.aabb().transform_by(&pos));
+        prune(lb, bound.get(), &pruned) < f64::MAX
+    });
+    for (n, (i, j)) in pairs.enumerate() {
+        if n == DUAL_WALK_BUDGET {
+            let (d, skipped) = mesh_mesh_nested(a, pa, b, pb, bound.get(), simplex, warm);
+            return (d.min(bound.get()), skipped.min(pruned.get()));
+        }
+        let (ta, tb) = (a.triangle(i), b.triangle(j));
+        if axis_gap(&pos, &ta, &tb, axis) >= bound.get() {
+            continue;
+        }
+        let mut w = WarmStart::default();
+        let d = support_maps_distance(&pos, &ta, &tb, bound.get(), simplex, &mut w);
+        if d < bound.get() {
+            bound.set(d);
+            axis = w.axis;
+            *warm = WarmStart {
+                axis: w.axis,
+                last: d,
+                tri: [i, j],
+            };
+            if d <= 0.0 {
+                return (0.0, f64::INFINITY);
+            }
+        }
+    }
+    (bound.get(), pruned.get())
 }
 
 /// A mesh distance in two parts: the least bound of the triangles GJK saw
