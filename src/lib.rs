@@ -2,7 +2,8 @@
 //!
 //! The pieces, as OMPL separates them: a [`robot::RigidBodyTree`] and a
 //! [`world::World`] (the model, immutable and shareable), collision queries
-//! in [`collision`], the SE(3) [`space`], state and edge checking in
+//! in [`collision`] (primitives and triangle meshes; [`tessellate`] makes
+//! meshes of primitives), the SE(3) [`space`], state and edge checking in
 //! [`validity`], the [`problem`] (start, goal, bounds), the [`planner`]s,
 //! and [`path`] post-processing; [`viz`] draws the results and [`cli`] is
 //! the command line. `examples/sm465.rs` shows them working together.
