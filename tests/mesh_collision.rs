@@ -450,3 +450,31 @@ fn every_link_gets_its_own_mesh() {
         ]
     );
 }
+
+/// Zero-area triangles (a segment, a point) are still part of the surface:
+/// accepted, and measured like the segment or point they are.
+#[test]
+fn degenerate_triangles_are_measured_as_what_they_are() {
+    let p = |x: f64, y: f64, z: f64| Point3::new(x, y, z);
+    let m = TriangleMesh {
+        vertices: vec![
+            p(0.0, 0.0, 0.0),
+            p(1.0, 0.0, 0.0),
+            p(0.5, 0.0, 0.0),
+            p(0.0, 2.0, 0.0),
+        ],
+        // A segment along x (collinear), and the point (0, 2, 0).
+        triangles: vec![[0, 1, 2], [3, 3, 3]],
+    };
+    let world = world_with(&[("wire", "<mesh filename=\"wire.stl\"/>", [0.0; 3])], &m).unwrap();
+    let ball = part("<sphere radius=\"0.1\"/>");
+    let mut s = QueryScratch::new();
+    let d = |x: f64, y: f64, s: &mut QueryScratch| {
+        world.distance(&ball, &Isometry3::translation(x, y, 0.0), f64::INFINITY, s)
+    };
+    assert!((d(0.5, 0.5, &mut s) - 0.4).abs() < 1e-7);
+    assert!((d(0.0, 2.5, &mut s) - 0.4).abs() < 1e-7);
+    assert!(world.in_collision(&ball, &Isometry3::translation(0.3, 0.05, 0.0), &mut s));
+    assert!(world.in_collision(&ball, &Isometry3::translation(0.0, 2.05, 0.0), &mut s));
+    assert!(!world.in_collision(&ball, &Isometry3::translation(0.0, 1.0, 0.0), &mut s));
+}
