@@ -5,6 +5,7 @@
 //! per-triangle GJK. Every distance is a proven lower bound.
 
 mod convex;
+mod mesh_shape;
 mod part;
 mod trimesh;
 
@@ -15,8 +16,9 @@ use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::query::gjk::VoronoiSimplex;
 
 pub use convex::Convex;
+pub use mesh_shape::MeshShape;
 pub use part::{MeshSource, PartShape, RigidPart};
-pub use trimesh::{MESH_PRUNE_SLACK, MeshShape};
+pub use trimesh::MESH_PRUNE_SLACK;
 
 /// One collision shape: a convex primitive, or a triangle surface shared by
 /// every copy of the model.
