@@ -15,6 +15,7 @@ pub mod problem_file;
 pub mod robot;
 pub mod setup;
 pub mod space;
+pub mod tessellate;
 pub mod validity;
 pub mod viz;
 pub mod world;

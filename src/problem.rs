@@ -136,9 +136,22 @@ impl Problem {
         let bounds = match spec.bounds {
             Some(b) => b,
             None => {
-                let (lo, hi) = world.bounds();
                 let (plo, phi) = part.local_bounds();
                 let grow = (phi - plo).max();
+                // An empty world has no box: the part's boxes at the start
+                // and at a goal pose stand in for it.
+                let (mut lo, mut hi) = world.bounds();
+                if world.is_empty() {
+                    let mut poses = vec![spec.start];
+                    if let GoalSpec::Pose { pose, .. } = &spec.goal {
+                        poses.push(*pose);
+                    }
+                    for p in poses {
+                        let b = crate::math::aabb_from_parry(&part.world_aabb(&p));
+                        lo = lo.inf(&b.0);
+                        hi = hi.sup(&b.1);
+                    }
+                }
                 (
                     lo.coords - Vector3::repeat(grow),
                     hi.coords + Vector3::repeat(grow),

@@ -9,9 +9,10 @@ use parry3d_f64::math::Pose;
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::collision::{
-    QueryScratch, RigidPart, ScratchParts, WarmStart, aabb_distance, distance_capped, intersects,
+    MeshSource, QueryScratch, RigidPart, ScratchParts, Shape, WarmStart, aabb_distance,
+    distance_split, intersects,
 };
-use crate::error::LoadError;
+use crate::error::{LoadError, ModelError};
 use crate::math::aabb_from_parry;
 use crate::robot::RigidBodyTree;
 
@@ -19,11 +20,12 @@ use crate::robot::RigidBodyTree;
 /// AABB pre-filter is faster (measured on the 26-shape SM-465 case).
 pub const BVH_MIN_SHAPES: usize = 64;
 
-/// One world shape, placed.
+/// One world shape, placed. A mesh is one shape here, with its own BVH
+/// inside.
 #[derive(Debug, Clone)]
 pub struct WorldShape {
     pub link: String,
-    pub primitive: crate::collision::Primitive,
+    pub shape: Shape,
     pub pose: Pose,
     pub aabb: Aabb,
 }
@@ -56,21 +58,48 @@ impl World {
         Self::from_tree(tree)
     }
 
-    /// The world at its home configuration with its root at the origin.
+    /// The world of a primitive-only tree at its home configuration with
+    /// its root at the origin; a mesh is an error naming the link and file.
     pub fn from_tree(tree: RigidBodyTree) -> Result<Self, LoadError> {
-        let part = RigidPart::new(&tree, &tree.home())?;
-        let shapes: Vec<WorldShape> = part
-            .shapes()
-            .iter()
+        let mut refuse = |spec: &crate::robot::ShapeSpec, link: &str| {
+            Err(ModelError::MeshUnsupported {
+                path: tree.source().to_path_buf(),
+                link: link.to_string(),
+                filename: match &spec.geometry {
+                    crate::geometry::Geometry::Mesh { filename, .. } => filename.clone(),
+                    _ => String::new(),
+                },
+            })
+        };
+        let shapes = RigidPart::shapes_of(&tree, &tree.home(), &mut refuse)?;
+        Ok(Self::from_shapes(tree, shapes))
+    }
+
+    /// The world at its home configuration, the triangles of each mesh
+    /// element coming from `meshes` (see [`RigidPart::with_meshes`]).
+    pub fn from_tree_with_meshes(
+        tree: RigidBodyTree,
+        meshes: &mut MeshSource<'_>,
+    ) -> Result<Self, LoadError> {
+        let shapes = RigidPart::shapes_of(&tree, &tree.home(), meshes)?;
+        Ok(Self::from_shapes(tree, shapes))
+    }
+
+    /// A world of no shapes is free space: nothing collides, and distances
+    /// are capped answers.
+    fn from_shapes(tree: RigidBodyTree, shapes: Vec<crate::collision::PartShape>) -> Self {
+        let shapes: Vec<WorldShape> = shapes
+            .into_iter()
             .map(|s| WorldShape {
-                link: s.link.clone(),
-                primitive: s.primitive,
+                aabb: s.shape.aabb(&s.pose),
+                link: s.link,
+                shape: s.shape,
                 pose: s.pose,
-                aabb: s.primitive.aabb(&s.pose),
             })
             .collect();
-        let mut aabb = shapes[0].aabb;
-        for s in &shapes[1..] {
+        // Invalid (empty) for an empty world: it meets no box.
+        let mut aabb = Aabb::new_invalid();
+        for s in &shapes {
             aabb.merge(&s.aabb);
         }
         // The one place the broad phase is chosen.
@@ -80,12 +109,12 @@ impl World {
         } else {
             BroadPhase::Flat
         };
-        Ok(World {
+        World {
             tree,
             shapes,
             aabb,
             broad,
-        })
+        }
     }
 
     pub fn tree(&self) -> &RigidBodyTree {
@@ -96,7 +125,13 @@ impl World {
         &self.shapes
     }
 
-    /// World bounding box (min, max).
+    /// Whether the world has no collision geometry at all.
+    pub fn is_empty(&self) -> bool {
+        self.shapes.is_empty()
+    }
+
+    /// World bounding box (min, max); inverted (min +inf, max -inf) for an
+    /// empty world.
     pub fn bounds(&self) -> (Point3<f64>, Point3<f64>) {
         aabb_from_parry(&self.aabb)
     }
@@ -137,13 +172,7 @@ impl World {
             aabbs[i].intersects(&self.aabb)
                 && self.any_candidate(&aabbs[i], |j| {
                     let w = &self.shapes[j];
-                    intersects(
-                        &shapes[i].primitive,
-                        &poses[i],
-                        &w.primitive,
-                        &w.pose,
-                        simplex,
-                    )
+                    intersects(&shapes[i].shape, &poses[i], &w.shape, &w.pose, simplex)
                 })
         })
     }
@@ -214,13 +243,16 @@ impl World {
         }
         let shapes = part.shapes();
         let mut best = cap;
+        // What mesh traversals skipped as unable to improve much (see
+        // `MESH_PRUNE_SLACK`): part of the answer, never a cap for others.
+        let mut skipped = f64::INFINITY;
         let mut eval = |k: u128, best: f64, simplex: &mut _| {
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
-            distance_capped(
-                &shapes[i].primitive,
+            distance_split(
+                &shapes[i].shape,
                 &poses[i],
-                &w.primitive,
+                &w.shape,
                 &w.pose,
                 best,
                 simplex,
@@ -232,7 +264,8 @@ impl World {
         let Some(first) = pairs.iter().copied().min() else {
             return best;
         };
-        best = best.min(eval(first, best, simplex));
+        let (seen, skip) = eval(first, best, simplex);
+        (best, skipped) = (best.min(seen), skipped.min(skip));
         if best <= 0.0 {
             return 0.0;
         }
@@ -243,12 +276,13 @@ impl World {
             if lb_of(k) >= best {
                 break;
             }
-            best = best.min(eval(k, best, simplex));
+            let (seen, skip) = eval(k, best, simplex);
+            (best, skipped) = (best.min(seen), skipped.min(skip));
             if best <= 0.0 {
                 return 0.0;
             }
         }
-        best
+        best.min(skipped)
     }
 
     /// Every (robot link, world link) pair in contact at this pose, for
@@ -260,7 +294,7 @@ impl World {
         let mut out = Vec::new();
         for (i, s) in part.shapes().iter().enumerate() {
             for w in &self.shapes {
-                if intersects(&s.primitive, &poses[i], &w.primitive, &w.pose, simplex) {
+                if intersects(&s.shape, &poses[i], &w.shape, &w.pose, simplex) {
                     out.push((s.link.clone(), w.link.clone()));
                 }
             }

@@ -282,3 +282,25 @@ fn bench_seed_n_is_the_plan_with_seed_n() {
         + post["distance"].as_u64().unwrap();
     assert_eq!(queries, total, "bench: {row}\nplan: {v}");
 }
+
+/// A world without collision geometry is free space, not an error.
+#[test]
+fn an_empty_world_is_free_space() {
+    bin()
+        .args(["--robot", "tests/urdf/small_box.urdf"])
+        .args(["--world", "tests/urdf/empty_world.urdf"])
+        .args(["--goal", "1,2,3,0,0,1", "--seed", "1"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("verified    yes"));
+    // Out of nothing, the part is out already.
+    let out = bin()
+        .args(["--robot", "tests/urdf/small_box.urdf"])
+        .args(["--world", "tests/urdf/empty_world.urdf"])
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    assert!(one_line(&out).contains("already satisfies the goal"));
+}

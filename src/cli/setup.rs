@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use rrt_planner::mesh::{MeshLibrary, MeshResolver};
 use rrt_planner::problem_file::ProblemFile;
 pub use rrt_planner::setup::Models;
 use rrt_planner::setup::{Edges, GoalChoice, Options, SetupError};
@@ -10,8 +11,16 @@ use rrt_planner::setup::{Edges, GoalChoice, Options, SetupError};
 use super::CliError;
 use super::args::{EdgesArg, GoalArg, SearchArgs};
 
-pub fn load(robot: &Path, world: &Path, joints: &[(String, f64)]) -> Result<Models, CliError> {
-    Models::load(robot, world, joints).map_err(CliError::from_setup)
+/// Loads the models; `package://` meshes are looked for in
+/// `package_paths` first, then where ROS's environment variables say.
+pub fn load(
+    robot: &Path,
+    world: &Path,
+    joints: &[(String, f64)],
+    package_paths: &[PathBuf],
+) -> Result<Models, CliError> {
+    let meshes = MeshLibrary::new(MeshResolver::from_env(package_paths.to_vec()));
+    Models::load_with(robot, world, joints, meshes).map_err(CliError::from_setup)
 }
 
 /// What to load: from the flags, else from the problem file.
@@ -19,6 +28,8 @@ pub struct Inputs {
     pub robot: PathBuf,
     pub world: PathBuf,
     pub joints: Vec<(String, f64)>,
+    /// The flags' package paths, then the problem file's.
+    pub package_paths: Vec<PathBuf>,
     pub file: Option<ProblemFile>,
 }
 
@@ -27,6 +38,7 @@ pub fn inputs(
     robot: &Option<PathBuf>,
     world: &Option<PathBuf>,
     joints: &[(String, f64)],
+    package_paths: &[PathBuf],
     problem: Option<&Path>,
 ) -> Result<Inputs, CliError> {
     let file = problem
@@ -51,10 +63,15 @@ pub fn inputs(
         .filter(|(n, _)| !joints.iter().any(|(m, _)| m == n))
         .collect();
     all.extend(joints.iter().cloned());
+    let mut paths = package_paths.to_vec();
+    if let Some(f) = &file {
+        paths.extend(f.package_paths.iter().cloned());
+    }
     Ok(Inputs {
         robot,
         world,
         joints: all,
+        package_paths: paths,
         file,
     })
 }

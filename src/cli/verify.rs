@@ -24,7 +24,8 @@ struct Report<'a> {
 }
 
 pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
-    let models = setup::load(&a.model.robot, &a.model.world, &a.model.joints)?;
+    let m = &a.model;
+    let models = setup::load(&m.robot, &m.world, &m.joints, &m.package_paths)?;
     let goal = match a.goal {
         None | Some(GoalArg::Extracted) => GoalChoice::Extracted {
             margin: a.goal_margin,

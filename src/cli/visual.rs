@@ -44,7 +44,12 @@ pub fn scene(models: &Models, q: &[f64]) -> Result<Scene, CliError> {
             q: &world_q,
         },
         models.part.centre(),
-        &mut viz::no_meshes,
+        // A visual mesh that cannot be read falls back to the collision
+        // geometry, with the viz layer's warning.
+        &mut |tree, spec| {
+            let link = &tree.bodies()[spec.body].name;
+            rrt_planner::setup::mesh_of(&models.meshes, tree.source(), spec, link).ok()
+        },
     )
     .map_err(|e| CliError::Input(e.to_string()))?;
     for w in warnings {

@@ -113,7 +113,7 @@ pub enum VizError {
         model: String,
         /// The kinematics error.
         #[source]
-        source: crate::error::ModelError,
+        source: Box<crate::error::ModelError>,
     },
     /// The font given to a [`Renderer`] is not a usable font.
     #[error("font: {message}")]

@@ -69,7 +69,7 @@ pub fn shapes(
     tree.body_poses(&Isometry3::identity(), model.q, &mut poses)
         .map_err(|source| VizError::Model {
             model: tree.name().to_string(),
-            source,
+            source: Box::new(source),
         })?;
     let mut out = Vec::new();
     for (b, body) in tree.bodies().iter().enumerate() {

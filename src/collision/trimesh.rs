@@ -1,0 +1,293 @@
+//! Exact queries on triangle meshes: every answer comes from the actual
+//! triangles (per-triangle GJK), with the mesh's own BVH only deciding which
+//! triangles to look at. A mesh is a surface, not a solid: a shape wholly
+//! inside a closed mesh touches no triangle and so does not collide.
+
+use std::cell::{Cell, RefCell};
+
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::gjk::VoronoiSimplex;
+use parry3d_f64::shape::SupportMap;
+
+use super::convex::{Convex, support_maps_distance, support_maps_intersect, with_one};
+use super::{MeshShape, WarmStart, aabb_distance};
+
+/// No triangle is "unknown" in a warm start.
+const NO_TRIANGLE: u32 = u32::MAX;
+
+/// Does any triangle of the mesh touch the convex shape?
+pub fn mesh_convex_intersects(
+    m: &MeshShape,
+    pm: &Pose,
+    c: &Convex,
+    pc: &Pose,
+    simplex: &mut VoronoiSimplex,
+) -> bool {
+    // Everything in the mesh's frame: the triangles are used as stored.
+    let pos = pm.inv_mul(pc);
+    let bb = c.aabb(&pos);
+    with_one!(c, |g| m
+        .bvh()
+        .intersect_aabb(&bb)
+        .any(|t| support_maps_intersect(&pos, &m.triangle(t), g, simplex)))
+}
+
+/// Proven lower bound on the mesh-to-shape distance, capped like
+/// [`super::convex::distance_capped`]. Best-first over the BVH: a node is
+/// opened only while its box is nearer than the best triangle so far, and
+/// the triangle that was nearest at the previous query is tried first.
+pub fn mesh_convex_distance(
+    m: &MeshShape,
+    pm: &Pose,
+    c: &Convex,
+    pc: &Pose,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> Split {
+    let pos = pm.inv_mul(pc);
+    let bb = c.aabb(&pos);
+    with_one!(c, |g| {
+        let mut best = cap;
+        let seed = warm.tri[0];
+        if seed != NO_TRIANGLE && (seed as usize) < m.num_triangles() {
+            forget_last(warm);
+            best = support_maps_distance(&pos, &m.triangle(seed), g, best, simplex, warm);
+            if best <= 0.0 {
+                return (0.0, f64::INFINITY);
+            }
+        }
+        let scratch = RefCell::new((simplex, WarmStart::default()));
+        let pruned = Cell::new(f64::INFINITY);
+        let axis = Cell::new(warm.axis);
+        let found = m.bvh().find_best(
+            best,
+            |node, best| prune(aabb_distance(&node.aabb(), &bb), best, &pruned),
+            |t, best| {
+                let tri = m.triangle(t);
+                if axis_gap(&pos, &tri, g, axis.get()) >= best {
+                    return None;
+                }
+                let (simplex, w) = &mut *scratch.borrow_mut();
+                *w = WarmStart::default();
+                let d = support_maps_distance(&pos, &tri, g, best, simplex, w);
+                if d < best {
+                    axis.set(w.axis);
+                }
+                Some((d, w.axis))
+            },
+        );
+        if let Some((t, (d, axis))) = found
+            && d < best
+        {
+            best = d;
+            *warm = WarmStart {
+                axis,
+                last: d,
+                tri: [t, NO_TRIANGLE],
+            };
+        }
+        (best, pruned.get())
+    })
+}
+
+/// Does any triangle of `a` touch any triangle of `b`? Both BVHs are walked
+/// together; `b`'s boxes are carried into `a`'s frame conservatively.
+pub fn mesh_mesh_intersects(
+    a: &MeshShape,
+    pa: &Pose,
+    b: &MeshShape,
+    pb: &Pose,
+    simplex: &mut VoronoiSimplex,
+) -> bool {
+    let pos = pa.inv_mul(pb);
+    a.bvh()
+        .leaf_pairs(b.bvh(), |na, nb| {
+            na.aabb().intersects(&nb.aabb().transform_by(&pos))
+        })
+        .any(|(i, j)| support_maps_intersect(&pos, &a.triangle(i), &b.triangle(j), simplex))
+}
+
+/// Best-first mesh-mesh distance: each triangle of `a` near `b`'s box,
+/// nearest first, searches `b`'s BVH best-first (its box taken into `b`'s
+/// frame, so it stays tight). Seeded with the pair in `warm`.
+fn mesh_mesh_nested(
+    a: &MeshShape,
+    pa: &Pose,
+    b: &MeshShape,
+    pb: &Pose,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> Split {
+    let pos = pa.inv_mul(pb);
+    let mut best = cap;
+    let [si, sj] = warm.tri;
+    if si != NO_TRIANGLE && (si as usize) < a.num_triangles() && (sj as usize) < b.num_triangles() {
+        forget_last(warm);
+        best = support_maps_distance(&pos, &a.triangle(si), &b.triangle(sj), best, simplex, warm);
+        if best <= 0.0 {
+            return (0.0, f64::INFINITY);
+        }
+    }
+    let b_box = b.aabb(&pos);
+    let inv = pos.inverse();
+    let axis = Cell::new(warm.axis);
+    let pruned = Cell::new(f64::INFINITY);
+    let simplex = RefCell::new(simplex);
+    let found = a.bvh().find_best(
+        best,
+        |node, best| prune(aabb_distance(&node.aabb(), &b_box), best, &pruned),
+        |i, best| {
+            let ta = a.triangle(i);
+            let in_b = Aabb::from_points([inv * ta.a, inv * ta.b, inv * ta.c]);
+            b.bvh()
+                .find_best(
+                    best,
+                    |node, best| prune(aabb_distance(&node.aabb(), &in_b), best, &pruned),
+                    |j, best| {
+                        let tb = b.triangle(j);
+                        if axis_gap(&pos, &ta, &tb, axis.get()) >= best {
+                            return None;
+                        }
+                        let mut w = WarmStart::default();
+                        let s = &mut **simplex.borrow_mut();
+                        let d = support_maps_distance(&pos, &ta, &tb, best, s, &mut w);
+                        if d < best {
+                            axis.set(w.axis);
+                        }
+                        Some((d, (i, w.axis)))
+                    },
+                )
+                .map(|(j, (d, (i, axis)))| (d, (i, j, axis)))
+        },
+    );
+    if let Some((_, (d, (i, j, axis)))) = found
+        && d < best
+    {
+        best = d;
+        *warm = WarmStart {
+            axis,
+            last: d,
+            tri: [i, j],
+        };
+    }
+    (best, pruned.get())
+}
+
+/// Leaf pairs the joint walk of two BVHs may visit before handing over to
+/// the best-first search. The joint walk is depth-first, so it is fast only
+/// when the seed (last query's nearest pair) already bounds the answer
+/// tightly, which shows as few pairs; after a jump elsewhere it would visit
+/// pairs in no useful order.
+const DUAL_WALK_BUDGET: usize = 16;
+
+/// Proven lower bound on the distance between two meshes, capped. Small
+/// moves (an edge being certified): the previous nearest pair seeds the
+/// bound and both BVHs are walked together, node pairs pruned against it.
+/// When that takes more than [`DUAL_WALK_BUDGET`] leaf pairs, the rest is
+/// left to [`mesh_mesh_nested`]'s best-first search. Measured on the SM-465
+/// meshes: near the start pose the joint walk was 4 to 20 times faster
+/// than best-first; in planning (jumps between tree nodes) best-first was
+/// 5 times faster than the joint walk.
+pub fn mesh_mesh_distance(
+    a: &MeshShape,
+    pa: &Pose,
+    b: &MeshShape,
+    pb: &Pose,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> Split {
+    let pos = pa.inv_mul(pb);
+    let mut best = cap;
+    let [si, sj] = warm.tri;
+    if si != NO_TRIANGLE && (si as usize) < a.num_triangles() && (sj as usize) < b.num_triangles() {
+        forget_last(warm);
+        best = support_maps_distance(&pos, &a.triangle(si), &b.triangle(sj), best, simplex, warm);
+        if best <= 0.0 {
+            return (0.0, f64::INFINITY);
+        }
+    }
+    let bound = Cell::new(best);
+    let pruned = Cell::new(f64::INFINITY);
+    let mut axis = warm.axis;
+    let pairs = a.bvh().leaf_pairs(b.bvh(), |na, nb| {
+        let lb = aabb_distance(&na.aabb(), &nb.aabb().transform_by(&pos));
+        prune(lb, bound.get(), &pruned) < f64::MAX
+    });
+    for (n, (i, j)) in pairs.enumerate() {
+        if n == DUAL_WALK_BUDGET {
+            let (d, skipped) = mesh_mesh_nested(a, pa, b, pb, bound.get(), simplex, warm);
+            return (d.min(bound.get()), skipped.min(pruned.get()));
+        }
+        let (ta, tb) = (a.triangle(i), b.triangle(j));
+        if axis_gap(&pos, &ta, &tb, axis) >= bound.get() {
+            continue;
+        }
+        let mut w = WarmStart::default();
+        let d = support_maps_distance(&pos, &ta, &tb, bound.get(), simplex, &mut w);
+        if d < bound.get() {
+            bound.set(d);
+            axis = w.axis;
+            *warm = WarmStart {
+                axis: w.axis,
+                last: d,
+                tri: [i, j],
+            };
+            if d <= 0.0 {
+                return (0.0, f64::INFINITY);
+            }
+        }
+    }
+    (bound.get(), pruned.get())
+}
+
+/// A mesh distance in two parts: the least bound of the triangles GJK saw
+/// (capped) and the least box distance of the nodes skipped in the slack
+/// band (infinite if none). The distance is at least the smaller of the two.
+/// Callers that go on to other shapes cap them with the first part only, so
+/// the slack never compounds from one shape to the next.
+pub type Split = (f64, f64);
+
+/// Nodes whose box is nearly as far as the best triangle so far are not
+/// opened: near-parallel faces (a cylinder's end cap against a wall) put
+/// hundreds of triangles within rounding of the same distance. Their box
+/// distance is remembered, so the answer stays a proven lower bound, at
+/// most this fraction below the nearest triangle's.
+pub const MESH_PRUNE_SLACK: f64 = 0.01;
+
+/// The cost of opening a node with box distance `lb` against the best
+/// answer so far: `lb`, or `f64::MAX` (do not open) when it cannot improve
+/// the answer by more than the slack.
+#[inline]
+fn prune(lb: f64, best: f64, pruned: &Cell<f64>) -> f64 {
+    if lb >= best {
+        f64::MAX
+    } else if lb >= best * (1.0 - MESH_PRUNE_SLACK) {
+        pruned.set(pruned.get().min(lb));
+        f64::MAX
+    } else {
+        lb
+    }
+}
+
+/// The seed triangle's bound prunes the whole search, so its cached axis is
+/// trusted only when it brackets the distance tightly, never merely because
+/// the answer has not dropped since the last query (which the primitive
+/// pairs allow, and which after a large move can be far below the truth).
+fn forget_last(warm: &mut WarmStart) {
+    warm.last = f64::INFINITY;
+}
+
+/// The separating-axis lower bound on the distance of `g1` (identity) and
+/// `g2` (at `pos12`) along the unit axis `n` of the best pair so far: it
+/// rules out most neighbouring triangles without GJK. −∞ for no axis.
+#[inline]
+fn axis_gap<G1: SupportMap, G2: SupportMap>(pos12: &Pose, g1: &G1, g2: &G2, n: Vector) -> f64 {
+    if n == Vector::ZERO {
+        return f64::NEG_INFINITY;
+    }
+    n.dot(g2.support_point(pos12, -n)) - n.dot(g1.local_support_point(n))
+}
