@@ -10,7 +10,7 @@ use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 use parry3d_f64::shape::{Ball, Cuboid, Cylinder, SupportMap};
 
 use crate::error::ModelError;
-use crate::geometry::Geometry;
+use crate::geometry::{Geometry, within_limit};
 use crate::math::{aabb_from_parry, to_parry};
 use crate::robot::RigidBodyTree;
 
@@ -282,6 +282,7 @@ impl RigidPart {
                 });
             };
             let pose = to_parry(&(poses[spec.body] * spec.origin * fix));
+            check_placement(tree, &link, &primitive, &pose)?;
             shapes.push(PartShape {
                 link,
                 primitive,
@@ -350,6 +351,37 @@ impl RigidPart {
             scratch.poses.push(p);
         }
     }
+}
+
+/// Rejects a shape whose composed pose is not finite or lies, with its
+/// extent, beyond [`crate::geometry::MAX_COORDINATE`]: every query after this point may then
+/// assume coordinates whose squares neither overflow nor lose the floor.
+fn check_placement(
+    tree: &RigidBodyTree,
+    link: &str,
+    primitive: &Primitive,
+    pose: &Pose,
+) -> Result<(), ModelError> {
+    let fail = |what, value| ModelError::BeyondLimit {
+        path: tree.source().to_path_buf(),
+        link: link.to_string(),
+        what,
+        value,
+    };
+    let t = pose.translation;
+    if let Some(&v) = [t.x, t.y, t.z].iter().find(|v| !within_limit(**v)) {
+        return Err(fail("position coordinate", v));
+    }
+    let r = pose.rotation;
+    if let Some(&v) = [r.x, r.y, r.z, r.w].iter().find(|v| !v.is_finite()) {
+        return Err(fail("rotation", v));
+    }
+    let reach = bounding_radius(primitive, &Pose::IDENTITY, Vector::ZERO);
+    let far = t.abs().max_element() + reach;
+    if !within_limit(far) {
+        return Err(fail("extent", far));
+    }
+    Ok(())
 }
 
 /// Upper bound of |x − c| over the shape, conservative (bounding sphere of

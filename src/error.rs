@@ -15,6 +15,20 @@ pub enum UrdfError {
     },
     #[error("{path}: malformed URDF: {message}", path = .path.display())]
     Parse { path: PathBuf, message: String },
+    #[error("{path}:{line}: {element}: {message}", path = .path.display())]
+    Invalid {
+        path: PathBuf,
+        line: usize,
+        element: String,
+        message: String,
+    },
+    #[error("{path}: {element}: {what} {value} is beyond the model's limit of {limit} m", path = .path.display(), limit = crate::geometry::show(crate::geometry::MAX_COORDINATE), value = crate::geometry::show(*.value))]
+    BeyondLimit {
+        path: PathBuf,
+        element: String,
+        what: String,
+        value: f64,
+    },
     #[error("{path}: robot has no <link> elements", path = .path.display())]
     NoLinks { path: PathBuf },
     #[error("{path}: duplicate link name '{name}'", path = .path.display())]
@@ -117,6 +131,13 @@ pub enum ModelError {
         path: PathBuf,
         link: String,
         filename: String,
+    },
+    #[error("{path}: link '{link}': collision shape {what} is {value} after composing the joint transforms, beyond the model's limit of {limit} m", path = .path.display(), limit = crate::geometry::show(crate::geometry::MAX_COORDINATE), value = crate::geometry::show(*.value))]
+    BeyondLimit {
+        path: PathBuf,
+        link: String,
+        what: &'static str,
+        value: f64,
     },
     #[error("{path}: the robot has no collision geometry", path = .path.display())]
     NoCollisionGeometry { path: PathBuf },

@@ -24,3 +24,29 @@ pub enum Geometry {
         scale: Vector3<f64>,
     },
 }
+
+/// Largest coordinate or size (metres) the model accepts, anywhere: URDF
+/// origins and dimensions, composed shape poses, query poses and bounds.
+///
+/// Not a statement about any particular part: it is where f64 geometry
+/// stops being trustworthy for clearance proofs. At 1e9 m consecutive f64
+/// values are 1.2e-7 m apart, still well below the certified edges'
+/// default 1e-4 m floor, and squared distances (GJK, box distances) stay
+/// near 1e18, far from overflow. Much beyond it, rounding alone exceeds
+/// the floor, and at ~1e154 squares overflow to infinity and NaN.
+pub const MAX_COORDINATE: f64 = 1e9;
+
+/// Is `v` finite and within [`MAX_COORDINATE`] in magnitude?
+pub fn within_limit(v: f64) -> bool {
+    v.is_finite() && v.abs() <= MAX_COORDINATE
+}
+
+/// A number for a message: plain when it reads well, in exponent form
+/// when huge or tiny (1e308 would otherwise print 309 digits).
+pub fn show(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}

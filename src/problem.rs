@@ -99,6 +99,8 @@ pub enum ProblemError {
     },
     #[error("--bounds: minimum {axis} {min} is not below maximum {max}")]
     EmptyBounds { axis: char, min: f64, max: f64 },
+    #[error(transparent)]
+    Space(#[from] crate::space::SpaceError),
     #[error("--dof: at least one degree of freedom must be free")]
     NoDof,
     #[error("--goal differs from --start in {0}, which --dof locks")]
@@ -154,15 +156,6 @@ impl Problem {
                 )
             }
         };
-        for (i, axis) in ['x', 'y', 'z'].into_iter().enumerate() {
-            if bounds.0[i].partial_cmp(&bounds.1[i]) != Some(std::cmp::Ordering::Less) {
-                return Err(ProblemError::EmptyBounds {
-                    axis,
-                    min: bounds.0[i],
-                    max: bounds.1[i],
-                });
-            }
-        }
         let f = spec.dof.free;
         let rotations = if f[3] && f[4] && f[5] {
             Rotations::Full
@@ -172,7 +165,7 @@ impl Problem {
             }
         };
         // Build with a provisional start to convert poses, then for real.
-        let provisional = StateSpace::new(
+        let provisional = StateSpace::checked(
             part.centre(),
             part.radius(),
             bounds,
@@ -183,7 +176,7 @@ impl Problem {
                 rotation: spec.start.rotation,
                 angles: [0.0; 3],
             },
-        );
+        )?;
         let start = provisional.state_from_root_pose(&spec.start);
         let space = StateSpace::new(
             part.centre(),

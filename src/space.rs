@@ -12,6 +12,8 @@ use std::f64::consts::{PI, TAU};
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 use rand::Rng;
 
+use crate::geometry::{MAX_COORDINATE, within_limit};
+
 /// A pose of the part: centre position (world) and rotation. `angles` holds
 /// roll, pitch, yaw in Euler mode (see [`Rotations::Euler`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,7 +47,53 @@ pub struct StateSpace {
     start: State,
 }
 
+/// Why bounds cannot make a state space.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SpaceError {
+    #[error("--bounds: {axis} bound {value} is not finite or is beyond the model's limit of {limit} m", limit = crate::geometry::show(MAX_COORDINATE), value = crate::geometry::show(*.value))]
+    BoundBeyondLimit { axis: char, value: f64 },
+    #[error("--bounds: minimum {axis} {min} is not below maximum {max}")]
+    EmptyBounds { axis: char, min: f64, max: f64 },
+    #[error("the part's radius {0} is not positive and finite")]
+    BadRadius(f64),
+}
+
 impl StateSpace {
+    /// [`Self::new`] for bounds that come from users or from the world:
+    /// finite, within [`MAX_COORDINATE`], and of positive width on every
+    /// axis, so uniform sampling inside them is always defined.
+    pub fn checked(
+        pivot: Point3<f64>,
+        radius: f64,
+        bounds: (Vector3<f64>, Vector3<f64>),
+        free_position: [bool; 3],
+        rotations: Rotations,
+        start: State,
+    ) -> Result<Self, SpaceError> {
+        for (i, axis) in ['x', 'y', 'z'].into_iter().enumerate() {
+            let (min, max) = (bounds.0[i], bounds.1[i]);
+            for value in [min, max] {
+                if !within_limit(value) {
+                    return Err(SpaceError::BoundBeyondLimit { axis, value });
+                }
+            }
+            if min >= max {
+                return Err(SpaceError::EmptyBounds { axis, min, max });
+            }
+        }
+        if !(radius.is_finite() && radius > 0.0) {
+            return Err(SpaceError::BadRadius(radius));
+        }
+        Ok(Self::new(
+            pivot,
+            radius,
+            bounds,
+            free_position,
+            rotations,
+            start,
+        ))
+    }
+
     /// `radius` must bound the distance from `pivot` to every point of the part.
     pub fn new(
         pivot: Point3<f64>,

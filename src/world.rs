@@ -12,12 +12,22 @@ use crate::collision::{
     QueryScratch, RigidPart, ScratchParts, WarmStart, aabb_distance, distance_capped, intersects,
 };
 use crate::error::LoadError;
+use crate::geometry::within_limit;
 use crate::math::aabb_from_parry;
 use crate::robot::RigidBodyTree;
 
 /// Above this many shapes the world gets a BVH; below it a flat loop with an
 /// AABB pre-filter is faster (measured on the 26-shape SM-465 case).
 pub const BVH_MIN_SHAPES: usize = 64;
+
+/// Can the geometry represent the part at this pose? Queries answer
+/// "in contact" (collision, zero distance) for poses that are not finite or
+/// beyond [`crate::geometry::MAX_COORDINATE`]: the safe verdict, never a NaN. Callers that
+/// take poses from users reject them first with a message.
+fn representable(base: &Isometry3<f64>) -> bool {
+    base.translation.vector.iter().all(|&v| within_limit(v))
+        && base.rotation.coords.iter().all(|v| v.is_finite())
+}
 
 /// One world shape, placed.
 #[derive(Debug, Clone)]
@@ -125,6 +135,9 @@ impl World {
         base: &Isometry3<f64>,
         scratch: &mut QueryScratch,
     ) -> bool {
+        if !representable(base) {
+            return true;
+        }
         part.place(base, scratch);
         let ScratchParts {
             poses,
@@ -159,6 +172,9 @@ impl World {
         cap: f64,
         scratch: &mut QueryScratch,
     ) -> f64 {
+        if !representable(base) {
+            return 0.0;
+        }
         part.place(base, scratch);
         // No pair is further apart than the diagonal of the box around the
         // world and the part: a finite stand-in for "no cap" (GJK misreports
@@ -248,12 +264,17 @@ impl World {
                 return 0.0;
             }
         }
-        best
+        // Unreachable for representable inputs; if rounding ever made a
+        // NaN, no clearance is the only safe answer.
+        if best.is_nan() { 0.0 } else { best }
     }
 
     /// Every (robot link, world link) pair in contact at this pose, for
     /// error messages.
     pub fn contacts(&self, part: &RigidPart, base: &Isometry3<f64>) -> Vec<(String, String)> {
+        if !representable(base) {
+            return Vec::new();
+        }
         let mut scratch = QueryScratch::new();
         part.place(base, &mut scratch);
         let ScratchParts { poses, simplex, .. } = scratch.split();

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use nalgebra::{Isometry3, Vector3};
 
+use crate::geometry::{MAX_COORDINATE, show, within_limit};
 use crate::math::pose_from_xyz_rpy;
 use crate::planner::PlannerKind;
 use crate::problem::Dof;
@@ -67,7 +68,22 @@ fn numbers<const N: usize>(s: &str, what: &str) -> Result<[f64; N], String> {
 }
 
 pub fn parse_pose(s: &str) -> Result<PoseArg, String> {
-    numbers::<6>(s, "X,Y,Z,ROLL,PITCH,YAW").map(PoseArg)
+    numbers::<6>(s, "X,Y,Z,ROLL,PITCH,YAW")
+        .and_then(within_model_limit)
+        .map(PoseArg)
+}
+
+/// Poses and bounds beyond the model's coordinate limit would only reach
+/// the queries as overflow (see [`MAX_COORDINATE`]).
+fn within_model_limit<const N: usize>(v: [f64; N]) -> Result<[f64; N], String> {
+    match v.iter().find(|x| !within_limit(**x)) {
+        Some(x) => Err(format!(
+            "{} is beyond the model's limit of {} (metres or radians)",
+            show(*x),
+            show(MAX_COORDINATE)
+        )),
+        None => Ok(v),
+    }
 }
 
 /// `extracted` or a pose.
@@ -87,7 +103,7 @@ pub fn parse_goal(s: &str) -> Result<GoalArg, String> {
 
 /// XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX
 pub fn parse_bounds(s: &str) -> Result<(Vector3<f64>, Vector3<f64>), String> {
-    let v = numbers::<6>(s, "XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX")?;
+    let v = within_model_limit(numbers::<6>(s, "XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX")?)?;
     Ok((
         Vector3::new(v[0], v[1], v[2]),
         Vector3::new(v[3], v[4], v[5]),
@@ -200,10 +216,10 @@ pub struct SearchArgs {
     #[arg(long, value_name = "extracted|POSE", value_parser = parse_goal, allow_hyphen_values = true)]
     pub goal: Option<GoalArg>,
     /// Growth of the world's box for the `extracted` goal (metres) [default: 0.01].
-    #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
+    #[arg(long, value_name = "METRES", value_parser = parse_non_negative, allow_negative_numbers = true)]
     pub goal_margin: Option<f64>,
     /// Pose-goal tolerance: POSITION (metres) [,ANGLE (radians)] [default: 0.001,0.01].
-    #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance)]
+    #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance, allow_negative_numbers = true)]
     pub goal_tolerance: Option<(f64, Option<f64>)>,
     /// Bounds of the part's centre XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX [default:
     /// the world's box grown by the part's largest dimension].
@@ -215,31 +231,36 @@ pub struct SearchArgs {
     pub dof: Dof,
     /// Longest extension step, in the state-space metric (metres) [default:
     /// 0.2 for rrt-connect, 0.4 for rrt].
-    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    #[arg(long, value_name = "METRES", value_parser = parse_positive, allow_negative_numbers = true)]
     pub range: Option<f64>,
     /// Probability of steering towards the goal (rrt).
-    #[arg(long, value_name = "P", default_value = "0.05", value_parser = parse_fraction)]
+    #[arg(long, value_name = "P", default_value = "0.05", value_parser = parse_fraction, allow_negative_numbers = true)]
     pub goal_bias: f64,
     /// Time limit of one plan (seconds).
-    #[arg(long, value_name = "SECONDS", default_value = "10", value_parser = parse_positive)]
+    #[arg(long, value_name = "SECONDS", default_value = "10", value_parser = parse_positive, allow_negative_numbers = true)]
     pub time_limit: f64,
     /// Iteration limit of one plan.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub max_iterations: Option<u64>,
     /// Edge validation.
     #[arg(long, value_enum, default_value = "certified")]
     pub edges: EdgesArg,
     /// Discrete edges: largest point displacement between checked states (metres) [default: 0.001].
-    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    #[arg(long, value_name = "METRES", value_parser = parse_positive, allow_negative_numbers = true)]
     pub resolution: Option<f64>,
     /// Certified edges: clearance every state keeps (metres) [default: 0.0001].
-    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    #[arg(long, value_name = "METRES", value_parser = parse_positive, allow_negative_numbers = true)]
     pub floor: Option<f64>,
     /// Skip path shortcutting.
     #[arg(long)]
     pub no_simplify: bool,
     /// Random shortcut attempts.
-    #[arg(long, value_name = "N", default_value = "200")]
+    #[arg(
+        long,
+        value_name = "N",
+        default_value = "200",
+        allow_negative_numbers = true
+    )]
     pub shortcuts: usize,
 }
 
@@ -257,13 +278,13 @@ pub struct PlanArgs {
     #[command(flatten)]
     pub search: SearchArgs,
     /// Seed of every random choice [default: chosen and printed].
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub seed: Option<u64>,
     /// Write the path as CSV (x,y,z,qx,qy,qz,qw per row; root-link poses).
     #[arg(long, value_name = "FILE.csv")]
     pub path: Option<PathBuf>,
     /// Largest point displacement between rows of --path (metres).
-    #[arg(long, value_name = "METRES", default_value = "0.001", value_parser = parse_positive)]
+    #[arg(long, value_name = "METRES", default_value = "0.001", value_parser = parse_positive, allow_negative_numbers = true)]
     pub path_resolution: f64,
     /// Write the search tree(s) as CSV (id,parent,tree,x,y,z,qx,qy,qz,qw).
     #[arg(long, value_name = "FILE.csv")]
@@ -278,7 +299,7 @@ pub struct PlanArgs {
     #[arg(long, value_enum, default_value = "iso")]
     pub animate_view: ViewArg,
     /// Frames of --animate (60-150).
-    #[arg(long, value_name = "N", default_value = "90", value_parser = clap::value_parser!(u32).range(60..=150))]
+    #[arg(long, value_name = "N", default_value = "90", value_parser = clap::value_parser!(u32).range(60..=150), allow_negative_numbers = true)]
     pub animate_frames: u32,
     /// Write a binary glTF 2.0 scene with the path as an animation.
     #[arg(long, value_name = "FILE.glb")]
@@ -320,7 +341,12 @@ pub struct BenchArgs {
     #[command(flatten)]
     pub search: SearchArgs,
     /// Seeded runs per planner and goal (seeds 1..=N).
-    #[arg(long, value_name = "N", default_value = "50")]
+    #[arg(
+        long,
+        value_name = "N",
+        default_value = "50",
+        allow_negative_numbers = true
+    )]
     pub runs: u64,
     /// Planners to compare (repeatable) [default: rrt-connect and rrt].
     #[arg(long = "bench-planner", value_enum, value_name = "PLANNER")]

@@ -9,15 +9,20 @@ use nalgebra::{Unit, Vector3};
 
 use super::{Body, Joint, JointKind, Mimic, RigidBodyTree, ShapeSpec};
 use crate::error::UrdfError;
-use crate::geometry::Geometry;
+use crate::geometry::{Geometry, MAX_COORDINATE, within_limit};
 
 pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError> {
     let p = || path.to_path_buf();
+    super::guard::check(text, path)?;
     // Parse from a string we read ourselves: urdf-rs's file helpers expand
     // `package://` through ROS tools, which must never run from here.
     let robot = urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse {
         path: p(),
-        message: e.to_string(),
+        message: e
+            .to_string()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" "),
     })?;
     if robot.links.is_empty() {
         return Err(UrdfError::NoLinks { path: p() });
@@ -266,10 +271,11 @@ fn convert_joint(
             joint: joint.name.clone(),
         })
     };
-    // `k` does the URDF-to-joint conversion (origin from xyz/rpy, limits);
-    // we keep its results in plain data so the tree stays Send + Sync.
-    let k_joint = k::Joint::<f64>::from(joint);
-    let limits = k_joint.limits.as_ref().map(|r| (r.min, r.max));
+    // As `k` reads URDF limits: equal lower and upper mean unlimited. (Not
+    // through `k::Joint::from`, which panics on the NaN or inverted limits
+    // a fixed or continuous joint may carry, unused as they are.)
+    let (lower, upper) = (joint.limit.lower, joint.limit.upper);
+    let limits = (upper - lower != 0.0).then_some((lower, upper));
     let kind = match joint.joint_type {
         T::Fixed => JointKind::Fixed,
         T::Revolute => JointKind::Revolute { axis: axis()? },
@@ -277,7 +283,6 @@ fn convert_joint(
         T::Prismatic => JointKind::Prismatic { axis: axis()? },
         _ => unreachable!("unsupported joint types are rejected by check_joint"),
     };
-    debug_assert!((k_joint.origin().translation.vector - origin.translation.vector).norm() < 1e-12);
     let limits = match kind {
         JointKind::Revolute { .. } | JointKind::Prismatic { .. } => limits,
         _ => None,
@@ -348,12 +353,28 @@ fn checked_origin(
             what: "origin".into(),
         });
     }
+    if let Some(&value) = pose.xyz.0.iter().find(|v| !within_limit(**v)) {
+        return Err(UrdfError::BeyondLimit {
+            path: path.to_path_buf(),
+            element: element.to_string(),
+            what: "origin coordinate".into(),
+            value,
+        });
+    }
     Ok(k::urdf::isometry_from(pose))
 }
 
 fn convert_geometry(g: &urdf_rs::Geometry, link: &str, path: &Path) -> Result<Geometry, UrdfError> {
     let positive = |what: &str, value: f64| {
         if value.is_finite() && value > 0.0 {
+            if value > MAX_COORDINATE {
+                return Err(UrdfError::BeyondLimit {
+                    path: path.to_path_buf(),
+                    element: format!("link '{link}'"),
+                    what: what.to_string(),
+                    value,
+                });
+            }
             Ok(value)
         } else {
             Err(UrdfError::BadDimension {

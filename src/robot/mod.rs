@@ -5,7 +5,10 @@
 //! kinematics writes into buffers the caller owns, the way pinocchio keeps
 //! `Model` apart from `Data`.
 
+mod guard;
 mod load;
+
+pub use guard::MAX_DEPTH;
 
 use std::path::{Path, PathBuf};
 
