@@ -10,6 +10,8 @@
 pub mod cli;
 pub mod collision;
 pub mod error;
+#[doc(hidden)]
+pub mod fuzzing;
 pub mod geometry;
 pub mod math;
 pub mod mesh;

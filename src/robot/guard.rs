@@ -45,14 +45,16 @@ fn issue(line: usize, element: impl Into<String>, message: impl Into<String>) ->
 
 /// Scans and checks `text`; errors name `path`.
 pub(super) fn check(text: &str, path: &Path) -> Result<(), UrdfError> {
-    let to_error = |i: Issue| UrdfError::Invalid {
+    let elements = scan(text).map_err(|i| UrdfError::Parse {
+        path: path.to_path_buf(),
+        message: format!("line {}: {}: {}", i.line, i.element, i.message),
+    })?;
+    validate(&elements).map_err(|i| UrdfError::Invalid {
         path: path.to_path_buf(),
         line: i.line,
         element: i.element,
         message: i.message,
-    };
-    let elements = scan(text).map_err(to_error)?;
-    validate(&elements).map_err(to_error)
+    })
 }
 
 /// Skips to just past `end`, or returns None when it never comes.

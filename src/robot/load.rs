@@ -227,15 +227,17 @@ fn check_joint(joint: &urdf_rs::Joint, path: &Path) -> Result<(), UrdfError> {
             kind: kind.to_string(),
         });
     }
+    // Unused limits (fixed and continuous joints) may be inverted, but a
+    // NaN or infinity anywhere is a broken file, as for every other number.
+    let (lower, upper) = (joint.limit.lower, joint.limit.upper);
+    if !lower.is_finite() || !upper.is_finite() {
+        return Err(UrdfError::NonFinite {
+            path: path.to_path_buf(),
+            element: format!("joint '{}'", joint.name),
+            what: "limit".into(),
+        });
+    }
     if matches!(joint.joint_type, T::Revolute | T::Prismatic) {
-        let (lower, upper) = (joint.limit.lower, joint.limit.upper);
-        if !lower.is_finite() || !upper.is_finite() {
-            return Err(UrdfError::NonFinite {
-                path: path.to_path_buf(),
-                element: format!("joint '{}'", joint.name),
-                what: "limit".into(),
-            });
-        }
         if lower > upper {
             return Err(UrdfError::BadLimits {
                 path: path.to_path_buf(),

@@ -1,0 +1,303 @@
+//! Inputs that once crashed, hung or misled the binary (found by fuzzing
+//! and by testers): each must now end with exit code 2 and one line on
+//! stderr naming the file or flag and what is wrong, or load cleanly
+//! where the input is in fact fine.
+
+use std::path::{Path, PathBuf};
+
+use assert_cmd::Command;
+
+const ROBOT: &str = "urdf/mainshaft.urdf";
+const WORLD: &str = "urdf/case.urdf";
+
+fn bin() -> Command {
+    Command::cargo_bin("rrt-planner").expect("binary builds")
+}
+
+/// A URDF written into `dir`.
+fn urdf(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let path = dir.join(name);
+    std::fs::write(&path, text).expect("write urdf");
+    path
+}
+
+/// One link `a` with a sphere, plus `extra` inside <robot>.
+fn sphere_robot(radius: &str, xyz: &str, extra: &str) -> String {
+    format!(
+        r#"<robot name="r"><link name="a"><collision><origin xyz="{xyz}"/><geometry><sphere radius="{radius}"/></geometry></collision></link>{extra}</robot>"#
+    )
+}
+
+/// Runs the binary, expects exit 2 and returns its single stderr line.
+fn input_error(args: &[&str]) -> String {
+    let out = bin()
+        .args(args)
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    let text = String::from_utf8(out).expect("utf8");
+    assert_eq!(text.trim_end().lines().count(), 1, "not one line: {text}");
+    assert!(!text.contains("panicked"), "{text}");
+    text
+}
+
+fn check_robot(file: &Path) -> String {
+    input_error(&["check", "--robot", file.to_str().unwrap(), "--world", WORLD])
+}
+
+fn assert_names(text: &str, parts: &[&str]) {
+    for p in parts {
+        assert!(text.contains(p), "'{p}' missing from: {text}");
+    }
+}
+
+#[test]
+fn limits_on_fixed_and_continuous_joints_do_not_reach_k() {
+    let dir = tempfile::tempdir().unwrap();
+    let joint = |kind: &str, lower: &str| {
+        format!(
+            r#"<link name="b"/><joint name="j" type="{kind}"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/><limit lower="{lower}" upper="-1" effort="1" velocity="1"/></joint>"#
+        )
+    };
+    // An inverted limit on a fixed joint is unused: the file loads.
+    let fixed = urdf(
+        dir.path(),
+        "fixed.urdf",
+        &sphere_robot("0.01", "0 0 2", &joint("fixed", "1")),
+    );
+    bin()
+        .args([
+            "check",
+            "--robot",
+            fixed.to_str().unwrap(),
+            "--world",
+            WORLD,
+        ])
+        .assert()
+        .success();
+    // A NaN is an error like any other non-finite number.
+    let nan = urdf(
+        dir.path(),
+        "nan_limit.urdf",
+        &sphere_robot("0.01", "0 0 2", &joint("continuous", "NaN")),
+    );
+    assert_names(
+        &check_robot(&nan),
+        &["nan_limit.urdf", "joint 'j'", "limit"],
+    );
+}
+
+#[test]
+fn xml_the_parser_would_crash_on_is_rejected() {
+    let dir = tempfile::tempdir().unwrap();
+    let ns = urdf(
+        dir.path(),
+        "xmlns.urdf",
+        r#"<robot name="r" xmlns:xmlns="x"><link name="a"/></robot>"#,
+    );
+    assert_names(&check_robot(&ns), &["xmlns.urdf", "xmlns:xmlns"]);
+    let depth = 5000;
+    let deep = urdf(
+        dir.path(),
+        "deep.urdf",
+        &format!(
+            r#"<robot name="r"><link name="a">{}{}</link></robot>"#,
+            "<x>".repeat(depth),
+            "</x>".repeat(depth)
+        ),
+    );
+    assert_names(&check_robot(&deep), &["deep.urdf", "deeper than"]);
+}
+
+#[test]
+fn structural_errors_name_the_line_link_and_element() {
+    let dir = tempfile::tempdir().unwrap();
+    let empty = urdf(
+        dir.path(),
+        "empty_geometry.urdf",
+        "<robot name=\"r\">\n<link name=\"shaft\"><collision>\n<geometry></geometry></collision></link></robot>",
+    );
+    assert_names(
+        &check_robot(&empty),
+        &["empty_geometry.urdf:3", "link 'shaft'", "<geometry>"],
+    );
+    let short = urdf(
+        dir.path(),
+        "short_box.urdf",
+        r#"<robot name="r"><link name="shaft"><collision><geometry><box size="0.1 0.1"/></geometry></collision></link></robot>"#,
+    );
+    assert_names(
+        &check_robot(&short),
+        &[
+            "short_box.urdf",
+            "link 'shaft'",
+            "<box>",
+            "size",
+            "expected 3",
+        ],
+    );
+    let unclosed = urdf(
+        dir.path(),
+        "unclosed.urdf",
+        "<robot name=\"r\">\n<link name=\"a\"/>\n",
+    );
+    assert_names(
+        &check_robot(&unclosed),
+        &["unclosed.urdf", "<robot>", "never closed"],
+    );
+}
+
+/// A robot whose last link sits 1.2e9 m out, by two joints of 6e8 each.
+fn far_chain() -> String {
+    let link = |n: &str| {
+        format!(
+            r#"<link name="{n}"><collision><geometry><sphere radius="0.01"/></geometry></collision></link>"#
+        )
+    };
+    let joint = |n: &str, p: &str, c: &str| {
+        format!(
+            r#"<joint name="{n}" type="fixed"><parent link="{p}"/><child link="{c}"/><origin xyz="6e8 0 0"/></joint>"#
+        )
+    };
+    format!(
+        r#"<robot name="far">{}{}{}{}{}</robot>"#,
+        link("a"),
+        link("b"),
+        link("c"),
+        joint("ab", "a", "b"),
+        joint("bc", "b", "c")
+    )
+}
+
+/// 70 spheres: more than the BVH threshold.
+fn grid_world() -> String {
+    let mut s = String::from(r#"<robot name="grid"><link name="base"/>"#);
+    for i in 0..70 {
+        s += &format!(
+            r#"<link name="s{i}"><collision><geometry><sphere radius="0.05"/></geometry></collision></link><joint name="j{i}" type="fixed"><parent link="base"/><child link="s{i}"/><origin xyz="{} {} 0"/></joint>"#,
+            (i % 10) as f64 * 0.2,
+            (i / 10) as f64 * 0.2
+        );
+    }
+    s + "</robot>"
+}
+
+#[test]
+fn geometry_beyond_the_coordinate_limit_is_rejected_at_model_build() {
+    let dir = tempfile::tempdir().unwrap();
+    let origin = urdf(
+        dir.path(),
+        "far_origin.urdf",
+        &sphere_robot("0.01", "1e308 0 0", ""),
+    );
+    assert_names(
+        &check_robot(&origin),
+        &["far_origin.urdf", "link 'a'", "origin", "1e308"],
+    );
+    let huge = urdf(
+        dir.path(),
+        "huge_sphere.urdf",
+        &sphere_robot("1e308", "1e308 0 0", ""),
+    );
+    assert_names(&check_robot(&huge), &["huge_sphere.urdf", "link 'a'"]);
+    // Composed transforms overflow the limit though each origin is within
+    // it; against a world big enough for the BVH broad phase.
+    let chain = urdf(dir.path(), "far_chain.urdf", &far_chain());
+    let grid = urdf(dir.path(), "grid.urdf", &grid_world());
+    let text = input_error(&[
+        "check",
+        "--robot",
+        chain.to_str().unwrap(),
+        "--world",
+        grid.to_str().unwrap(),
+    ]);
+    assert_names(&text, &["far_chain.urdf", "link 'c'", "limit"]);
+    // A world shape out at 1e308 would make the default bounds infinite.
+    let far_world = urdf(
+        dir.path(),
+        "far_world.urdf",
+        &sphere_robot("1", "1e308 0 0", ""),
+    );
+    let text = input_error(&[
+        "--robot",
+        ROBOT,
+        "--world",
+        far_world.to_str().unwrap(),
+        "--seed",
+        "1",
+    ]);
+    assert_names(&text, &["far_world.urdf", "origin"]);
+}
+
+#[test]
+fn poses_and_bounds_beyond_the_limit_are_flag_errors() {
+    for pose in ["1e300,0,0,0,0,0", "1e155,0,0,0,0,0", "0,0,0,1e300,0,0"] {
+        let text = input_error(&["check", "--robot", ROBOT, "--world", WORLD, "--pose", pose]);
+        assert_names(&text, &["--pose", "limit"]);
+    }
+    let text = input_error(&[
+        "--robot",
+        ROBOT,
+        "--world",
+        WORLD,
+        "--bounds",
+        "-1e308,-1,-1,1e308,1,1",
+    ]);
+    assert_names(&text, &["--bounds", "limit"]);
+    let text = input_error(&[
+        "--robot",
+        ROBOT,
+        "--world",
+        WORLD,
+        "--bounds",
+        "-1,-1,-1,-1,1,1",
+    ]);
+    assert_names(&text, &["--bounds", "not below"]);
+}
+
+#[test]
+fn negative_scalars_reach_the_value_parser() {
+    for (flag, value) in [
+        ("--time-limit", "-1"),
+        ("--range", "-0.5"),
+        ("--goal-bias", "-0.1"),
+        ("--seed", "-3"),
+    ] {
+        let text = input_error(&["--robot", ROBOT, "--world", WORLD, flag, value]);
+        assert_names(&text, &[flag, value]);
+        assert!(!text.contains("unexpected argument"), "{text}");
+    }
+}
+
+/// A point robot taking 1e-5 m steps in an empty room grows a tree of
+/// nearly collinear centres; the run must end at its iteration limit (no
+/// path: exit 1) rather than slow down quadratically.
+#[test]
+fn tiny_range_in_an_empty_room_terminates() {
+    bin()
+        .args([
+            "--robot",
+            "tests/urdf/point.urdf",
+            "--world",
+            "tests/urdf/room.urdf",
+            "--start",
+            "0.5,0.5,0.5,0,0,0",
+            "--goal",
+            "4,4,4,0,0,0",
+            "--planner",
+            "rrt",
+            "--range",
+            "1e-5",
+            "--max-iterations",
+            "5000",
+            "--time-limit",
+            "600",
+            "--seed",
+            "1",
+            "--quiet",
+        ])
+        .assert()
+        .code(1);
+}
