@@ -301,3 +301,66 @@ fn tiny_range_in_an_empty_room_terminates() {
         .assert()
         .code(1);
 }
+
+#[test]
+fn queries_at_unrepresentable_poses_answer_contact_never_nan() {
+    use nalgebra::{Isometry3, Translation3, UnitQuaternion};
+    use rrt_planner::collision::{QueryScratch, RigidPart};
+    use rrt_planner::robot::RigidBodyTree;
+    use rrt_planner::world::World;
+
+    let tree = RigidBodyTree::from_urdf_file(ROBOT).unwrap();
+    let part = RigidPart::new(&tree, &tree.home()).unwrap();
+    let world = World::from_urdf_file(WORLD).unwrap();
+    let mut scratch = QueryScratch::new();
+    for x in [f64::NAN, f64::INFINITY, 1e300, 1e155, 2e9] {
+        let pose =
+            Isometry3::from_parts(Translation3::new(x, 0.0, 0.0), UnitQuaternion::identity());
+        assert!(world.in_collision(&part, &pose, &mut scratch), "{x}");
+        assert_eq!(
+            world.distance(&part, &pose, f64::INFINITY, &mut scratch),
+            0.0,
+            "{x}"
+        );
+    }
+    // Within the limit, far away is far away.
+    let pose = Isometry3::translation(1e8, 0.0, 0.0);
+    assert!(!world.in_collision(&part, &pose, &mut scratch));
+    assert!(world.distance(&part, &pose, f64::INFINITY, &mut scratch) > 9e7);
+}
+
+#[test]
+fn state_space_bounds_are_checked_with_typed_errors() {
+    use nalgebra::{Point3, UnitQuaternion, Vector3};
+    use rrt_planner::space::{Rotations, SpaceError, State, StateSpace};
+
+    let start = State {
+        centre: Vector3::zeros(),
+        rotation: UnitQuaternion::identity(),
+        angles: [0.0; 3],
+    };
+    let make = |lo: f64, hi: f64| {
+        StateSpace::checked(
+            Point3::origin(),
+            0.1,
+            (Vector3::new(lo, -1.0, -1.0), Vector3::new(hi, 1.0, 1.0)),
+            [true; 3],
+            Rotations::Full,
+            start,
+        )
+    };
+    assert!(make(-1.0, 1.0).is_ok());
+    for (lo, hi) in [(-1e308, 1e308), (f64::NEG_INFINITY, 0.0), (0.0, f64::NAN)] {
+        assert!(
+            matches!(
+                make(lo, hi),
+                Err(SpaceError::BoundBeyondLimit { axis: 'x', .. })
+            ),
+            "{lo} {hi}"
+        );
+    }
+    assert!(matches!(
+        make(1.0, 1.0),
+        Err(SpaceError::EmptyBounds { axis: 'x', .. })
+    ));
+}

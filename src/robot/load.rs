@@ -237,15 +237,13 @@ fn check_joint(joint: &urdf_rs::Joint, path: &Path) -> Result<(), UrdfError> {
             what: "limit".into(),
         });
     }
-    if matches!(joint.joint_type, T::Revolute | T::Prismatic) {
-        if lower > upper {
-            return Err(UrdfError::BadLimits {
-                path: path.to_path_buf(),
-                joint: joint.name.clone(),
-                lower,
-                upper,
-            });
-        }
+    if matches!(joint.joint_type, T::Revolute | T::Prismatic) && lower > upper {
+        return Err(UrdfError::BadLimits {
+            path: path.to_path_buf(),
+            joint: joint.name.clone(),
+            lower,
+            upper,
+        });
     }
     Ok(())
 }
