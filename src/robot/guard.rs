@@ -489,7 +489,7 @@ mod tests {
         let e = err("<robot name=\"r\">\n<link name=\"s\"/>\n");
         assert_eq!(
             e,
-            "t.urdf:3: <robot>: opened at line 1 is never closed (the file ends first)"
+            "t.urdf: malformed URDF: line 3: <robot>: opened at line 1 is never closed (the file ends first)"
         );
         let e = err(
             "<robot name=\"r\"><link name=\"s\"/><joint name=\"j\" type=\"fixed\"><parent link=\"s\"/></joint></robot>",
