@@ -214,6 +214,20 @@ fn geometry_beyond_the_coordinate_limit_is_rejected_at_model_build() {
         grid.to_str().unwrap(),
     ]);
     assert_names(&text, &["far_chain.urdf", "link 'c'", "limit"]);
+    // An axis whose norm overflows would normalise to zero.
+    let axis = urdf(
+        dir.path(),
+        "huge_axis.urdf",
+        &sphere_robot(
+            "0.01",
+            "0 0 2",
+            r#"<link name="b"/><joint name="j" type="continuous"><parent link="a"/><child link="b"/><axis xyz="1e308 1e308 0"/></joint>"#,
+        ),
+    );
+    assert_names(
+        &check_robot(&axis),
+        &["huge_axis.urdf", "joint 'j'", "axis"],
+    );
     // A world shape out at 1e308 would make the default bounds infinite.
     let far_world = urdf(
         dir.path(),

@@ -266,6 +266,16 @@ fn convert_joint(
                 what: "axis".into(),
             });
         }
+        // Beyond the limit the norm overflows and the "unit" axis comes out
+        // zero, which would turn joint rotations into scalings.
+        if let Some(&value) = a.iter().find(|v| !within_limit(**v)) {
+            return Err(UrdfError::BeyondLimit {
+                path: path.to_path_buf(),
+                element: element.clone(),
+                what: "axis component".into(),
+                value,
+            });
+        }
         Unit::try_new(a, 1e-12).ok_or_else(|| UrdfError::ZeroAxis {
             path: path.to_path_buf(),
             joint: joint.name.clone(),
