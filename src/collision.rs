@@ -354,8 +354,9 @@ impl RigidPart {
 }
 
 /// Rejects a shape whose composed pose is not finite or lies, with its
-/// extent, beyond [`crate::geometry::MAX_COORDINATE`]: every query after this point may then
-/// assume coordinates whose squares neither overflow nor lose the floor.
+/// extent, beyond [`crate::geometry::MAX_COORDINATE`]: every query after
+/// this may then assume coordinates whose squares neither overflow nor
+/// lose the clearance floor to rounding.
 fn check_placement(
     tree: &RigidBodyTree,
     link: &str,

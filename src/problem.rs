@@ -156,6 +156,15 @@ impl Problem {
                 )
             }
         };
+        for (i, axis) in ['x', 'y', 'z'].into_iter().enumerate() {
+            if bounds.0[i].partial_cmp(&bounds.1[i]) != Some(std::cmp::Ordering::Less) {
+                return Err(ProblemError::EmptyBounds {
+                    axis,
+                    min: bounds.0[i],
+                    max: bounds.1[i],
+                });
+            }
+        }
         let f = spec.dof.free;
         let rotations = if f[3] && f[4] && f[5] {
             Rotations::Full

@@ -20,10 +20,11 @@ use crate::robot::RigidBodyTree;
 /// AABB pre-filter is faster (measured on the 26-shape SM-465 case).
 pub const BVH_MIN_SHAPES: usize = 64;
 
-/// Can the geometry represent the part at this pose? Queries answer
-/// "in contact" (collision, zero distance) for poses that are not finite or
-/// beyond [`crate::geometry::MAX_COORDINATE`]: the safe verdict, never a NaN. Callers that
-/// take poses from users reject them first with a message.
+/// Can the geometry represent the part at this pose? Queries answer "in
+/// contact" (collision, zero distance) for poses that are not finite or
+/// beyond [`crate::geometry::MAX_COORDINATE`]: the safe verdict, never a
+/// NaN. Callers that take poses from users reject them first, with a
+/// message.
 fn representable(base: &Isometry3<f64>) -> bool {
     base.translation.vector.iter().all(|&v| within_limit(v))
         && base.rotation.coords.iter().all(|v| v.is_finite())

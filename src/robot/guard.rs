@@ -10,6 +10,7 @@
 //! What passes is still parsed by urdf-rs; only its verdict on the rest
 //! (rare) keeps its own wording.
 
+use std::collections::HashSet;
 use std::path::Path;
 
 use crate::error::UrdfError;
@@ -175,6 +176,8 @@ fn start_tag(text: &str, i: usize, line: usize) -> Result<(Element, usize, bool)
         return Err(here("a '<' without an element name".into()));
     }
     let mut attrs: Vec<(String, String)> = Vec::new();
+    // A set, not a scan of `attrs`: a tag may carry any number of them.
+    let mut seen = HashSet::new();
     loop {
         while j < bytes.len() && bytes[j].is_ascii_whitespace() {
             j += 1;
@@ -228,7 +231,7 @@ fn start_tag(text: &str, i: usize, line: usize) -> Result<(Element, usize, bool)
         let value = text[j + 1..j + 1 + len].to_string();
         j += len + 2;
         check_namespace(&attr, &value).map_err(here)?;
-        if attrs.iter().any(|(a, _)| *a == attr) {
+        if !seen.insert(attr.clone()) {
             return Err(here(format!("attribute '{attr}' is given twice")));
         }
         attrs.push((attr, value));
@@ -294,6 +297,14 @@ fn context(elements: &[Element], index: usize) -> String {
 
 /// Checks the URDF structure urdf-rs relies on, element by element.
 fn validate(elements: &[Element]) -> Result<(), Issue> {
+    // Child lists up front: searching the flat list per element would be
+    // quadratic in the file's size.
+    let mut kids: Vec<Vec<usize>> = vec![Vec::new(); elements.len()];
+    for (i, e) in elements.iter().enumerate() {
+        if let Some(p) = e.parent {
+            kids[p].push(i);
+        }
+    }
     let root = &elements[0];
     if root.name != "robot" {
         return Err(issue(
@@ -349,7 +360,7 @@ fn validate(elements: &[Element]) -> Result<(), Issue> {
                     ));
                 }
                 for needed in ["parent", "child"] {
-                    if !children(elements, i).any(|c| elements[c].name == needed) {
+                    if !kids[i].iter().copied().any(|c| elements[c].name == needed) {
                         return fail(format!("<{needed} link=\"...\"/> is missing"));
                     }
                 }
@@ -375,7 +386,9 @@ fn validate(elements: &[Element]) -> Result<(), Issue> {
             }
             (Some("visual" | "collision"), "geometry") => {
                 const SHAPES: [&str; 5] = ["box", "cylinder", "sphere", "mesh", "capsule"];
-                let shapes: Vec<&str> = children(elements, i)
+                let shapes: Vec<&str> = kids[i]
+                    .iter()
+                    .copied()
                     .map(|c| elements[c].name.as_str())
                     .filter(|n| SHAPES.contains(n))
                     .collect();
@@ -408,17 +421,15 @@ fn validate(elements: &[Element]) -> Result<(), Issue> {
         }
         if matches!(e.name.as_str(), "visual" | "collision")
             && parent == Some("link")
-            && !children(elements, i).any(|c| elements[c].name == "geometry")
+            && !kids[i]
+                .iter()
+                .copied()
+                .any(|c| elements[c].name == "geometry")
         {
             return fail("<geometry> is missing".into());
         }
     }
     Ok(())
-}
-
-fn children(elements: &[Element], parent: usize) -> impl Iterator<Item = usize> + '_ {
-    // Children follow their parent in document order.
-    (parent + 1..elements.len()).filter(move |&c| elements[c].parent == Some(parent))
 }
 
 /// `n` whitespace-separated numbers, as urdf-rs reads them. Entity
@@ -506,5 +517,22 @@ mod tests {
             Path::new("t.urdf"),
         )
         .expect("xacro namespace declarations are common and harmless");
+    }
+
+    /// Work linear in the input: checked by sizes that a quadratic pass
+    /// would not get through (no timing asserted).
+    #[test]
+    fn many_attributes_and_elements_stay_linear() {
+        let attrs: String = (0..200_000).map(|i| format!(" a{i}=\"1\"")).collect();
+        let text = format!("<robot name=\"r\"{attrs}><link name=\"l\"/></robot>");
+        check(&text, Path::new("t.urdf")).expect("many attributes are fine");
+        let mut text = String::from("<robot name=\"r\"><link name=\"l0\"/>");
+        for i in 1..50_000 {
+            text += &format!(
+                "<link name=\"l{i}\"/><joint name=\"j{i}\" type=\"fixed\"><parent link=\"l0\"/><child link=\"l{i}\"/></joint>"
+            );
+        }
+        text += "</robot>";
+        check(&text, Path::new("t.urdf")).expect("many joints are fine");
     }
 }
