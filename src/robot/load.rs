@@ -14,16 +14,7 @@ use crate::geometry::{Geometry, MAX_COORDINATE, within_limit};
 pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError> {
     let p = || path.to_path_buf();
     super::guard::check(text, path)?;
-    // Parse from a string we read ourselves: urdf-rs's file helpers expand
-    // `package://` through ROS tools, which must never run from here.
-    let robot = urdf_rs::read_from_string(text).map_err(|e| UrdfError::Parse {
-        path: p(),
-        message: e
-            .to_string()
-            .split_whitespace()
-            .collect::<Vec<_>>()
-            .join(" "),
-    })?;
+    let robot = parse(text, path)?;
     if robot.links.is_empty() {
         return Err(UrdfError::NoLinks { path: p() });
     }
@@ -429,4 +420,40 @@ fn convert_geometry(g: &urdf_rs::Geometry, link: &str, path: &Path) -> Result<Ge
             });
         }
     })
+}
+
+/// urdf-rs's parse, with any panic inside it contained.
+fn parse(text: &str, path: &Path) -> Result<urdf_rs::Robot, UrdfError> {
+    let p = || path.to_path_buf();
+    // Parse from a string we read ourselves: urdf-rs's file helpers expand
+    // `package://` through ROS tools, which must never run from here.
+    // The guard rejects every construct known to panic the parser; this
+    // contains any that fuzzing has not found yet, as an input error.
+    let parsed = std::panic::catch_unwind(|| urdf_rs::read_from_string(text)).map_err(|_| {
+        UrdfError::Parse {
+            path: p(),
+            message: "the XML parser (urdf-rs) failed internally on this file".into(),
+        }
+    })?;
+    parsed.map_err(|e| UrdfError::Parse {
+        path: p(),
+        message: e
+            .to_string()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" "),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_parser_panic_is_an_input_error() {
+        // Past the guard (which rejects it first), this panics RustyXML.
+        let text = r#"<robot name="r" xmlns:xmlns="a"><link name="a"/></robot>"#;
+        let e = parse(text, Path::new("t.urdf")).expect_err("cannot parse");
+        assert!(e.to_string().starts_with("t.urdf: malformed URDF"), "{e}");
+    }
 }
