@@ -96,12 +96,31 @@ pub fn validate(checker: &mut Checker<'_>, path: &[State]) -> bool {
         && path.windows(2).all(|w| checker.verify_edge(&w[0], &w[1]))
 }
 
+/// Most states [`resample`] is asked to produce by the binary (about
+/// 160 MB, and a clearance query each): finer resolutions are an input
+/// error rather than a run that exhausts memory or never ends.
+pub const MAX_RESAMPLED: f64 = 2e6;
+
+/// How many states [`resample`] returns for this path and resolution, as
+/// a float so that absurd resolutions cannot overflow the count.
+pub fn resampled_len(space: &StateSpace, path: &[State], resolution: f64) -> f64 {
+    let edges: f64 = path
+        .windows(2)
+        .map(|w| edge_steps(space, &w[0], &w[1], resolution))
+        .sum();
+    edges + if path.is_empty() { 0.0 } else { 1.0 }
+}
+
+fn edge_steps(space: &StateSpace, a: &State, b: &State, resolution: f64) -> f64 {
+    (space.distance(a, b) / resolution).ceil().max(1.0)
+}
+
 /// Subdivides each edge so no point of the part moves more than
 /// `resolution` between consecutive states.
 pub fn resample(space: &StateSpace, path: &[State], resolution: f64) -> Vec<State> {
     let mut out = Vec::new();
     for w in path.windows(2) {
-        let n = (space.distance(&w[0], &w[1]) / resolution).ceil().max(1.0) as usize;
+        let n = edge_steps(space, &w[0], &w[1], resolution) as usize;
         for k in 0..n {
             out.push(space.interpolate(&w[0], &w[1], k as f64 / n as f64));
         }

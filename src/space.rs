@@ -191,6 +191,18 @@ impl StateSpace {
         }
     }
 
+    /// The metric length of the longest edge the space allows: corner to
+    /// corner of the bounds, turning as far as the rotations can. Bounds
+    /// the work of any fixed-resolution walk along an edge.
+    pub fn longest_edge(&self) -> f64 {
+        let turn = match &self.rotations {
+            Rotations::Full => PI,
+            // Roll and yaw wrap at ±π; pitch spans π.
+            Rotations::Euler { free } => free.iter().filter(|&&f| f).count() as f64 * PI,
+        };
+        (self.upper - self.lower).norm() + self.radius * turn
+    }
+
     /// Rotation part of the distance, in radians.
     pub fn angle_between(&self, a: &State, b: &State) -> f64 {
         match &self.rotations {

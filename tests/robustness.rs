@@ -378,3 +378,34 @@ fn state_space_bounds_are_checked_with_typed_errors() {
         Err(SpaceError::EmptyBounds { axis: 'x', .. })
     ));
 }
+
+/// Resolutions so fine that a walk along an edge, or the resampled path,
+/// would never finish: flag errors instead of a hang.
+#[test]
+fn absurdly_fine_resolutions_are_flag_errors() {
+    let text = input_error(&[
+        "--robot",
+        ROBOT,
+        "--world",
+        WORLD,
+        "--seed",
+        "1",
+        "--edges",
+        "discrete",
+        "--resolution",
+        "1e-300",
+    ]);
+    assert_names(&text, &["--resolution", "1e-300", "checks"]);
+    let text = input_error(&[
+        "--robot",
+        ROBOT,
+        "--world",
+        WORLD,
+        "--seed",
+        "1",
+        "--quiet",
+        "--path-resolution",
+        "1e-300",
+    ]);
+    assert_names(&text, &["--path-resolution", "1e-300", "states"]);
+}

@@ -195,6 +195,14 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         p
     };
     report.verified = path::validate(&mut checker, &final_path);
+    let rows = path::resampled_len(&problem.space, &final_path, a.path_resolution);
+    if rows > path::MAX_RESAMPLED {
+        return Err(CliError::Input(format!(
+            "--path-resolution: {} m would resample this path into {rows:.3e} states (at most {:e}); use a coarser resolution",
+            crate::geometry::show(a.path_resolution),
+            path::MAX_RESAMPLED
+        )));
+    }
     let dense = path::resample(&problem.space, &final_path, a.path_resolution);
     report.min_clearance_m = Some(path::min_clearance(&mut checker, &dense));
     if !report.verified {

@@ -19,6 +19,10 @@ use super::args::{EdgesArg, GoalArg, SearchArgs};
 /// Default resolution of discrete edges (metres of point displacement).
 pub const DEFAULT_RESOLUTION: f64 = 0.001;
 
+/// Most states a discrete check of one edge may visit (a collision query
+/// each: seconds of work).
+const MAX_DISCRETE_STEPS: f64 = 1e7;
+
 pub struct Models {
     pub tree: RigidBodyTree,
     pub part: RigidPart,
@@ -99,6 +103,17 @@ pub fn problem(
             }
         }
     };
+    // A discrete walk checks one state per `resolution` of motion: bound
+    // the longest edge's walk so no resolution can stall a plan.
+    if let EdgeMode::Discrete { resolution } = mode {
+        let steps = problem.space.longest_edge() / resolution;
+        if steps > MAX_DISCRETE_STEPS {
+            return Err(CliError::Input(format!(
+                "--resolution: {} m would need {steps:.3e} checks on an edge across --bounds (at most {MAX_DISCRETE_STEPS:e}); use a coarser resolution",
+                crate::geometry::show(resolution)
+            )));
+        }
+    }
     let settings = Settings {
         range: s.range.unwrap_or_else(|| s.planner.default_range()),
         goal_bias: s.goal_bias,
