@@ -283,6 +283,9 @@ fn negative_scalars_reach_the_value_parser() {
         assert_names(&text, &[flag, value]);
         assert!(!text.contains("unexpected argument"), "{text}");
     }
+    // Too long for a Duration: once a panic in the conversion.
+    let text = input_error(&["--robot", ROBOT, "--world", WORLD, "--time-limit", "1e300"]);
+    assert_names(&text, &["--time-limit", "1e300"]);
 }
 
 /// A point robot taking 1e-5 m steps in an empty room grows a tree of

@@ -134,6 +134,15 @@ pub fn parse_positive(s: &str) -> Result<f64, String> {
     }
 }
 
+/// A positive duration a `std::time::Duration` can hold (up to ~5.8e11
+/// years; beyond it the conversion would panic).
+pub fn parse_seconds(s: &str) -> Result<f64, String> {
+    let v = parse_positive(s)?;
+    std::time::Duration::try_from_secs_f64(v)
+        .map(|_| v)
+        .map_err(|_| format!("'{s}' seconds is too long a duration"))
+}
+
 pub fn parse_fraction(s: &str) -> Result<f64, String> {
     let v: f64 = s
         .trim()
@@ -237,7 +246,7 @@ pub struct SearchArgs {
     #[arg(long, value_name = "P", default_value = "0.05", value_parser = parse_fraction, allow_negative_numbers = true)]
     pub goal_bias: f64,
     /// Time limit of one plan (seconds).
-    #[arg(long, value_name = "SECONDS", default_value = "10", value_parser = parse_positive, allow_negative_numbers = true)]
+    #[arg(long, value_name = "SECONDS", default_value = "10", value_parser = parse_seconds, allow_negative_numbers = true)]
     pub time_limit: f64,
     /// Iteration limit of one plan.
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
