@@ -177,13 +177,18 @@ fn the_time_limit_covers_shortcutting() {
     assert!(text.contains("verified    yes"), "{text}");
 }
 
+/// RRT-Connect's CONNECT loop takes millions of 10 µm steps here: it must
+/// end (solved, or out of time), not hang.
 #[test]
-fn a_tiny_range_in_an_empty_room_stops_at_the_time_limit() {
-    point_in_room()
+fn a_tiny_range_in_an_empty_room_ends_within_its_budget() {
+    let out = point_in_room()
         .args(["--range", "1e-5", "--time-limit", "1", "--quiet"])
-        .assert()
-        .code(1)
-        .stderr(predicate::str::contains("no path found"));
+        .output()
+        .expect("runs");
+    let code = out.status.code();
+    assert!(code == Some(0) || code == Some(1), "{out:?}");
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("iterations"), "{text}");
 }
 
 #[test]

@@ -9,17 +9,15 @@ use nalgebra::{Unit, Vector3};
 
 use super::{Body, Joint, JointKind, Mimic, RigidBodyTree, ShapeSpec};
 use crate::error::UrdfError;
-use crate::geometry::Geometry;
+use crate::geometry::{Geometry, MAX_COORDINATE, within_limit};
 
 pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError> {
     let p = || path.to_path_buf();
-    // Parse from a string we read ourselves: urdf-rs's file helpers expand
-    // `package://` through ROS tools, which must never run from here.
+    // Pictures-only problems are cut out first (with a warning each); the
+    // guard then checks what is left before any parser sees it.
     let (text, warnings) = super::sanitize::clean(text, path)?;
-    let robot = urdf_rs::read_from_string(&text).map_err(|e| UrdfError::Parse {
-        path: p(),
-        message: e.to_string(),
-    })?;
+    super::guard::check(&text, path)?;
+    let robot = parse(&text, path)?;
     if robot.links.is_empty() {
         return Err(UrdfError::NoLinks { path: p() });
     }
@@ -234,23 +232,23 @@ fn check_joint(joint: &urdf_rs::Joint, path: &Path) -> Result<(), UrdfError> {
             kind: kind.to_string(),
         });
     }
-    if matches!(joint.joint_type, T::Revolute | T::Prismatic) {
-        let (lower, upper) = (joint.limit.lower, joint.limit.upper);
-        if !lower.is_finite() || !upper.is_finite() {
-            return Err(UrdfError::NonFinite {
-                path: path.to_path_buf(),
-                element: format!("joint '{}'", joint.name),
-                what: "limit".into(),
-            });
-        }
-        if lower > upper {
-            return Err(UrdfError::BadLimits {
-                path: path.to_path_buf(),
-                joint: joint.name.clone(),
-                lower,
-                upper,
-            });
-        }
+    // Unused limits (fixed and continuous joints) may be inverted, but a
+    // NaN or infinity anywhere is a broken file, as for every other number.
+    let (lower, upper) = (joint.limit.lower, joint.limit.upper);
+    if !lower.is_finite() || !upper.is_finite() {
+        return Err(UrdfError::NonFinite {
+            path: path.to_path_buf(),
+            element: format!("joint '{}'", joint.name),
+            what: "limit".into(),
+        });
+    }
+    if matches!(joint.joint_type, T::Revolute | T::Prismatic) && lower > upper {
+        return Err(UrdfError::BadLimits {
+            path: path.to_path_buf(),
+            joint: joint.name.clone(),
+            lower,
+            upper,
+        });
     }
     Ok(())
 }
@@ -273,15 +271,26 @@ fn convert_joint(
                 what: "axis".into(),
             });
         }
+        // Beyond the limit the norm overflows and the "unit" axis comes out
+        // zero, which would turn joint rotations into scalings.
+        if let Some(&value) = a.iter().find(|v| !within_limit(**v)) {
+            return Err(UrdfError::BeyondLimit {
+                path: path.to_path_buf(),
+                element: element.clone(),
+                what: "axis component".into(),
+                value,
+            });
+        }
         Unit::try_new(a, 1e-12).ok_or_else(|| UrdfError::ZeroAxis {
             path: path.to_path_buf(),
             joint: joint.name.clone(),
         })
     };
-    // `k` does the URDF-to-joint conversion (origin from xyz/rpy, limits);
-    // we keep its results in plain data so the tree stays Send + Sync.
-    let k_joint = k::Joint::<f64>::from(joint);
-    let limits = k_joint.limits.as_ref().map(|r| (r.min, r.max));
+    // As `k` reads URDF limits: equal lower and upper mean unlimited. (Not
+    // through `k::Joint::from`, which panics on the NaN or inverted limits
+    // a fixed or continuous joint may carry, unused as they are.)
+    let (lower, upper) = (joint.limit.lower, joint.limit.upper);
+    let limits = (upper - lower != 0.0).then_some((lower, upper));
     let kind = match joint.joint_type {
         T::Fixed => JointKind::Fixed,
         T::Revolute => JointKind::Revolute { axis: axis()? },
@@ -289,7 +298,6 @@ fn convert_joint(
         T::Prismatic => JointKind::Prismatic { axis: axis()? },
         _ => unreachable!("unsupported joint types are rejected by check_joint"),
     };
-    debug_assert!((k_joint.origin().translation.vector - origin.translation.vector).norm() < 1e-12);
     let limits = match kind {
         JointKind::Revolute { .. } | JointKind::Prismatic { .. } => limits,
         _ => None,
@@ -360,12 +368,28 @@ fn checked_origin(
             what: "origin".into(),
         });
     }
+    if let Some(&value) = pose.xyz.0.iter().find(|v| !within_limit(**v)) {
+        return Err(UrdfError::BeyondLimit {
+            path: path.to_path_buf(),
+            element: element.to_string(),
+            what: "origin coordinate".into(),
+            value,
+        });
+    }
     Ok(k::urdf::isometry_from(pose))
 }
 
 fn convert_geometry(g: &urdf_rs::Geometry, link: &str, path: &Path) -> Result<Geometry, UrdfError> {
     let positive = |what: &str, value: f64| {
         if value.is_finite() && value > 0.0 {
+            if value > MAX_COORDINATE {
+                return Err(UrdfError::BeyondLimit {
+                    path: path.to_path_buf(),
+                    element: format!("link '{link}'"),
+                    what: what.to_string(),
+                    value,
+                });
+            }
             Ok(value)
         } else {
             Err(UrdfError::BadDimension {
@@ -422,4 +446,40 @@ fn mesh_scale(scale: Option<[f64; 3]>, link: &str, path: &Path) -> Result<Vector
         }
     }
     Ok(Vector3::from(s))
+}
+
+/// urdf-rs's parse, with any panic inside it contained.
+fn parse(text: &str, path: &Path) -> Result<urdf_rs::Robot, UrdfError> {
+    let p = || path.to_path_buf();
+    // Parse from a string we read ourselves: urdf-rs's file helpers expand
+    // `package://` through ROS tools, which must never run from here.
+    // The guard rejects every construct known to panic the parser; this
+    // contains any that fuzzing has not found yet, as an input error.
+    let parsed = std::panic::catch_unwind(|| urdf_rs::read_from_string(text)).map_err(|_| {
+        UrdfError::Parse {
+            path: p(),
+            message: "the XML parser (urdf-rs) failed internally on this file".into(),
+        }
+    })?;
+    parsed.map_err(|e| UrdfError::Parse {
+        path: p(),
+        message: e
+            .to_string()
+            .split_whitespace()
+            .collect::<Vec<_>>()
+            .join(" "),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_parser_panic_is_an_input_error() {
+        // Past the guard (which rejects it first), this panics RustyXML.
+        let text = r#"<robot name="r" xmlns:xmlns="a"><link name="a"/></robot>"#;
+        let e = parse(text, Path::new("t.urdf")).expect_err("cannot parse");
+        assert!(e.to_string().starts_with("t.urdf: malformed URDF"), "{e}");
+    }
 }

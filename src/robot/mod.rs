@@ -5,8 +5,11 @@
 //! kinematics writes into buffers the caller owns, the way pinocchio keeps
 //! `Model` apart from `Data`.
 
+mod guard;
 mod load;
 mod sanitize;
+
+pub use guard::MAX_DEPTH;
 
 use std::path::{Path, PathBuf};
 
