@@ -255,7 +255,6 @@ fn query(world: &World, part: &RigidPart, pose: &Isometry3<f64>, scratch: &mut Q
 /// TODO(mesh merge): compiled out until the mesh-loading branch adds
 /// `crate::mesh::load_mesh`; then remove the `cfg`, enable the target in
 /// fuzz/Cargo.toml and the replay in tests/fuzz_replay.rs.
-#[cfg(any())]
 pub fn mesh_file(data: &[u8]) {
     let Some((&kind, rest)) = data.split_first() else {
         return;
@@ -288,7 +287,6 @@ pub fn mesh_file(data: &[u8]) {
 }
 
 /// A per-process scratch directory (the library has no tempfile crate).
-#[cfg(any())]
 fn tempfile_dir() -> std::io::Result<std::path::PathBuf> {
     let dir = std::env::temp_dir().join(format!("rrt-planner-fuzz-{}", std::process::id()));
     std::fs::create_dir_all(&dir)?;

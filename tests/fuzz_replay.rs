@@ -42,8 +42,7 @@ fn urdf_numbers_corpus_and_regressions_replay_cleanly() {
     replay("urdf_numbers", rrt_planner::fuzzing::urdf_numbers);
 }
 
-// TODO(mesh merge): enable with `rrt_planner::fuzzing::mesh_file`.
-// #[test]
-// fn mesh_load_corpus_and_regressions_replay_cleanly() {
-//     replay("mesh_load", rrt_planner::fuzzing::mesh_file);
-// }
+#[test]
+fn mesh_load_corpus_and_regressions_replay_cleanly() {
+    replay("mesh_load", rrt_planner::fuzzing::mesh_file);
+}

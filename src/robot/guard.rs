@@ -44,6 +44,15 @@ fn issue(line: usize, element: impl Into<String>, message: impl Into<String>) ->
     }
 }
 
+/// The XML-level checks only (nesting depth, namespaces, tags closed):
+/// what any XML parser, not just urdf-rs's, may be run on afterwards.
+pub(super) fn check_xml(text: &str, path: &Path) -> Result<(), UrdfError> {
+    scan(text).map(|_| ()).map_err(|i| UrdfError::Parse {
+        path: path.to_path_buf(),
+        message: format!("line {}: {}: {}", i.line, i.element, i.message),
+    })
+}
+
 /// Scans and checks `text`; errors name `path`.
 pub(super) fn check(text: &str, path: &Path) -> Result<(), UrdfError> {
     let elements = scan(text).map_err(|i| UrdfError::Parse {

@@ -13,8 +13,10 @@ use crate::geometry::{Geometry, MAX_COORDINATE, within_limit};
 
 pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError> {
     let p = || path.to_path_buf();
-    // Pictures-only problems are cut out first (with a warning each); the
-    // guard then checks what is left before any parser sees it.
+    // The XML itself is checked before any parser sees it (deep nesting
+    // overflows parsers' stacks); then pictures-only problems are cut out
+    // (with a warning each), and the guard checks what is left.
+    super::guard::check_xml(text, path)?;
     let (text, warnings) = super::sanitize::clean(text, path)?;
     super::guard::check(&text, path)?;
     let robot = parse(&text, path)?;
