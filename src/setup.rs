@@ -3,6 +3,7 @@
 //! a typed [`Solution`] out (load -> problem -> plan -> simplify -> certify
 //! -> resample). Every parameter is checked here, not only by the CLI.
 
+use crate::geometry::show;
 use std::path::Path;
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -198,16 +199,16 @@ pub enum SetupError {
     Planner(#[from] PlannerError),
     #[error(transparent)]
     Edges(#[from] ValidityError),
-    #[error("the time limit {0} s must be positive and at most {MAX_TIME_LIMIT} s")]
+    #[error("the time limit {} s must be positive and at most {MAX_TIME_LIMIT} s", show(*.0))]
     TimeLimit(f64),
-    #[error("the path resolution {0} m must be positive and finite")]
+    #[error("the path resolution {} m must be positive and finite", show(*.0))]
     PathResolution(f64),
-    #[error("the optimisation budget {0} s must be positive and within the time limit")]
+    #[error("the optimisation budget {} s must be positive and within the time limit", show(*.0))]
     Optimize(f64),
-    #[error("the clearance target {0} m must be positive and finite")]
+    #[error("the clearance target {} m must be positive and finite", show(*.0))]
     Clearance(f64),
     #[error(
-        "the clearance floor {floor} m is above half the start's clearance ({start} m): no certified step could leave the start"
+        "the clearance floor {} m is above half the start's clearance ({} m): no certified step could leave the start", show(*.floor), show(*.start)
     )]
     FloorAboveStart { floor: f64, start: f64 },
     #[error(transparent)]

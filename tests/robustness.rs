@@ -407,8 +407,10 @@ fn absurdly_fine_resolutions_are_flag_errors() {
         "--seed",
         "1",
         "--quiet",
+        "--path",
+        "/tmp/rrt-planner-robustness-unwritten.csv",
         "--path-resolution",
         "1e-300",
     ]);
-    assert_names(&text, &["--path-resolution", "1e-300", "states"]);
+    assert_names(&text, &["--path-resolution", "1e-300", "rows"]);
 }

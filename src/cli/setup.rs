@@ -210,7 +210,8 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
     use rrt_planner::problem::ProblemError as P;
     use rrt_planner::validity::ValidityError as V;
     Some(match e {
-        SetupError::Load(_) | SetupError::Path(_) => return None,
+        SetupError::Load(_) => return None,
+        SetupError::Path(_) => "--path-resolution",
         SetupError::Joint(_) => "--joint",
         SetupError::Problem(p) => match p {
             P::StartInCollision(_) | P::StartIsGoal => "--start",

@@ -28,6 +28,7 @@ pub use quality::{PathQuality, quality};
 pub use shortcut::{ShortcutKind, partial_shortcuts, remove_redundant, simplify, untwist_suffixes};
 pub use smooth::smooth;
 
+use crate::geometry::show;
 use crate::space::{State, StateSpace};
 use crate::validity::Checker;
 
@@ -65,10 +66,10 @@ pub fn validate(checker: &mut Checker<'_>, path: &[State]) -> bool {
 /// Why a path could not be resampled.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PathError {
-    #[error("the path resolution {0} m must be positive and finite")]
+    #[error("the path resolution {} m must be positive and finite", show(*.0))]
     BadResolution(f64),
     #[error(
-        "a path resolution of {resolution} m would need {rows:.3e} rows (at most {max}): use a coarser resolution"
+        "a path resolution of {} m would need {rows:.3e} rows (at most {max}): use a coarser resolution", show(*.resolution)
     )]
     TooManyRows {
         resolution: f64,

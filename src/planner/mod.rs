@@ -5,6 +5,7 @@ pub mod nn;
 pub mod rrt;
 pub mod rrt_connect;
 
+use crate::geometry::show;
 use std::collections::BTreeMap;
 use std::time::Instant;
 
@@ -111,7 +112,7 @@ pub enum PlannerError {
         param: String,
         accepted: String,
     },
-    #[error("planner {planner}: {param} = {value} must be {expected}")]
+    #[error("planner {planner}: {param} = {} must be {expected}", show(*.value))]
     BadParam {
         planner: &'static str,
         param: &'static str,

@@ -2,6 +2,7 @@
 //! validator proves it; the discrete one samples it (and is never the last
 //! word: final paths are certified whatever the planning mode).
 
+use crate::geometry::show;
 use std::fmt::Debug;
 
 use thiserror::Error;
@@ -33,12 +34,12 @@ pub trait MotionValidator: Debug + Send + Sync {
 /// Bad validator settings.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ValidityError {
-    #[error("the clearance floor {0} m must be finite and not negative")]
+    #[error("the clearance floor {} m must be finite and not negative", show(*.0))]
     BadFloor(f64),
-    #[error("the edge resolution {0} m must be positive and finite")]
+    #[error("the edge resolution {} m must be positive and finite", show(*.0))]
     BadResolution(f64),
     #[error(
-        "the edge resolution {resolution} m is below {min} m (a billionth of the space's extent): an edge could need more checks than any budget allows"
+        "the edge resolution {} m is below {} m (a billionth of the space's extent): an edge could need more checks than any budget allows", show(*.resolution), show(*.min)
     )]
     ResolutionTooFine { resolution: f64, min: f64 },
 }
