@@ -14,7 +14,7 @@ use thiserror::Error;
 
 use crate::collision::RigidPart;
 use crate::error::{LoadError, ModelError};
-use crate::path::{self, PathError};
+use crate::path::{self, PathError, PostOptions, Processed};
 use crate::planner::{self, Budget, Context, Outcome, Params, Planner, PlannerError, Stats};
 use crate::problem::{Dof, GoalSpec, Problem, ProblemError, ProblemSpec};
 use crate::robot::RigidBodyTree;
@@ -89,8 +89,12 @@ pub struct Options {
     /// Seconds for the whole run: search and post-processing.
     pub time_limit: f64,
     pub max_iterations: Option<u64>,
-    /// Random shortcut attempts; 0 keeps the raw path.
+    /// Random shortcut attempts; 0 keeps the raw path (no post-processing).
     pub shortcuts: usize,
+    /// Keep at least this clearance (metres) where the geometry allows.
+    pub clearance: Option<f64>,
+    /// Seconds of anytime improvement after the first solution.
+    pub optimize: Option<f64>,
     /// Largest point displacement between rows of the resampled path;
     /// `None`: a fraction of the part's radius.
     pub path_resolution: Option<f64>,
@@ -111,6 +115,8 @@ impl Default for Options {
             time_limit: DEFAULT_TIME_LIMIT,
             max_iterations: None,
             shortcuts: path::DEFAULT_SHORTCUTS,
+            clearance: None,
+            optimize: None,
             path_resolution: None,
             record_samples: false,
         }
@@ -145,6 +151,10 @@ pub enum SetupError {
     TimeLimit(f64),
     #[error("the path resolution {0} m must be positive and finite")]
     PathResolution(f64),
+    #[error("the optimisation budget {0} s must be positive and within the time limit")]
+    Optimize(f64),
+    #[error("the clearance target {0} m must be positive and finite")]
+    Clearance(f64),
     #[error(
         "the clearance floor {floor} m is above half the start's clearance ({start} m): no certified step could leave the start"
     )]
@@ -174,8 +184,10 @@ pub struct Solution {
     pub planner: &'static str,
     /// The search: statistics, trees, samples, raw path.
     pub outcome: Outcome,
-    /// After shortcutting (equal to the raw path when it was not run).
+    /// After post-processing (equal to the raw path when it was not run).
     pub simplified: Option<Vec<State>>,
+    /// What post-processing did, step by step (`None` when not run).
+    pub processed: Option<Processed>,
     /// Every edge of the final path proven free.
     pub verified: bool,
     /// The final path resampled at the path resolution (empty unless
@@ -211,6 +223,16 @@ impl<'m> Setup<'m> {
             return Err(SetupError::TimeLimit(options.time_limit));
         }
         let time_limit = Duration::from_secs_f64(options.time_limit);
+        if let Some(t) = options.optimize
+            && !(t.is_finite() && t > 0.0 && t <= options.time_limit)
+        {
+            return Err(SetupError::Optimize(t));
+        }
+        if let Some(c) = options.clearance
+            && !(c.is_finite() && c > 0.0)
+        {
+            return Err(SetupError::Clearance(c));
+        }
         let goal = match options.goal {
             GoalChoice::Extracted { margin } => GoalSpec::Extracted {
                 margin: margin.unwrap_or(crate::problem::GOAL_MARGIN_PER_RADIUS * scale),
@@ -361,6 +383,7 @@ impl<'m> Setup<'m> {
             planner: planner.name(),
             outcome,
             simplified: None,
+            processed: None,
             verified: false,
             dense: Vec::new(),
             min_clearance: None,
@@ -371,13 +394,17 @@ impl<'m> Setup<'m> {
         };
         if let Some(raw) = &solution.outcome.path {
             let simplified = if self.options.shortcuts > 0 {
-                path::simplify(
-                    &mut checker,
-                    raw,
-                    self.options.shortcuts,
-                    &mut rng,
-                    deadline,
-                )
+                let post = PostOptions {
+                    shortcuts: self.options.shortcuts,
+                    clearance: self.options.clearance,
+                    optimize: self.options.optimize.map(Duration::from_secs_f64),
+                    ..PostOptions::default()
+                };
+                let p =
+                    path::post_process(&mut checker, &self.problem, raw, &post, &mut rng, deadline);
+                let path = p.path.clone();
+                solution.processed = Some(p);
+                path
             } else {
                 raw.clone()
             };

@@ -78,6 +78,11 @@ impl StateSpace {
         (self.lower, self.upper)
     }
 
+    /// Which centre coordinates may change (locked ones keep the start's).
+    pub fn free_position(&self) -> [bool; 3] {
+        self.free_position
+    }
+
     pub fn rotations(&self) -> &Rotations {
         &self.rotations
     }
@@ -188,6 +193,11 @@ impl StateSpace {
                         // take the one about a's x axis.
                         a.rotation * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), PI * t)
                     });
+                // Rounding lets a quaternion's norm drift over generations
+                // of derived states; past 1 + 1e-12 nalgebra's slerp sees
+                // "the same rotation" and would not turn at all, so the
+                // motion checked would not be the one taken.
+                let rotation = UnitQuaternion::new_normalize(rotation.into_inner());
                 State {
                     centre,
                     rotation,

@@ -33,6 +33,8 @@ pub enum Command {
     Check(CheckArgs),
     /// Run many seeded plans per planner and goal; print a table and CSV.
     Bench(Box<BenchArgs>),
+    /// Certify a path file (x,y,z,qx,qy,qz,qw rows) as the planner certifies its edges.
+    Verify(Box<VerifyArgs>),
 }
 
 /// A 6-number pose flag: X,Y,Z,ROLL,PITCH,YAW (metres, radians).
@@ -269,6 +271,16 @@ pub struct SearchArgs {
     /// Random shortcut attempts [default: 200].
     #[arg(long, value_name = "N")]
     pub shortcuts: Option<usize>,
+    /// Prefer paths that keep at least this clearance (metres) where the
+    /// geometry allows; the summary says where it could not [default: only
+    /// the certified floor].
+    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    pub clearance: Option<f64>,
+    /// Keep improving the path's length for this many seconds after the
+    /// first solution (within --time-limit); the summary gives the cost
+    /// before and after.
+    #[arg(long, value_name = "SECONDS", value_parser = parse_positive)]
+    pub optimize: Option<f64>,
     /// A problem file (TOML: robot, world, start, goal, bounds, planner
     /// settings; see the README); flags given as well override it. `bench`
     /// takes several (a suite).
@@ -405,4 +417,42 @@ impl PlanArgs {
     pub fn view(&self) -> ViewArg {
         self.animate_view.unwrap_or(ViewArg::Iso)
     }
+}
+
+#[derive(Debug, Args)]
+pub struct VerifyArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// The path file: header x,y,z,qx,qy,qz,qw, one root-link world pose per row.
+    #[arg(long, value_name = "FILE.csv")]
+    pub path: PathBuf,
+    /// Start: root-link pose X,Y,Z,ROLL,PITCH,YAW row 0 must be (checked
+    /// only when given; the problem is built from it, default as modelled).
+    #[arg(long, value_name = "POSE", value_parser = parse_pose, allow_hyphen_values = true)]
+    pub start: Option<PoseArg>,
+    /// Goal the last row must be in: `extracted` or a root-link pose
+    /// (checked only when given).
+    #[arg(long, value_name = "extracted|POSE", value_parser = parse_goal, allow_hyphen_values = true)]
+    pub goal: Option<GoalArg>,
+    /// Growth of the world's box for the `extracted` goal (metres) [default:
+    /// as when planning].
+    #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
+    pub goal_margin: Option<f64>,
+    /// Pose-goal tolerance: POSITION (metres) [,ANGLE (radians)] [default:
+    /// as when planning].
+    #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance)]
+    pub goal_tolerance: Option<(f64, Option<f64>)>,
+    /// Bounds of the part's centre XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX [default: as when planning].
+    #[arg(long, value_name = "BOX", value_parser = parse_bounds, allow_hyphen_values = true)]
+    pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// Free degrees of freedom (decides the interpolation: slerp, or Euler angles when a rotation is locked).
+    #[arg(long, value_name = "LIST", default_value = "x,y,z,roll,pitch,yaw")]
+    pub dof: Dof,
+    /// Clearance every state of every motion must keep (metres) [default:
+    /// 0.00026 × the part's radius, 0.1 mm for the SM-465].
+    #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
+    pub floor: Option<f64>,
+    /// Print the report as one JSON object.
+    #[arg(long)]
+    pub json: bool,
 }

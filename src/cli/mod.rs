@@ -1,13 +1,14 @@
-//! The `rrt-planner` command line: planning (the default), `fk`, `check`
-//! and `bench`. Binary-only: the library speaks no flags. Exit codes, in
-//! one place ([`CliError::code`]): 0 done, 1 no path or not verified, 2 bad
-//! input, 3 an output could not be written.
+//! The `rrt-planner` command line: planning (the default), `fk`, `check`,
+//! `bench` and `verify`. Binary-only: the library speaks no flags. Exit
+//! codes, in one place ([`CliError::code`]): 0 done, 1 no path or not
+//! verified (or not valid), 2 bad input, 3 an output could not be written.
 
 mod args;
 mod bench;
 mod inspect;
 mod plan;
 mod setup;
+mod verify;
 mod visual;
 
 use std::process::ExitCode;
@@ -72,6 +73,7 @@ pub fn main() -> ExitCode {
         Some(args::Command::Fk(a)) => inspect::fk(&a),
         Some(args::Command::Check(a)) => inspect::check(&a),
         Some(args::Command::Bench(a)) => bench::run(&a),
+        Some(args::Command::Verify(a)) => verify::run(&a),
         None => plan::run(&cli.plan),
     };
     match result {

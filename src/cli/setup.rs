@@ -168,6 +168,14 @@ pub fn options(
     } else if let Some(n) = s.shortcuts {
         o.shortcuts = n;
     }
+    if s.no_simplify && (s.clearance.is_some() || s.optimize.is_some() || s.shortcuts.is_some()) {
+        return Err(CliError::Input(
+            "--shortcuts/--clearance/--optimize are post-processing, which --no-simplify turns off"
+                .into(),
+        ));
+    }
+    o.clearance = s.clearance;
+    o.optimize = s.optimize;
     Ok(o)
 }
 
@@ -209,5 +217,7 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
         SetupError::Edges(_) => "--resolution",
         SetupError::TimeLimit(_) => "--time-limit",
         SetupError::PathResolution(_) => "--path-resolution",
+        SetupError::Optimize(_) => "--optimize",
+        SetupError::Clearance(_) => "--clearance",
     })
 }

@@ -1,0 +1,162 @@
+//! Paths: post-processing (shortcuts, a better goal, smoothing, clearance,
+//! anytime improvement), whole-path re-validation and certification,
+//! resampling, quality measures and the CSV path file.
+//!
+//! A path is a list of states; consecutive states are joined by the space's
+//! interpolation (centre linearly, rotation by slerp about the part's
+//! centre), exactly as the planner's edges are. Every step here that
+//! changes a path keeps only edges the checker's edge mode returns `Free`
+//! for, so the result is certified like a planned path.
+
+mod better_goal;
+mod certify;
+mod clearance;
+mod csv;
+mod optimize;
+mod post;
+mod quality;
+mod shortcut;
+mod smooth;
+
+pub use better_goal::improve_goal;
+pub use certify::{Certificate, Collision, START_TOLERANCE_M, START_TOLERANCE_RAD, certify};
+pub use clearance::{ClearanceReport, edge_keeps, push_clearance};
+pub use csv::{PathFileError, read_csv, write_csv};
+pub use optimize::{OptimizeReport, optimize};
+pub use post::{PostOptions, Processed, StepReport, post_process};
+pub use quality::{PathQuality, quality};
+pub use shortcut::{ShortcutKind, partial_shortcuts, remove_redundant, simplify, untwist_suffixes};
+pub use smooth::smooth;
+
+use crate::space::{State, StateSpace};
+use crate::validity::Checker;
+
+/// Default number of random shortcut attempts.
+pub const DEFAULT_SHORTCUTS: usize = 200;
+
+/// Centre travel (metres) and total rotation (radians) of a path.
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+pub struct PathLength {
+    pub centre_m: f64,
+    pub rotation_rad: f64,
+}
+
+pub fn length(space: &StateSpace, path: &[State]) -> PathLength {
+    let mut l = PathLength::default();
+    for w in path.windows(2) {
+        l.centre_m += (w[1].centre - w[0].centre).norm();
+        l.rotation_rad += space.angle_between(&w[0], &w[1]);
+    }
+    l
+}
+
+/// Path cost: its length in the state-space metric (|Δcentre| + r·angle
+/// per edge), the quantity every post-processing step lowers.
+pub fn metric_length(space: &StateSpace, path: &[State]) -> f64 {
+    path.windows(2).map(|w| space.distance(&w[0], &w[1])).sum()
+}
+
+/// Re-validates every edge of the path with the checker's edge mode.
+pub fn validate(checker: &mut Checker<'_>, path: &[State]) -> bool {
+    path.first().is_some_and(|s| checker.is_valid(s))
+        && path.windows(2).all(|w| checker.verify_edge(&w[0], &w[1]))
+}
+
+/// Why a path could not be resampled.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PathError {
+    #[error("the path resolution {0} m must be positive and finite")]
+    BadResolution(f64),
+    #[error(
+        "a path resolution of {resolution} m would need {rows:.3e} rows (at most {max}): use a coarser resolution"
+    )]
+    TooManyRows {
+        resolution: f64,
+        rows: f64,
+        max: usize,
+    },
+}
+
+/// Subdivides each edge so no point of the part moves more than
+/// `resolution` between consecutive states; refuses to make more than
+/// `max_rows` states.
+pub fn resample(
+    space: &StateSpace,
+    path: &[State],
+    resolution: f64,
+    max_rows: usize,
+) -> Result<Vec<State>, PathError> {
+    if !(resolution.is_finite() && resolution > 0.0) {
+        return Err(PathError::BadResolution(resolution));
+    }
+    let pieces = |w: &[State]| (space.distance(&w[0], &w[1]) / resolution).ceil().max(1.0);
+    let rows = path.windows(2).map(pieces).sum::<f64>() + 1.0;
+    if rows > max_rows as f64 {
+        return Err(PathError::TooManyRows {
+            resolution,
+            rows,
+            max: max_rows,
+        });
+    }
+    let mut out = Vec::with_capacity(rows as usize);
+    for w in path.windows(2) {
+        let n = pieces(w) as usize;
+        for k in 0..n {
+            out.push(space.interpolate(&w[0], &w[1], k as f64 / n as f64));
+        }
+    }
+    if let Some(last) = path.last() {
+        out.push(*last);
+    }
+    Ok(out)
+}
+
+/// Smallest clearance over the given states. Each query is capped at the
+/// smallest so far (a capped answer means "at least the cap", which cannot
+/// lower the minimum), so most stop early.
+pub fn min_clearance(checker: &mut Checker<'_>, states: &[State]) -> f64 {
+    let mut best = f64::INFINITY;
+    for s in states {
+        let (d, capped) = checker.clearance_capped(s, best);
+        if !capped {
+            best = best.min(d);
+        }
+    }
+    best
+}
+
+/// `s` with its quaternion re-normalised. Slerp and quaternion products
+/// let the norm drift by rounding, and the drift compounds over generations
+/// of derived states; nalgebra's slerp treats a dot product >= 1 as "same
+/// rotation" and would then not turn at all, so the checked motion would
+/// differ from the intended one. Every state a step creates goes through
+/// here before it is checked.
+pub(crate) fn unit(s: State) -> State {
+    State {
+        rotation: nalgebra::UnitQuaternion::new_normalize(s.rotation.into_inner()),
+        ..s
+    }
+}
+
+/// Are all edges from `states[0]` through the rest `Free`? (Each new edge
+/// of a post-processing step goes through here.) Most candidate edges of a
+/// shortcut collide, and a collision query at a few interior states finds
+/// that far cheaper than certification, so those go first; only edges that
+/// pass them are certified.
+fn all_free(checker: &mut Checker<'_>, states: &[State]) -> bool {
+    plausible(checker, states)
+        && states
+            .windows(2)
+            .all(|w| checker.check_edge(&w[0], &w[1]) == crate::validity::EdgeCheck::Free)
+}
+
+/// No collision at the middle, quarter and three-quarter states of each
+/// edge (a necessary condition for `Free`, not a proof).
+fn plausible(checker: &mut Checker<'_>, states: &[State]) -> bool {
+    let space = checker.space();
+    [0.5, 0.25, 0.75].iter().all(|&t| {
+        states
+            .windows(2)
+            .all(|w| checker.is_valid(&space.interpolate(&w[0], &w[1], t)))
+    })
+}
