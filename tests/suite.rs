@@ -51,9 +51,9 @@ fn example_robot_data() -> Option<PathBuf> {
     dir.join("robots").is_dir().then_some(dir)
 }
 
-fn problem_files() -> Vec<PathBuf> {
-    let mut files: Vec<PathBuf> = std::fs::read_dir("problems")
-        .expect("problems/ exists")
+fn problem_files(dir: &str) -> Vec<PathBuf> {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap_or_else(|e| panic!("{dir}: {e}"))
         .filter_map(Result::ok)
         .map(|e| e.path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml"))
@@ -152,7 +152,7 @@ fn assert_starts_at(file: &ProblemFile, setup: &Setup<'_>, first: &State, label:
 
 #[test]
 fn every_problem_loads_and_solves_on_fixed_seeds() {
-    let files = problem_files();
+    let files = problem_files("problems");
     assert!(files.len() >= 5, "the suite has {} problems", files.len());
     let mut skipped = Vec::new();
     for path in &files {
@@ -207,7 +207,7 @@ fn every_problem_loads_and_solves_on_fixed_seeds() {
     }
 }
 
-/// The twist-key needs rotation: with the key unrotated, a crossbar inside
+/// The twist-key needs rotation: with the key unrotated, its crossbar inside
 /// the plate's slab overlaps the plate at every translation (checked on a
 /// grid covering the chamber's cross-section), while turned 45 degrees
 /// about z the key stands free in the hole. So every path changes the
@@ -218,10 +218,13 @@ fn the_twist_key_cannot_pass_without_turning() {
     let models = load(&file);
     let mut scratch = QueryScratch::new();
     let start = file.options().start;
-    let bar = 0.144; // each crossbar's centre, from the key's centre along z
-    let plate = 0.030; // the plate's half-thickness
+    // The crossbar's centre above the key's centre, and the plate's
+    // half-thickness (tools/make_problems.py, key(): L / 2 - W / 2, D / 2).
+    let bar = 0.094;
+    let plate = 0.020;
     let n = 40;
-    for &z in &[-bar - plate, -bar, -bar + plate, bar - plate, bar, bar + plate] {
+    // Key centres that put the bar's centre at the plate's faces and middle.
+    for &z in &[-bar - plate, -bar, -bar + plate] {
         for i in 0..=n {
             for j in 0..=n {
                 let x = -0.3 + 0.6 * i as f64 / n as f64;
@@ -257,4 +260,25 @@ fn the_twist_key_cannot_pass_without_turning() {
         sol.outcome.path.is_none(),
         "a translation-only path passed the plate"
     );
+}
+
+/// problems/open/ holds harder variants the default planner does not yet
+/// solve within their time limits (problems/open/README.md): they are not
+/// planned here, but each must stay a well-formed problem (models load,
+/// start and goal free, options consistent) for whoever takes them on.
+#[test]
+fn every_open_problem_is_well_formed() {
+    let files = problem_files("problems/open");
+    assert!(!files.is_empty(), "problems/open/ has no problems");
+    for path in &files {
+        let file = read(path).unwrap_or_else(|why| panic!("{}: {why}", path.display()));
+        assert!(
+            file.description.as_deref().is_some_and(|d| !d.is_empty()),
+            "{}: no description",
+            file.name
+        );
+        let models = load(&file);
+        Setup::new(&models, file.options())
+            .unwrap_or_else(|e| panic!("{}: not a consistent problem: {e}", file.name));
+    }
 }

@@ -15,16 +15,16 @@ collision checking see the same solid.
 - twist-key: a T key in a closed chamber split by a plate with a square
   hole; the crossbar is longer than the hole's side, so the key must be
   turned to pass (see key() for the proof).
-- clutter-room: a closed 12 x 8 x 3 m room with 40 seeded boxes and
+- clutter-room: a closed 12 x 8 x 3 m room with 60 seeded boxes and
   cylinders; a 2.4 m ladder from one corner to the far one.
-- mm-pin: a 1 mm dowel pin in a 16-sided blind hole 1 mm deep, 50 um
+- mm-pin: a 1 mm dowel pin in a 16-sided blind hole 2 mm deep, 30 um
   larger in radius.
 - building: a 30 x 20 m storey (floor slab, roof, corridor, seven rooms,
   1.2 m doors), an upright piano from one room to another.
-- blind-peg: a 40 mm square peg in a blind hole 40 mm deep, 5 mm larger on
-  each side.
-- open/...: harder variants of these (a barbed key, deeper holes with less
-  to spare, the piano in six degrees of freedom through 1.0 m doors) that
+- blind-peg: a 40 mm square peg in a blind hole 100 mm deep, 3 mm larger
+  on each side.
+- open/...: harder variants of these (a barbed key, a deeper pin hole, the
+  piano in six degrees of freedom through 1.0 m doors) that
   the default planner does not yet solve; see problems/open/README.md.
 """
 
@@ -199,9 +199,9 @@ def room(out):
         "clutter_room",
         """
 Cluttered room: inside [0, 12] x [0, 8] x [0, 3] m, walls 0.2 thick, with
-40 obstacles drawn from random.Random(20261214): 20 furniture boxes on the
-floor, 14 floor-to-ceiling pillars (cylinders), 6 ducts hanging from the
-ceiling. No obstacle comes within 1.6 m (footprint) of the ladder's start
+60 obstacles drawn from random.Random(20261214): 30 furniture boxes on the
+floor, 20 floor-to-ceiling pillars (cylinders), 10 ducts hanging from the
+ceiling (66 shapes with the walls: the world uses its BVH broad phase). No obstacle comes within 1.6 m (footprint) of the ladder's start
 (1.5, 1.5) or goal (10.5, 6.5).""",
         {
             "walls": (0.6, 0.6, 0.62, 0.25),
@@ -222,16 +222,16 @@ ceiling. No obstacle comes within 1.6 m (footprint) of the ladder's start
             if clear(x, y, reach):
                 return x, y
 
-    for i in range(20):
+    for i in range(30):
         sx, sy, sz = rng.uniform(0.4, 1.6), rng.uniform(0.4, 1.2), rng.uniform(0.4, 2.0)
         yaw = rng.uniform(0, math.pi)
         x, y = place(math.hypot(sx, sy) / 2)
         w.box("furniture_%02d" % i, (sx, sy, sz), (x, y, sz / 2), (0, 0, yaw), "furniture")
-    for i in range(14):
+    for i in range(20):
         r = rng.uniform(0.08, 0.25)
         x, y = place(r)
         w.cylinder("pillar_%02d" % i, r, Z, (x, y, Z / 2), material="pillar")
-    for i in range(6):
+    for i in range(10):
         sx, sy, sz = rng.uniform(1.0, 3.0), rng.uniform(0.3, 0.6), rng.uniform(0.3, 0.7)
         yaw = rng.uniform(0, math.pi)
         x, y = place(math.hypot(sx, sy) / 2)
@@ -259,7 +259,7 @@ radius 0.015) every 0.35 m.""",
 # 3. mm-pin (and the blind peg, the same idea at 40 mm with a square hole)
 
 
-def pin(out, gap=50e-6, depth=0.001):
+def pin(out, gap=30e-6, depth=0.002):
     """A 1 mm pin; gap: radial clearance at the hole's faces (also left
     under the pin's end); depth: the hole's."""
     r_pin = 0.0005
@@ -304,7 +304,7 @@ hole's axis, its end %s um above the hole's bottom."""
     p.write(out, "pin.urdf")
 
 
-def peg(out, gap=0.005, depth=0.040):
+def peg(out, gap=0.003, depth=0.100):
     """A 40 mm square peg; gap: clearance on each side; depth: the hole's."""
     side = 0.040
     hole = side + 2 * gap
@@ -422,5 +422,4 @@ if __name__ == "__main__":
     # time limits (problems/open/README.md has the measurements).
     key("open/twist-key-barbed", D=0.060, B=0.125, L=0.300, barbs=2)
     pin("open/mm-pin-deep", gap=30e-6, depth=0.004)
-    peg("open/blind-peg-deep", gap=0.003, depth=0.100)
     building("open/building-6dof", door=1.0)
