@@ -23,6 +23,9 @@ collision checking see the same solid.
   1.2 m doors), an upright piano from one room to another.
 - blind-peg: a 40 mm square peg in a blind hole 100 mm deep, 3 mm larger
   on each side.
+- ur5-ring: a square frame threaded on the forearm of example-robot-data's
+  UR5 at its home configuration (the arm is the world, read from
+  ${EXAMPLE_ROBOT_DATA_DIR}; only the frame is generated).
 - open/...: harder variants of these (a barbed key, a deeper pin hole, the
   piano in six degrees of freedom through 1.0 m doors) that
   the default planner does not yet solve; see problems/open/README.md.
@@ -411,6 +414,39 @@ in front (-y) at 0.75 m above the case's bottom, so 0.85 m deep there.""",
     p.write(out, "piano.urdf")
 
 
+# ---------------------------------------------------------------------------
+# 5. ur5-ring (the world is example-robot-data's UR5, not generated here)
+
+
+def ring(out):
+    """A square frame threaded on the UR5's forearm. At its home (all
+    joints 0) the arm lies along +x about 0.09 m above its base; its
+    collision meshes' boxes give the forearm's section at x = 0.6 as
+    y in [-0.041, 0.071], z in [0.031, 0.147], and the wrists' as
+    y in [0.052, 0.191], z in [-0.048, 0.146] at x in [0.78, 0.86]. The
+    frame's opening (0.26 square) clears the forearm by some 7 cm and the
+    union of forearm and wrists at the end (0.232 x 0.195) by less, so
+    it can slide off over the wrists when centred and square to the arm,
+    or tilt its way off either end."""
+    inner = 0.26
+    bar = 0.02
+    x, y, z = 0.6, 0.015, 0.089
+    r = Urdf(
+        "ring",
+        """
+Square frame (the moving part) as installed around the outstretched UR5's
+forearm: opening 0.26 x 0.26 m in the y-z plane, bars 0.02 square in
+section, centred at (0.6, 0.015, 0.089).""",
+        {"ring": (0.9, 0.5, 0.1, 1)},
+    )
+    off = (inner + bar) / 2
+    length = inner + 2 * bar
+    for sgn, nm in ((-1, "neg"), (1, "pos")):
+        r.box("bar_%s_y" % nm, (bar, bar, length), (x, y + sgn * off, z), material="ring")
+        r.box("bar_%s_z" % nm, (bar, inner, bar), (x, y, z + sgn * off), material="ring")
+    r.write(out, "ring.urdf")
+
+
 if __name__ == "__main__":
     # The suite: solved by the default planner (tests/suite.rs).
     key("twist-key")
@@ -418,6 +454,7 @@ if __name__ == "__main__":
     pin("mm-pin")
     peg("blind-peg")
     building("building")
+    ring("ur5-ring")
     # Harder variants the default planner does not yet solve within their
     # time limits (problems/open/README.md has the measurements).
     key("open/twist-key-barbed", D=0.060, B=0.125, L=0.300, barbs=2)
