@@ -109,7 +109,13 @@ fn assert_free(models: &Models, setup: &Setup<'_>, path: &[State], step: f64, la
 /// The path's last state is in the goal as the file gives it, computed
 /// here from the file and the defaults' documented fractions of the part's
 /// radius, not through the planner's goal.
-fn assert_in_goal(models: &Models, file: &ProblemFile, setup: &Setup<'_>, last: &State, label: &str) {
+fn assert_in_goal(
+    models: &Models,
+    file: &ProblemFile,
+    setup: &Setup<'_>,
+    last: &State,
+    label: &str,
+) {
     let r = models.part.radius();
     let space = &setup.problem().space;
     let end = space.root_pose(last);
