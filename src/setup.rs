@@ -14,10 +14,12 @@ use thiserror::Error;
 
 use crate::collision::RigidPart;
 use crate::error::{LoadError, ModelError};
+use crate::geometry::Geometry;
+use crate::mesh::{MeshLibrary, MeshResolver, TriangleMesh};
 use crate::path::{self, PathError, PostOptions, Processed};
 use crate::planner::{self, Budget, Context, Outcome, Params, Planner, PlannerError, Stats};
 use crate::problem::{Dof, GoalSpec, Problem, ProblemError, ProblemSpec};
-use crate::robot::RigidBodyTree;
+use crate::robot::{RigidBodyTree, ShapeSpec};
 use crate::space::State;
 use crate::validity::{
     CertifiedValidator, Checker, DiscreteValidator, MotionValidator, QueryCounts, ValidityError,
@@ -29,21 +31,70 @@ pub struct Models {
     pub tree: RigidBodyTree,
     pub part: RigidPart,
     pub world: World,
+    /// The mesh files read so far (pictures reuse them).
+    pub meshes: MeshLibrary,
+}
+
+/// The triangles of a `<mesh>` element, through the library's cache.
+pub fn mesh_of(
+    meshes: &MeshLibrary,
+    source: &Path,
+    spec: &ShapeSpec,
+    link: &str,
+) -> Result<Arc<TriangleMesh>, ModelError> {
+    match &spec.geometry {
+        Geometry::Mesh { filename, scale } => meshes.mesh_for(source, link, filename, scale),
+        _ => Err(ModelError::MeshUnsupported {
+            path: source.to_path_buf(),
+            link: link.to_string(),
+            filename: String::new(),
+        }),
+    }
 }
 
 impl Models {
     /// Loads both URDF files; the robot is one rigid part at `joints` (the
-    /// others at their home values).
+    /// others at their home values). Mesh files are found as
+    /// [`MeshResolver::from_env`] says (relative to the URDF, `file://`,
+    /// and `package://` through `ROS_PACKAGE_PATH` and `AMENT_PREFIX_PATH`).
     pub fn load(
         robot: &Path,
         world: &Path,
         joints: &[(String, f64)],
     ) -> Result<Models, SetupError> {
+        Self::load_with(
+            robot,
+            world,
+            joints,
+            MeshLibrary::new(MeshResolver::from_env(Vec::new())),
+        )
+    }
+
+    /// [`Models::load`] with mesh files found and cached by `meshes` (e.g.
+    /// with the user's package paths first).
+    pub fn load_with(
+        robot: &Path,
+        world: &Path,
+        joints: &[(String, f64)],
+        meshes: MeshLibrary,
+    ) -> Result<Models, SetupError> {
         let tree = RigidBodyTree::from_urdf_file(robot).map_err(LoadError::from)?;
         let q = tree.configuration(joints).map_err(SetupError::Joint)?;
-        let part = RigidPart::new(&tree, &q).map_err(LoadError::from)?;
-        let world = World::from_urdf_file(world)?;
-        Ok(Models { tree, part, world })
+        let part = RigidPart::with_meshes(&tree, &q, &mut |spec, link| {
+            mesh_of(&meshes, tree.source(), spec, link)
+        })
+        .map_err(LoadError::from)?;
+        let wtree = RigidBodyTree::from_urdf_file(world).map_err(LoadError::from)?;
+        let source = wtree.source().to_path_buf();
+        let world = World::from_tree_with_meshes(wtree, &mut |spec, link| {
+            mesh_of(&meshes, &source, spec, link)
+        })?;
+        Ok(Models {
+            tree,
+            part,
+            world,
+            meshes,
+        })
     }
 
     /// The part's radius about its centre: the length unit every

@@ -1,5 +1,5 @@
 //! `rrt-planner verify`: certifies path files as the planner certifies its
-//! edges. Exit 0: valid; 1: not valid (the message names the rows and the
+//! edges (and checks the start and the goal when they are given). Exit 0: valid; 1: not valid (the message names the rows and the
 //! touching links); 2: bad input.
 
 use assert_cmd::Command;
@@ -37,7 +37,7 @@ fn a_planned_path_is_valid() {
     let dir = tempfile::tempdir().expect("temp dir");
     let file = planned(dir.path());
     let out = verify(&file)
-        .arg("--json")
+        .args(["--start", "0,0,0,0,0,0", "--goal", "extracted", "--json"])
         .assert()
         .success()
         .get_output()
@@ -101,6 +101,7 @@ fn a_path_that_does_not_start_at_the_start_is_not_valid() {
     let moved = dir.path().join("moved.csv");
     std::fs::write(&moved, lines.join("\n")).expect("write");
     verify(&moved)
+        .args(["--start", "0,0,0,0,0,0"])
         .assert()
         .code(1)
         .stdout(predicate::str::contains("row 0 is NOT the start"))

@@ -61,8 +61,13 @@ pub fn run(a: &BenchArgs) -> Result<(), CliError> {
     let mut runs = Vec::new();
     let mut rows = Vec::new();
     for file in files {
-        let inputs = setup::inputs(&a.robot, &a.world, &a.joints, file)?;
-        let models = setup::load(&inputs.robot, &inputs.world, &inputs.joints)?;
+        let inputs = setup::inputs(&a.robot, &a.world, &a.joints, &a.package_paths, file)?;
+        let models = setup::load(
+            &inputs.robot,
+            &inputs.world,
+            &inputs.joints,
+            &inputs.package_paths,
+        )?;
         let name = inputs
             .file
             .as_ref()

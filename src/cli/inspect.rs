@@ -36,7 +36,8 @@ pub fn fk(a: &FkArgs) -> Result<(), CliError> {
 }
 
 pub fn check(a: &CheckArgs) -> Result<(), CliError> {
-    let m = setup::load(&a.model.robot, &a.model.world, &a.model.joints)?;
+    let md = &a.model;
+    let m = setup::load(&md.robot, &md.world, &md.joints, &md.package_paths)?;
     print_warnings(&m.tree);
     print_warnings(m.world.tree());
     let pose = a.pose.isometry();

@@ -179,13 +179,22 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         &a.robot,
         &a.world,
         &a.joints,
+        &a.package_paths,
         a.search.problems.first().map(PathBuf::as_path),
     )?;
     let file = inputs.file.as_ref();
     let planner = setup::planner_name(&a.search, file);
     check_flag_combinations(a, &planner)?;
     let (robot, world) = (&inputs.robot, &inputs.world);
-    let models = setup::load(robot, world, &inputs.joints)?;
+    let models = setup::load(robot, world, &inputs.joints, &inputs.package_paths)?;
+    for w in models
+        .tree
+        .warnings()
+        .iter()
+        .chain(models.world.tree().warnings())
+    {
+        eprintln!("warning: {w}");
+    }
     for (flag, file) in [
         ("--path", &a.path),
         ("--tree", &a.tree),
@@ -367,6 +376,12 @@ fn print_report(r: &Report, json: bool) {
     }
     let mut s = String::new();
     let b = |m: &ModelSummary| {
+        if m.collision_shapes == 0 {
+            return format!(
+                "{}: {} links, no collision geometry (free space)",
+                m.file, m.links
+            );
+        }
         format!(
             "{}: {} links, {} collision shapes, box [{:.3}, {:.3}, {:.3}] to [{:.3}, {:.3}, {:.3}] m",
             m.file,
