@@ -17,6 +17,7 @@ use std::process::Command;
 
 use nalgebra::Isometry3;
 use rrt_planner::collision::QueryScratch;
+use rrt_planner::mesh::{MeshLibrary, MeshResolver};
 use rrt_planner::problem::{
     DEFAULT_GOAL_ANGLE_TOLERANCE, Dof, GOAL_MARGIN_PER_RADIUS, GOAL_POSITION_TOLERANCE_PER_RADIUS,
 };
@@ -83,7 +84,10 @@ fn read(path: &Path) -> Result<ProblemFile, String> {
 }
 
 fn load(file: &ProblemFile) -> Models {
-    Models::load(&file.robot, &file.world, &file.joints)
+    // The file's package paths first, then ROS_PACKAGE_PATH and
+    // AMENT_PREFIX_PATH, as the command line looks for meshes.
+    let meshes = MeshLibrary::new(MeshResolver::from_env(file.package_paths.clone()));
+    Models::load_with(&file.robot, &file.world, &file.joints, meshes)
         .unwrap_or_else(|e| panic!("{}: models do not load: {e}", file.source.display()))
 }
 
