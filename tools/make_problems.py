@@ -5,7 +5,8 @@ Written for this project (MIT OR Apache-2.0). Python standard library only;
 every random choice comes from a fixed seed, so running it again rewrites
 byte-identical files (tests/suite.rs does not run it; CI may diff).
 
-    python3 tools/make_problems.py          # from the repository root
+    python3 tools/make_problems.py          # writes under problems/
+    python3 tools/make_problems.py DIR      # writes under DIR (CI compares)
 
 Models (metres, radians; URDF conventions: rpy fixed-axis, cylinders along
 their local z). Each obstacle or part piece is its own link on a fixed
@@ -34,6 +35,7 @@ collision checking see the same solid.
 import math
 import os
 import random
+import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "problems")
 
@@ -448,6 +450,8 @@ section, centred at (0.6, 0.015, 0.089).""",
 
 
 if __name__ == "__main__":
+    if len(sys.argv) > 1:
+        ROOT = sys.argv[1]
     # The suite: solved by the default planner (tests/suite.rs).
     key("twist-key")
     room("clutter-room")
