@@ -4,6 +4,8 @@
 
 pub mod collision;
 pub mod error;
+#[doc(hidden)]
+pub mod fuzzing;
 pub mod geometry;
 pub mod goal;
 pub mod math;

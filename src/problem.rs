@@ -90,6 +90,8 @@ pub enum ProblemError {
     },
     #[error("the bounds' minimum {axis} {min} is not below its maximum {max}")]
     EmptyBounds { axis: char, min: f64, max: f64 },
+    #[error(transparent)]
+    Space(#[from] crate::space::SpaceError),
     #[error("at least one degree of freedom must be free")]
     NoDof,
     #[error("the goal pose differs from the start in {0}, which the free degrees of freedom lock")]
@@ -176,7 +178,7 @@ impl Problem {
             }
         };
         // Build with a provisional start to convert poses, then for real.
-        let provisional = StateSpace::new(
+        let provisional = StateSpace::checked(
             part.centre(),
             part.radius(),
             bounds,
@@ -187,7 +189,7 @@ impl Problem {
                 rotation: spec.start.rotation,
                 angles: [0.0; 3],
             },
-        );
+        )?;
         let start = provisional.state_from_root_pose(&spec.start);
         let space = StateSpace::new(
             part.centre(),

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use nalgebra::{Isometry3, Vector3};
 
+use rrt_planner::geometry::{MAX_COORDINATE, show, within_limit};
 use rrt_planner::math::pose_from_xyz_rpy;
 use rrt_planner::problem::Dof;
 
@@ -68,7 +69,22 @@ fn numbers<const N: usize>(s: &str, what: &str) -> Result<[f64; N], String> {
 }
 
 pub fn parse_pose(s: &str) -> Result<PoseArg, String> {
-    numbers::<6>(s, "X,Y,Z,ROLL,PITCH,YAW").map(PoseArg)
+    numbers::<6>(s, "X,Y,Z,ROLL,PITCH,YAW")
+        .and_then(within_model_limit)
+        .map(PoseArg)
+}
+
+/// Poses and bounds beyond the model's coordinate limit would only reach
+/// the queries as overflow (see [`MAX_COORDINATE`]).
+fn within_model_limit<const N: usize>(v: [f64; N]) -> Result<[f64; N], String> {
+    match v.iter().find(|x| !within_limit(**x)) {
+        Some(x) => Err(format!(
+            "{} is beyond the model's limit of {} (metres or radians)",
+            show(*x),
+            show(MAX_COORDINATE)
+        )),
+        None => Ok(v),
+    }
 }
 
 /// `extracted` or a pose.
@@ -88,7 +104,7 @@ pub fn parse_goal(s: &str) -> Result<GoalArg, String> {
 
 /// XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX
 pub fn parse_bounds(s: &str) -> Result<(Vector3<f64>, Vector3<f64>), String> {
-    let v = numbers::<6>(s, "XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX")?;
+    let v = within_model_limit(numbers::<6>(s, "XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX")?)?;
     Ok((
         Vector3::new(v[0], v[1], v[2]),
         Vector3::new(v[3], v[4], v[5]),
@@ -224,11 +240,11 @@ pub struct SearchArgs {
     pub goal: Option<GoalArg>,
     /// Growth of the world's box for the `extracted` goal (metres) [default:
     /// 0.026 × the part's radius, 1 cm for the SM-465].
-    #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
+    #[arg(long, value_name = "METRES", value_parser = parse_non_negative, allow_negative_numbers = true)]
     pub goal_margin: Option<f64>,
     /// Pose-goal tolerance: POSITION (metres) [,ANGLE (radians)] [default:
     /// 0.0026 × the part's radius (1 mm for the SM-465), 0.01 rad].
-    #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance)]
+    #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance, allow_negative_numbers = true)]
     pub goal_tolerance: Option<(f64, Option<f64>)>,
     /// Bounds of the part's centre XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX [default:
     /// the world's box grown by the part's largest dimension].
@@ -242,44 +258,44 @@ pub struct SearchArgs {
     /// Longest extension step, in the state-space metric (metres) [default:
     /// 4.5% (rrt-connect) or 9% (rrt) of the space's extent: its bounds'
     /// diagonal plus π × the part's radius; 0.2 m and 0.4 m for the SM-465].
-    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    #[arg(long, value_name = "METRES", value_parser = parse_positive, allow_negative_numbers = true)]
     pub range: Option<f64>,
     /// Probability of steering towards the goal (rrt only) [default: 0.05].
-    #[arg(long, value_name = "P", value_parser = parse_fraction)]
+    #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
     pub goal_bias: Option<f64>,
     /// Time limit of one run: search and post-processing (seconds).
     /// [default: 10]
-    #[arg(long, value_name = "SECONDS", value_parser = parse_positive)]
+    #[arg(long, value_name = "SECONDS", value_parser = parse_positive, allow_negative_numbers = true)]
     pub time_limit: Option<f64>,
     /// Iteration limit of one plan.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub max_iterations: Option<u64>,
     /// Edge validation [default: certified].
     #[arg(long, value_enum)]
     pub edges: Option<EdgesArg>,
     /// Discrete edges: largest point displacement between checked states
     /// (metres) [default: 0.0026 × the part's radius, 1 mm for the SM-465].
-    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    #[arg(long, value_name = "METRES", value_parser = parse_positive, allow_negative_numbers = true)]
     pub resolution: Option<f64>,
     /// Certified edges: clearance every state keeps (metres) [default:
     /// 0.00026 × the part's radius, 0.1 mm for the SM-465].
-    #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
+    #[arg(long, value_name = "METRES", value_parser = parse_non_negative, allow_negative_numbers = true)]
     pub floor: Option<f64>,
     /// Skip path shortcutting.
     #[arg(long)]
     pub no_simplify: bool,
     /// Random shortcut attempts [default: 200].
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub shortcuts: Option<usize>,
     /// Prefer paths that keep at least this clearance (metres) where the
     /// geometry allows; the summary says where it could not [default: only
     /// the certified floor].
-    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    #[arg(long, value_name = "METRES", value_parser = parse_positive, allow_negative_numbers = true)]
     pub clearance: Option<f64>,
     /// Keep improving the path's length for this many seconds after the
     /// first solution (within --time-limit); the summary gives the cost
     /// before and after.
-    #[arg(long, value_name = "SECONDS", value_parser = parse_positive)]
+    #[arg(long, value_name = "SECONDS", value_parser = parse_positive, allow_negative_numbers = true)]
     pub optimize: Option<f64>,
     /// A problem file (TOML: robot, world, start, goal, bounds, planner
     /// settings; see the README); flags given as well override it. `bench`
@@ -307,14 +323,14 @@ pub struct PlanArgs {
     #[command(flatten)]
     pub search: SearchArgs,
     /// Seed of every random choice [default: chosen and printed].
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub seed: Option<u64>,
     /// Write the path as CSV (x,y,z,qx,qy,qz,qw per row; root-link poses).
     #[arg(long, value_name = "FILE.csv")]
     pub path: Option<PathBuf>,
     /// Largest point displacement between rows of --path (metres) [default:
     /// 0.0026 × the part's radius, 1 mm for the SM-465].
-    #[arg(long, value_name = "METRES", value_parser = parse_positive)]
+    #[arg(long, value_name = "METRES", value_parser = parse_positive, allow_negative_numbers = true)]
     pub path_resolution: Option<f64>,
     /// Write --path even when the final path could not be certified (it is
     /// then reported as not verified, exit code 1).
@@ -333,7 +349,7 @@ pub struct PlanArgs {
     #[arg(long, value_enum, value_name = "VIEW")]
     pub animate_view: Option<ViewArg>,
     /// Frames of --animate (60-150) [default: 90].
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(60..=150))]
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(60..=150), allow_negative_numbers = true)]
     pub animate_frames: Option<u32>,
     /// Write a binary glTF 2.0 scene with the path as an animation.
     #[arg(long, value_name = "FILE.glb")]
@@ -387,7 +403,7 @@ pub struct BenchArgs {
     pub search: SearchArgs,
     /// Seeded runs per planner and goal (seeds 1..=N); run with seed N is
     /// the plan `--seed N` gives.
-    #[arg(long, value_name = "N", default_value = "50", value_parser = clap::value_parser!(u64).range(1..))]
+    #[arg(long, value_name = "N", default_value = "50", value_parser = clap::value_parser!(u64).range(1..), allow_negative_numbers = true)]
     pub runs: u64,
     /// More planners to compare (repeatable), besides --planner [default:
     /// every planner].
@@ -436,11 +452,11 @@ pub struct VerifyArgs {
     pub goal: Option<GoalArg>,
     /// Growth of the world's box for the `extracted` goal (metres) [default:
     /// as when planning].
-    #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
+    #[arg(long, value_name = "METRES", value_parser = parse_non_negative, allow_negative_numbers = true)]
     pub goal_margin: Option<f64>,
     /// Pose-goal tolerance: POSITION (metres) [,ANGLE (radians)] [default:
     /// as when planning].
-    #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance)]
+    #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance, allow_negative_numbers = true)]
     pub goal_tolerance: Option<(f64, Option<f64>)>,
     /// Bounds of the part's centre XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX [default: as when planning].
     #[arg(long, value_name = "BOX", value_parser = parse_bounds, allow_hyphen_values = true)]
@@ -450,7 +466,7 @@ pub struct VerifyArgs {
     pub dof: Dof,
     /// Clearance every state of every motion must keep (metres) [default:
     /// 0.00026 × the part's radius, 0.1 mm for the SM-465].
-    #[arg(long, value_name = "METRES", value_parser = parse_non_negative)]
+    #[arg(long, value_name = "METRES", value_parser = parse_non_negative, allow_negative_numbers = true)]
     pub floor: Option<f64>,
     /// Print the report as one JSON object.
     #[arg(long)]

@@ -216,7 +216,7 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
             P::StartInCollision(_) | P::StartIsGoal => "--start",
             P::OutOfBounds { which: "start", .. } => "--start",
             P::GoalInCollision(_) | P::OutOfBounds { .. } | P::GoalOnLockedAxis(_) => "--goal",
-            P::EmptyBounds { .. } | P::NoGoalStates(_) => "--bounds",
+            P::EmptyBounds { .. } | P::NoGoalStates(_) | P::Space(_) => "--bounds",
             P::NoDof => "--dof",
             P::BadTolerance => "--goal-margin/--goal-tolerance",
         },

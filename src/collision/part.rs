@@ -6,11 +6,11 @@ use std::sync::Arc;
 
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
-use parry3d_f64::math::Pose;
+use parry3d_f64::math::{Pose, Vector};
 
 use super::{Convex, MeshShape, QueryScratch, Shape};
 use crate::error::ModelError;
-use crate::geometry::Geometry;
+use crate::geometry::{Geometry, within_limit};
 use crate::math::{aabb_from_parry, to_parry};
 use crate::mesh::TriangleMesh;
 use crate::robot::{RigidBodyTree, ShapeSpec};
@@ -129,6 +129,7 @@ impl RigidPart {
                 }
             };
             let pose = to_parry(&(poses[spec.body] * spec.origin * fix));
+            check_placement(tree, &link, &shape, &pose)?;
             shapes.push(PartShape { link, shape, pose });
         }
         Ok(shapes)
@@ -181,4 +182,36 @@ fn mesh_filename(g: &Geometry) -> String {
         Geometry::Mesh { filename, .. } => filename.clone(),
         _ => String::new(),
     }
+}
+
+/// Rejects a shape whose composed pose is not finite or lies, with its
+/// extent, beyond [`crate::geometry::MAX_COORDINATE`]: every query after
+/// this may then assume coordinates whose squares neither overflow nor
+/// lose the clearance floor to rounding.
+fn check_placement(
+    tree: &RigidBodyTree,
+    link: &str,
+    shape: &Shape,
+    pose: &Pose,
+) -> Result<(), ModelError> {
+    let fail = |what, value| ModelError::BeyondLimit {
+        path: tree.source().to_path_buf(),
+        link: link.to_string(),
+        what,
+        value,
+    };
+    let t = pose.translation;
+    if let Some(&v) = [t.x, t.y, t.z].iter().find(|v| !within_limit(**v)) {
+        return Err(fail("position coordinate", v));
+    }
+    let r = pose.rotation;
+    if let Some(&v) = [r.x, r.y, r.z, r.w].iter().find(|v| !v.is_finite()) {
+        return Err(fail("rotation", v));
+    }
+    let reach = shape.reach_from(&Pose::IDENTITY, Vector::ZERO);
+    let far = t.abs().max_element() + reach;
+    if !within_limit(far) {
+        return Err(fail("extent", far));
+    }
+    Ok(())
 }
