@@ -2,8 +2,6 @@
 //! is compiled and run as a doctest, so the walkthrough cannot go stale.
 #![doc = include_str!("../README.md")]
 
-#![warn(missing_docs)]
-
 pub mod collision;
 pub mod error;
 #[doc(hidden)]
