@@ -50,9 +50,9 @@ pub struct StateSpace {
 /// Why bounds cannot make a state space.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SpaceError {
-    #[error("--bounds: {axis} bound {value} is not finite or is beyond the model's limit of {limit} m", limit = crate::geometry::show(MAX_COORDINATE), value = crate::geometry::show(*.value))]
+    #[error("the bounds' {axis} bound {value} is not finite or is beyond the model's limit of {limit} m", limit = crate::geometry::show(MAX_COORDINATE), value = crate::geometry::show(*.value))]
     BoundBeyondLimit { axis: char, value: f64 },
-    #[error("--bounds: minimum {axis} {min} is not below maximum {max}")]
+    #[error("the bounds' minimum {axis} {min} is not below their maximum {max}")]
     EmptyBounds { axis: char, min: f64, max: f64 },
     #[error("the part's radius {0} is not positive and finite")]
     BadRadius(f64),
