@@ -165,3 +165,49 @@ fn the_same_seed_gives_the_same_gltf_bytes() {
     let blue = colour("mainshaft");
     assert!(blue[2] > blue[1] && blue[1] > blue[0]);
 }
+
+/// Same seed and flags, byte-identical files: every output of the planning
+/// command (figures, GIF, glTF, tree and path CSV) from two runs.
+#[test]
+fn the_same_seed_gives_byte_identical_outputs() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let run = |name: &str| {
+        let out = dir.path().join(name);
+        Command::cargo_bin("rrt-planner")
+            .expect("binary")
+            .args([
+                "--robot",
+                "urdf/mainshaft.urdf",
+                "--world",
+                "urdf/case.urdf",
+            ])
+            .args(["--seed", "4", "--quiet", "--animate-frames", "60"])
+            .arg("--plot")
+            .arg(out.join("figs"))
+            .arg("--animate")
+            .arg(out.join("a.gif"))
+            .arg("--gltf")
+            .arg(out.join("s.glb"))
+            .arg("--tree")
+            .arg(out.join("t.csv"))
+            .arg("--path")
+            .arg(out.join("p.csv"))
+            .assert()
+            .success();
+        out
+    };
+    let (a, b) = (run("a"), run("b"));
+    let mut files = vec!["a.gif", "s.glb", "t.csv", "p.csv"]
+        .into_iter()
+        .map(String::from)
+        .collect::<Vec<_>>();
+    for name in ["tree_iso", "tree_yz", "path_iso", "path_yz"] {
+        files.push(format!("figs/{name}.png"));
+        files.push(format!("figs/{name}.svg"));
+    }
+    for f in files {
+        let (x, y) = (std::fs::read(a.join(&f)), std::fs::read(b.join(&f)));
+        let (x, y) = (x.expect("written"), y.expect("written"));
+        assert!(!x.is_empty() && x == y, "{f} differs between two runs");
+    }
+}
