@@ -11,11 +11,13 @@
 -->
 <!-- Collision meshes written by examples/sm465_meshes.rs: cylinders as polygons circumscribed with vertices at most 0.00001 m outside the circle. -->
 <robot name="sm465_case">
-  <material name="cast_iron">
-    <color rgba="0.55 0.57 0.6 1"/>
+  <!-- Picture colours (sRGB 128 128 128 and 214 150 40). The case is half
+       transparent so that the shafts inside it stay visible. -->
+  <material name="case">
+    <color rgba="0.50196 0.50196 0.50196 0.5"/>
   </material>
-  <material name="countershaft_steel">
-    <color rgba="0.8 0.6 0.3 1"/>
+  <material name="countershaft">
+    <color rgba="0.83922 0.58824 0.15686 1"/>
   </material>
 
   <link name="case"/>
@@ -32,7 +34,7 @@
       <geometry>
         <box size="0.37 0.61 0.025"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -53,7 +55,7 @@
       <geometry>
         <box size="0.025 0.61 0.65"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -74,7 +76,7 @@
       <geometry>
         <box size="0.025 0.61 0.65"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -95,7 +97,7 @@
       <geometry>
         <box size="0.42 0.025 0.17"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -116,7 +118,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -137,7 +139,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -158,7 +160,7 @@
       <geometry>
         <box size="0.42 0.025 0.07"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -179,7 +181,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -200,7 +202,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -221,7 +223,7 @@
       <geometry>
         <box size="0.42 0.025 0.09"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -242,7 +244,7 @@
       <geometry>
         <box size="0.42 0.025 0.17"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -263,7 +265,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -284,7 +286,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -305,7 +307,7 @@
       <geometry>
         <box size="0.42 0.025 0.07"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -326,7 +328,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -347,7 +349,7 @@
       <geometry>
         <box size="0.13 0.025 0.16"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -368,7 +370,7 @@
       <geometry>
         <box size="0.42 0.025 0.09"/>
       </geometry>
-      <material name="cast_iron"/>
+      <material name="case"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -390,7 +392,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.06"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -411,7 +413,7 @@
       <geometry>
         <cylinder radius="0.14" length="0.05"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -432,7 +434,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.168"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -453,7 +455,7 @@
       <geometry>
         <cylinder radius="0.1395" length="0.05"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -474,7 +476,7 @@
       <geometry>
         <cylinder radius="0.1235" length="0.04"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -495,7 +497,7 @@
       <geometry>
         <cylinder radius="0.08" length="0.09"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -516,7 +518,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.076"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -537,7 +539,7 @@
       <geometry>
         <cylinder radius="0.1" length="0.05"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -558,7 +560,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.076"/>
       </geometry>
-      <material name="countershaft_steel"/>
+      <material name="countershaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>

@@ -11,8 +11,9 @@
 -->
 <!-- Collision meshes written by examples/sm465_meshes.rs: cylinders as polygons circumscribed with vertices at most 0.00001 m outside the circle. -->
 <robot name="mainshaft">
-  <material name="steel">
-    <color rgba="0.75 0.75 0.8 1"/>
+  <!-- Picture colour: steel blue, sRGB 70 130 180. -->
+  <material name="mainshaft">
+    <color rgba="0.27451 0.50980 0.70588 1"/>
   </material>
 
   <link name="mainshaft"/>
@@ -28,7 +29,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.236"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -49,7 +50,7 @@
       <geometry>
         <cylinder radius="0.12" length="0.214"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -70,7 +71,7 @@
       <geometry>
         <cylinder radius="0.09" length="0.1"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -91,7 +92,7 @@
       <geometry>
         <cylinder radius="0.1195" length="0.07"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
@@ -112,7 +113,7 @@
       <geometry>
         <cylinder radius="0.036" length="0.04"/>
       </geometry>
-      <material name="steel"/>
+      <material name="mainshaft"/>
     </visual>
     <collision>
       <origin xyz="0 0 0" rpy="0 0 0"/>
