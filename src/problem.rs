@@ -18,6 +18,8 @@ pub const GOAL_MARGIN_PER_RADIUS: f64 = 0.026;
 /// Default position tolerance of a goal pose, as a fraction of the part's
 /// radius (1 mm for the SM-465 mainshaft), and its angle tolerance.
 pub const GOAL_POSITION_TOLERANCE_PER_RADIUS: f64 = 2.6e-3;
+/// Default angle tolerance of a goal pose, in radians (about 0.57°), whatever
+/// the part's size.
 pub const DEFAULT_GOAL_ANGLE_TOLERANCE: f64 = 1e-2;
 
 /// Samples tried before the `extracted` region is declared empty.
@@ -31,7 +33,11 @@ pub struct Dof {
 }
 
 impl Dof {
+    /// All six coordinates free: full SE(3) planning.
     pub const ALL: Dof = Dof { free: [true; 6] };
+    /// The coordinates' names in the order of [`Dof::free`], as `--dof` and
+    /// problem files spell them; parsing a comma-separated list of them gives
+    /// a `Dof`.
     pub const NAMES: [&'static str; 6] = ["x", "y", "z", "roll", "pitch", "yaw"];
 }
 
@@ -55,54 +61,93 @@ impl std::str::FromStr for Dof {
 /// What the user asked for, in root-link poses.
 #[derive(Debug, Clone)]
 pub struct ProblemSpec {
+    /// Start pose of the root link in the world frame.
     pub start: Isometry3<f64>,
+    /// The goal, with tolerances already filled in.
     pub goal: GoalSpec,
     /// Centre bounds (min, max); `None`: the world's box grown by the part's
     /// largest dimension on every side.
     pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// Which coordinates may change; the others keep the start's values.
     pub dof: Dof,
 }
 
+/// A goal as the user gave it, before it is turned into a [`Goal`] over
+/// states.
 #[derive(Debug, Clone)]
 pub enum GoalSpec {
+    /// Any collision-free state whose part box is clear of the world's box
+    /// grown by `margin` (see [`ExtractedGoal`]).
     Extracted {
+        /// Growth of the world's box, in metres (finite, not negative).
         margin: f64,
     },
+    /// A root-link pose, reached within the tolerances (see [`PoseGoal`]).
     Pose {
+        /// The goal pose of the root link in the world frame.
         pose: Isometry3<f64>,
+        /// Largest distance of the part's centre from the goal's, in metres.
         position: f64,
+        /// Largest rotation from the goal's orientation, in radians (in Euler
+        /// mode the summed roll, pitch and yaw differences).
         angle: f64,
     },
 }
 
+/// Why a [`ProblemSpec`] does not make a problem worth planning.
 #[derive(Debug, Error)]
 pub enum ProblemError {
+    /// The start touches the world; the (part link, world link) pairs in
+    /// contact (empty when the touching pair could not be named).
     #[error("the start pose is in collision: {}", contacts_text(.0))]
     StartInCollision(Vec<(String, String)>),
+    /// The goal pose touches the world; the (part link, world link) pairs in
+    /// contact.
     #[error("the goal pose is in collision: {}", contacts_text(.0))]
     GoalInCollision(Vec<(String, String)>),
+    /// The start or goal pose puts the part's centre outside the bounds.
     #[error("the {which} pose puts the part's centre ({x:.4}, {y:.4}, {z:.4}) outside the bounds")]
     OutOfBounds {
+        /// `"start"` or `"goal"`.
         which: &'static str,
+        /// The centre's world x, in metres.
         x: f64,
+        /// The centre's world y, in metres.
         y: f64,
+        /// The centre's world z, in metres.
         z: f64,
     },
+    /// A bounds minimum is not below its maximum (or is NaN).
     #[error("the bounds' minimum {axis} {min} is not below its maximum {max}")]
-    EmptyBounds { axis: char, min: f64, max: f64 },
+    EmptyBounds {
+        /// The axis, `'x'`, `'y'` or `'z'`.
+        axis: char,
+        /// The minimum, in metres.
+        min: f64,
+        /// The maximum, in metres.
+        max: f64,
+    },
+    /// The bounds or the part's radius cannot make a state space.
     #[error(transparent)]
     Space(#[from] crate::space::SpaceError),
+    /// Every coordinate is locked.
     #[error("at least one degree of freedom must be free")]
     NoDof,
+    /// The goal pose differs from the start in locked coordinates (named,
+    /// comma-separated), so it cannot be reached.
     #[error("the goal pose differs from the start in {0}, which the free degrees of freedom lock")]
     GoalOnLockedAxis(String),
+    /// A goal margin or tolerance is negative or not finite.
     #[error("goal margins and tolerances must be finite and not negative")]
     BadTolerance,
+    /// The start already satisfies the goal: there is nothing to plan.
     #[error("the start already satisfies the goal")]
     StartIsGoal,
     #[error(
         "the extracted goal region has no collision-free state inside the bounds (tried {0} samples)"
     )]
+    /// No collision-free goal state was found in the `extracted` region
+    /// inside the bounds; the number of samples tried.
     NoGoalStates(usize),
 }
 
@@ -120,8 +165,12 @@ fn contacts_text(contacts: &[(String, String)]) -> String {
 /// A consistent planning problem.
 #[derive(Debug, Clone)]
 pub struct Problem {
+    /// The state space: bounds, metric, free coordinates, the start's locked
+    /// values.
     pub space: StateSpace,
+    /// The start state (valid, in bounds, not a goal).
     pub start: State,
+    /// The goal the planner must reach.
     pub goal: Arc<dyn Goal>,
 }
 

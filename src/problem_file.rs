@@ -22,45 +22,83 @@ use crate::setup::{Edges, GoalChoice, Options};
 pub struct ProblemFile {
     /// Where it was read from.
     pub source: PathBuf,
+    /// The problem's name: the file's `name`, else the file name without
+    /// extension.
     pub name: String,
+    /// Free text describing the problem, for reports.
     pub description: Option<String>,
+    /// The robot (moving part) URDF, absolute or relative to the working
+    /// directory.
     pub robot: PathBuf,
+    /// The world (obstacles) URDF.
     pub world: PathBuf,
+    /// Directories searched first for `package://` meshes, in order.
     pub package_paths: Vec<PathBuf>,
+    /// Joint values of the robot (radians, or metres for prismatic joints),
+    /// by joint name, sorted by name; the robot is rigid at them.
     pub joints: Vec<(String, f64)>,
     /// X,Y,Z,ROLL,PITCH,YAW of the robot's root link.
     pub start: Option<[f64; 6]>,
     /// `None`: extracted.
     pub goal_pose: Option<[f64; 6]>,
+    /// Growth of the world's box for the extracted goal, in metres.
     pub goal_margin: Option<f64>,
+    /// Pose goal tolerances: position in metres and, optionally, angle in
+    /// radians.
     pub goal_tolerance: Option<(f64, Option<f64>)>,
+    /// Bounds of the part's centre, (minimum, maximum) in the world frame,
+    /// metres.
     pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// The free coordinates.
     pub dof: Option<Dof>,
+    /// A registered planner name (see [`crate::planner::registry`]).
     pub planner: Option<String>,
+    /// Planner settings: `range` (state-space metric) and `goal-bias`
+    /// (probability) when the file gives them.
     pub planner_params: Params,
     /// `Some(true)`: certified, `Some(false)`: discrete.
     pub certified: Option<bool>,
+    /// Clearance floor of certified edges, in metres.
     pub floor: Option<f64>,
+    /// Resolution of discrete edges, in metres.
     pub resolution: Option<f64>,
+    /// Budget of the whole run, in seconds.
     pub time_limit: Option<f64>,
+    /// Most search iterations.
     pub max_iterations: Option<u64>,
+    /// Random shortcut attempts (0: no post-processing).
     pub shortcuts: Option<usize>,
 }
 
 /// What is wrong with a problem file; each names the file.
 #[derive(Debug, Error)]
 pub enum ProblemFileError {
+    /// The file could not be read.
     #[error("{}: cannot read: {source}", path.display())]
     Read {
+        /// The problem file.
         path: PathBuf,
+        /// The underlying error.
         source: std::io::Error,
     },
+    /// The file is not valid TOML or has an unknown key or a value of the
+    /// wrong type.
     #[error("{}: {message}", path.display())]
-    Parse { path: PathBuf, message: String },
+    Parse {
+        /// The problem file.
+        path: PathBuf,
+        /// What is wrong, with the line and the text written there.
+        message: String,
+    },
+    /// A field parsed but its value is unusable (e.g. not finite, an unknown
+    /// `edges` mode, an unset environment variable in a path).
     #[error("{}: `{field}`: {message}", path.display())]
     Field {
+        /// The problem file.
         path: PathBuf,
+        /// The field, as written in the file.
         field: &'static str,
+        /// What is wrong with its value.
         message: String,
     },
 }
@@ -101,6 +139,9 @@ enum RawGoal {
 }
 
 impl ProblemFile {
+    /// Reads and parses the problem file at `path`; relative paths in it
+    /// resolve against its directory and `${VAR}` in them is replaced by the
+    /// environment variable's value.
     pub fn read(path: &Path) -> Result<ProblemFile, ProblemFileError> {
         let text = std::fs::read_to_string(path).map_err(|source| ProblemFileError::Read {
             path: path.to_path_buf(),

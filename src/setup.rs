@@ -29,8 +29,13 @@ use crate::world::World;
 
 /// The loaded robot and world: immutable, shareable across threads.
 pub struct Models {
+    /// The robot's kinematic tree, as loaded from its URDF.
     pub tree: RigidBodyTree,
+    /// The robot as one rigid part: its collision shapes at the configuration
+    /// given to [`Models::load`], in the root-link frame.
     pub part: RigidPart,
+    /// The static obstacles, placed in the world frame at the world model's
+    /// home configuration.
     pub world: World,
     /// The mesh files read so far (pictures reuse them).
     pub meshes: MeshLibrary,
@@ -109,19 +114,46 @@ impl Models {
 /// part's radius (see [`crate::validity::FLOOR_PER_RADIUS`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Edges {
-    Certified { floor: Option<f64> },
-    Discrete { resolution: Option<f64> },
+    /// Every edge is proven collision-free: the part keeps at least the
+    /// floor's clearance along it.
+    Certified {
+        /// Clearance in metres every state of a certified edge keeps; `None`:
+        /// [`crate::validity::FLOOR_PER_RADIUS`] times the part's radius.
+        /// Must be below half the start's clearance
+        /// ([`SetupError::FloorAboveStart`]).
+        floor: Option<f64>,
+    },
+    /// Edges are sampled at a fixed resolution and each sample checked
+    /// (faster, no proof; the final path is still certified with a floor of
+    /// 0).
+    Discrete {
+        /// Largest step in metres (of any point of the part) between checked
+        /// samples; `None`: [`crate::validity::RESOLUTION_PER_RADIUS`] times
+        /// the part's radius.
+        resolution: Option<f64>,
+    },
 }
 
 /// Goal choice; `None` tolerances scale with the part.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum GoalChoice {
     /// Out of the world's box grown by `margin` metres.
-    Extracted { margin: Option<f64> },
+    Extracted {
+        /// Metres the world's box is grown by; `None`:
+        /// [`crate::problem::GOAL_MARGIN_PER_RADIUS`] times the part's
+        /// radius.
+        margin: Option<f64>,
+    },
     /// A root-link pose, within `position` metres and `angle` radians.
     Pose {
+        /// The goal pose of the root link in the world frame.
         pose: Isometry3<f64>,
+        /// Largest centre distance in metres; `None`:
+        /// [`crate::problem::GOAL_POSITION_TOLERANCE_PER_RADIUS`] times the
+        /// part's radius.
         position: Option<f64>,
+        /// Largest rotation angle in radians; `None`:
+        /// [`crate::problem::DEFAULT_GOAL_ANGLE_TOLERANCE`].
         angle: Option<f64>,
     },
 }
@@ -129,17 +161,26 @@ pub enum GoalChoice {
 /// Everything a run needs besides the models.
 #[derive(Debug, Clone)]
 pub struct Options {
+    /// Start pose of the root link in the world frame (identity: the part as
+    /// modelled).
     pub start: Isometry3<f64>,
+    /// Where the part should end up.
     pub goal: GoalChoice,
     /// Centre bounds; `None`: the world's box grown by the part's size.
     pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
+    /// Which of the six pose coordinates may change; the others stay at the
+    /// start's values.
     pub dof: Dof,
     /// A registered planner name (see [`planner::registry`]).
     pub planner: String,
+    /// Planner settings by name (e.g. range, goal bias); checked by
+    /// [`planner::create`].
     pub planner_params: Params,
+    /// How edges are validated while planning.
     pub edges: Edges,
     /// Seconds for the whole run: search and post-processing.
     pub time_limit: f64,
+    /// Most search iterations; `None`: only the time limit stops the search.
     pub max_iterations: Option<u64>,
     /// Random shortcut attempts; 0 keeps the raw path (no post-processing).
     pub shortcuts: usize,
@@ -188,29 +229,49 @@ pub const PATH_RESOLUTION_PER_RADIUS: f64 = 2.6e-3;
 /// Why a run could not be set up or finished.
 #[derive(Debug, Error)]
 pub enum SetupError {
+    /// A model file could not be loaded.
     #[error(transparent)]
     Load(#[from] LoadError),
     /// A joint assignment the robot does not accept.
     #[error("{0}")]
     Joint(ModelError),
+    /// The start, goal, bounds or degrees of freedom are unusable (e.g. the
+    /// start in collision).
     #[error(transparent)]
     Problem(#[from] ProblemError),
+    /// An unknown planner name or a bad planner setting.
     #[error(transparent)]
     Planner(#[from] PlannerError),
+    /// A bad floor or resolution of the edge validator.
     #[error(transparent)]
     Edges(#[from] ValidityError),
+    /// The time limit (seconds) is not positive, not finite or above
+    /// [`MAX_TIME_LIMIT`].
     #[error("the time limit {} s must be positive and at most {MAX_TIME_LIMIT} s", show(*.0))]
     TimeLimit(f64),
+    /// The path resolution (metres) is not positive and finite.
     #[error("the path resolution {} m must be positive and finite", show(*.0))]
     PathResolution(f64),
+    /// The optimisation budget (seconds) is not positive or exceeds the time
+    /// limit.
     #[error("the optimisation budget {} s must be positive and within the time limit", show(*.0))]
     Optimize(f64),
+    /// The clearance target (metres) is not positive and finite.
     #[error("the clearance target {} m must be positive and finite", show(*.0))]
     Clearance(f64),
     #[error(
         "the clearance floor {} m is above half the start's clearance ({} m): no certified step could leave the start", show(*.floor), show(*.start)
     )]
-    FloorAboveStart { floor: f64, start: f64 },
+    /// The certified floor is at least half the start's clearance, so no
+    /// certified edge could leave the start.
+    FloorAboveStart {
+        /// The floor asked for, in metres.
+        floor: f64,
+        /// The start's clearance, in metres (a lower bound).
+        start: f64,
+    },
+    /// The final path could not be resampled (e.g. more than
+    /// [`MAX_PATH_ROWS`] rows).
     #[error(transparent)]
     Path(#[from] PathError),
 }
@@ -232,7 +293,9 @@ pub struct Setup<'m> {
 /// What a run found.
 #[derive(Debug, Clone)]
 pub struct Solution {
+    /// The seed the run was given.
     pub seed: u64,
+    /// The name of the planner that ran.
     pub planner: &'static str,
     /// The search: statistics, trees, samples, raw path.
     pub outcome: Outcome,
@@ -249,16 +312,23 @@ pub struct Solution {
     pub min_clearance: Option<f64>,
     /// Queries after the search (shortcuts, certification, clearance).
     pub post_queries: QueryCounts,
+    /// Wall-clock seconds of the search.
     pub planning_seconds: f64,
+    /// Wall-clock seconds after the search: shortcutting, certification,
+    /// resampling, clearance.
     pub post_seconds: f64,
+    /// Wall-clock seconds of the whole run.
     pub total_seconds: f64,
 }
 
 impl Solution {
+    /// Whether the search found a path (whether it was verified is
+    /// [`Solution::verified`]).
     pub fn solved(&self) -> bool {
         self.outcome.path.is_some()
     }
 
+    /// The search's statistics (iterations, tree sizes, queries).
     pub fn stats(&self) -> &Stats {
         &self.outcome.stats
     }
@@ -361,14 +431,17 @@ impl<'m> Setup<'m> {
         })
     }
 
+    /// The models the run was set up with.
     pub fn models(&self) -> &'m Models {
         self.models
     }
 
+    /// The problem built from the options: state space, start and goal.
     pub fn problem(&self) -> &Problem {
         &self.problem
     }
 
+    /// The options as given (defaults not filled in).
     pub fn options(&self) -> &Options {
         &self.options
     }
@@ -378,6 +451,8 @@ impl<'m> Setup<'m> {
         self.start_clearance
     }
 
+    /// Largest point displacement in metres between rows of the resampled
+    /// path (the option or its default).
     pub fn path_resolution(&self) -> f64 {
         self.path_resolution
     }

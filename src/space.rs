@@ -18,8 +18,15 @@ use crate::geometry::{MAX_COORDINATE, within_limit};
 /// roll, pitch, yaw in Euler mode (see [`Rotations::Euler`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct State {
+    /// World-frame position of the part's centre (the space's pivot), in
+    /// metres.
     pub centre: Vector3<f64>,
+    /// Orientation of the root link in the world frame (the part turns about
+    /// its centre).
     pub rotation: UnitQuaternion<f64>,
+    /// Fixed-axis roll, pitch, yaw in radians, the source of `rotation` in
+    /// Euler mode; `[0; 3]` (unused) for states of a [`Rotations::Full`]
+    /// space.
     pub angles: [f64; 3],
 }
 
@@ -30,7 +37,11 @@ pub enum Rotations {
     Full,
     /// Fixed-axis roll, pitch, yaw, some of them locked at the start value;
     /// angles interpolate linearly (wrapped), as the seed study searched.
-    Euler { free: [bool; 3] },
+    Euler {
+        /// Which of roll, pitch, yaw may change; a locked angle keeps the
+        /// start's value.
+        free: [bool; 3],
+    },
 }
 
 /// Bounds and metric of the search.
@@ -50,10 +61,25 @@ pub struct StateSpace {
 /// Why bounds cannot make a state space.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum SpaceError {
+    /// A bound is NaN, infinite or beyond [`MAX_COORDINATE`] metres.
     #[error("--bounds: {axis} bound {value} is not finite or is beyond the model's limit of {limit} m", limit = crate::geometry::show(MAX_COORDINATE), value = crate::geometry::show(*.value))]
-    BoundBeyondLimit { axis: char, value: f64 },
+    BoundBeyondLimit {
+        /// The axis, `'x'`, `'y'` or `'z'`.
+        axis: char,
+        /// The offending bound, in metres.
+        value: f64,
+    },
+    /// A minimum is not below its maximum, so no centre fits.
     #[error("--bounds: minimum {axis} {min} is not below maximum {max}")]
-    EmptyBounds { axis: char, min: f64, max: f64 },
+    EmptyBounds {
+        /// The axis, `'x'`, `'y'` or `'z'`.
+        axis: char,
+        /// The minimum given, in metres.
+        min: f64,
+        /// The maximum given, in metres.
+        max: f64,
+    },
+    /// The part's radius is zero, negative or not finite.
     #[error("the part's radius {0} is not positive and finite")]
     BadRadius(f64),
 }
@@ -114,14 +140,20 @@ impl StateSpace {
         }
     }
 
+    /// The part's radius about its centre, in metres: it weighs rotation
+    /// against translation in [`Self::distance`].
     pub fn radius(&self) -> f64 {
         self.radius
     }
 
+    /// The part's centre in its root-link frame: the point states place and
+    /// rotate about.
     pub fn pivot(&self) -> Point3<f64> {
         self.pivot
     }
 
+    /// The (minimum, maximum) corners of the box the centre may be in, world
+    /// frame, metres.
     pub fn bounds(&self) -> (Vector3<f64>, Vector3<f64>) {
         (self.lower, self.upper)
     }
@@ -131,10 +163,12 @@ impl StateSpace {
         self.free_position
     }
 
+    /// Which rotations states may have.
     pub fn rotations(&self) -> &Rotations {
         &self.rotations
     }
 
+    /// Whether the state's centre is inside the bounds (boundary included).
     pub fn in_bounds(&self, s: &State) -> bool {
         (0..3).all(|i| s.centre[i] >= self.lower[i] && s.centre[i] <= self.upper[i])
     }

@@ -38,9 +38,17 @@ pub enum EdgeMode {
     /// Proven free: cover the edge with intervals on which no point of the
     /// part can move further than the clearance at the interval's start,
     /// keeping at least `floor` everywhere.
-    Certified { floor: f64 },
+    Certified {
+        /// Clearance in metres that every state of a certified edge keeps (0:
+        /// only proven not to touch).
+        floor: f64,
+    },
     /// States at most `resolution` (point displacement) apart are checked.
-    Discrete { resolution: f64 },
+    Discrete {
+        /// Largest step between checked states, in the state-space metric
+        /// (metres; bounds every point's displacement).
+        resolution: f64,
+    },
 }
 
 /// How far an edge got.
@@ -57,6 +65,7 @@ pub enum EdgeCheck {
 /// An edge check and what it learnt about the clearance where it ended.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EdgeReport {
+    /// How far the edge is free.
     pub check: EdgeCheck,
     /// Lower bound on the clearance at the edge's end (`Free`) or at the
     /// prefix's end (`Prefix`); NaN when unknown.
@@ -66,7 +75,10 @@ pub struct EdgeReport {
 /// Query counters, reported in the summary.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
 pub struct QueryCounts {
+    /// Collision (boolean intersection) queries of the part against the
+    /// world.
     pub collision: u64,
+    /// Distance (clearance) queries of the part against the world.
     pub distance: u64,
 }
 
@@ -79,6 +91,7 @@ impl QueryCounts {
         }
     }
 
+    /// Collision and distance queries together.
     pub fn total(&self) -> u64 {
         self.collision + self.distance
     }
@@ -91,6 +104,7 @@ pub struct Checker<'a> {
     space: &'a StateSpace,
     validator: Arc<dyn MotionValidator>,
     scratch: QueryScratch,
+    /// Queries this checker has made so far.
     pub counts: QueryCounts,
 }
 
@@ -106,6 +120,9 @@ impl EdgeMode {
 }
 
 impl<'a> Checker<'a> {
+    /// A checker whose edges are validated as `mode` says (parameters not
+    /// checked; see [`CertifiedValidator::new`] and
+    /// [`DiscreteValidator::new`] for checked ones).
     pub fn new(
         world: &'a World,
         part: &'a RigidPart,
@@ -132,10 +149,12 @@ impl<'a> Checker<'a> {
         }
     }
 
+    /// The state space the checker's states belong to.
     pub fn space(&self) -> &'a StateSpace {
         self.space
     }
 
+    /// The edge validator the checker uses.
     pub fn validator(&self) -> &Arc<dyn MotionValidator> {
         &self.validator
     }

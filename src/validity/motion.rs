@@ -34,14 +34,23 @@ pub trait MotionValidator: Debug + Send + Sync {
 /// Bad validator settings.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ValidityError {
+    /// The floor (metres) is negative or not finite.
     #[error("the clearance floor {} m must be finite and not negative", show(*.0))]
     BadFloor(f64),
+    /// The discrete resolution (metres) is not positive and finite.
     #[error("the edge resolution {} m must be positive and finite", show(*.0))]
     BadResolution(f64),
     #[error(
         "the edge resolution {} m is below {} m (a billionth of the space's extent): an edge could need more checks than any budget allows", show(*.resolution), show(*.min)
     )]
-    ResolutionTooFine { resolution: f64, min: f64 },
+    /// The resolution asks for more than a billion checks across the space's
+    /// extent.
+    ResolutionTooFine {
+        /// The resolution given, in metres.
+        resolution: f64,
+        /// The smallest accepted, a billionth of the extent, in metres.
+        min: f64,
+    },
 }
 
 /// No certified step is shorter than this fraction of its edge, so an edge
@@ -54,10 +63,14 @@ const MIN_STEP_OF_EDGE: f64 = 1e-6;
 /// at least `floor` everywhere.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CertifiedValidator {
+    /// Clearance in metres that every state of an accepted edge keeps; 0
+    /// proves only that the part never touches.
     pub floor: f64,
 }
 
 impl CertifiedValidator {
+    /// A certified validator with clearance floor `floor` (metres); errs with
+    /// [`ValidityError::BadFloor`] unless it is finite and not negative.
     pub fn new(floor: f64) -> Result<Self, ValidityError> {
         if floor.is_finite() && floor >= 0.0 {
             Ok(CertifiedValidator { floor })
@@ -163,6 +176,8 @@ impl MotionValidator for CertifiedValidator {
 /// States at most `resolution` (point displacement) apart are checked.
 #[derive(Debug, Clone, PartialEq)]
 pub struct DiscreteValidator {
+    /// Largest step between checked states, in the state-space metric
+    /// (metres).
     pub resolution: f64,
 }
 
