@@ -27,8 +27,8 @@ pub struct ProblemFile {
     pub name: String,
     /// Free text describing the problem, for reports.
     pub description: Option<String>,
-    /// The robot (moving part) URDF, absolute or relative to the working
-    /// directory.
+    /// The robot (moving part) URDF, joined to the problem file's directory
+    /// when the file gives a relative path.
     pub robot: PathBuf,
     /// The world (obstacles) URDF.
     pub world: PathBuf,
