@@ -1,8 +1,11 @@
 //! Planners: they see only the problem (state space, start, goal) and the
 //! checker (state validity, edge validation), through the [`Planner`] trait.
 
+/// Nearest-neighbour index of a search tree.
 pub mod nn;
+/// The classic single-tree RRT with goal bias.
 pub mod rrt;
+/// Bidirectional RRT-Connect, the default planner.
 pub mod rrt_connect;
 
 use crate::geometry::show;
@@ -31,9 +34,14 @@ pub trait Planner: Send {
 
 /// What a planner works with during one search.
 pub struct Context<'a, 'c> {
+    /// The problem: state space, start and goal.
     pub problem: &'a Problem,
+    /// State and edge validity; its counters become the outcome's query
+    /// statistics.
     pub checker: &'a mut Checker<'c>,
+    /// The only source of randomness, so a seed fixes the search.
     pub rng: &'a mut dyn RngCore,
+    /// When to stop.
     pub budget: Budget,
     /// Keep every random sample's centre (for pictures).
     pub record_samples: bool,
@@ -44,11 +52,15 @@ pub struct Context<'a, 'c> {
 /// When a search must stop: a deadline and an iteration cap.
 #[derive(Debug, Clone, Copy)]
 pub struct Budget {
+    /// Wall-clock instant after which the search stops.
     pub deadline: Instant,
+    /// Most iterations (`u64::MAX`: no cap).
     pub max_iterations: u64,
 }
 
 impl Budget {
+    /// Whether a search that has made `iterations` iterations must stop: the
+    /// cap is reached or the deadline passed.
     pub fn exhausted(&self, iterations: u64) -> bool {
         iterations >= self.max_iterations || Instant::now() >= self.deadline
     }
@@ -65,10 +77,13 @@ pub type Params = BTreeMap<String, f64>;
 
 /// A registered planner.
 pub struct Entry {
+    /// The name `--planner` and [`create`] take.
     pub name: &'static str,
+    /// One line describing it, for `--help` and listings.
     pub about: &'static str,
     /// The parameters it accepts.
     pub params: &'static [&'static str],
+    /// Builds it from its settings, checking their values.
     pub build: fn(&Params) -> Result<Box<dyn Planner>, PlannerError>,
 }
 
@@ -104,19 +119,35 @@ pub fn create(name: &str, params: &Params) -> Result<Box<dyn Planner>, PlannerEr
 /// Problems with a planner's name or settings.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum PlannerError {
+    /// No planner is registered under the name.
     #[error("unknown planner '{name}' (planners: {known})")]
-    Unknown { name: String, known: String },
+    Unknown {
+        /// The name given.
+        name: String,
+        /// The registered names, comma-separated.
+        known: String,
+    },
+    /// A setting the planner does not take (e.g. `goal-bias` for
+    /// rrt-connect).
     #[error("planner {planner} has no setting '{param}' (it takes: {accepted})")]
     UnknownParam {
+        /// The planner's name.
         planner: &'static str,
+        /// The setting given.
         param: String,
+        /// The settings it takes, comma-separated.
         accepted: String,
     },
+    /// A setting's value is out of range.
     #[error("planner {planner}: {param} = {} must be {expected}", show(*.value))]
     BadParam {
+        /// The planner's name.
         planner: &'static str,
+        /// The setting.
         param: &'static str,
+        /// The offending value.
         value: f64,
+        /// What the value must be, e.g. "between 0 and 1".
         expected: &'static str,
     },
 }
@@ -158,7 +189,9 @@ pub(crate) fn effective_range(
 /// One search tree.
 #[derive(Debug, Clone, Default)]
 pub struct Tree {
+    /// The nodes' states; a node's id is its index (the root is 0).
     pub states: Vec<State>,
+    /// Each node's parent id; `None` for the root.
     pub parents: Vec<Option<usize>>,
     /// Lower bound on each node's clearance, from the edge that made it
     /// (NaN: unknown).
@@ -167,12 +200,16 @@ pub struct Tree {
 }
 
 impl Tree {
+    /// A tree of one node, `root`, whose clearance is unknown.
     pub fn with_root(root: State) -> Self {
         let mut t = Tree::default();
         t.add(root, None, f64::NAN);
         t
     }
 
+    /// Adds `s` as a child of `parent` with known clearance lower bound
+    /// `clearance` (metres, NaN: unknown); returns its id. The edge is not
+    /// checked here.
     pub fn add(&mut self, s: State, parent: Option<usize>, clearance: f64) -> usize {
         self.states.push(s);
         self.parents.push(parent);
@@ -181,14 +218,18 @@ impl Tree {
         self.states.len() - 1
     }
 
+    /// Number of nodes.
     pub fn len(&self) -> usize {
         self.states.len()
     }
 
+    /// Whether the tree has no node (only a default tree).
     pub fn is_empty(&self) -> bool {
         self.states.is_empty()
     }
 
+    /// The id of the node nearest to `q` in the state-space metric, and its
+    /// distance (`(0, inf)` for an empty tree).
     pub fn nearest(&self, problem: &Problem, q: &State) -> (usize, f64) {
         self.index.nearest(&problem.space, &self.states, q)
     }
@@ -208,9 +249,13 @@ impl Tree {
 /// Search statistics, reported in the summary.
 #[derive(Debug, Clone, Default, serde::Serialize)]
 pub struct Stats {
+    /// Search iterations made (one sample each).
     pub iterations: u64,
+    /// Node count of each tree, in the order of [`Outcome::trees`].
     pub tree_sizes: Vec<usize>,
+    /// Collision and distance queries of the search.
     pub queries: QueryCounts,
+    /// Wall-clock seconds of the search.
     pub seconds: f64,
 }
 
@@ -219,6 +264,7 @@ pub struct Stats {
 pub struct Outcome {
     /// Start first, last state in the goal; `None` when unsolved.
     pub path: Option<Vec<State>>,
+    /// Search statistics (filled in by [`run`]).
     pub stats: Stats,
     /// The trees (RRT: one; RRT-Connect: start tree first).
     pub trees: Vec<Tree>,
@@ -226,6 +272,7 @@ pub struct Outcome {
     pub samples: Vec<Vector3<f64>>,
 }
 
+/// A progress callback, called now and then with (iterations, total nodes).
 pub type Progress<'p> = &'p mut dyn FnMut(u64, usize);
 
 /// Runs a planner and fills in the statistics every planner reports.

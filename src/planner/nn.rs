@@ -37,6 +37,7 @@ pub struct NearestIndex {
 }
 
 impl NearestIndex {
+    /// An empty index.
     pub fn new() -> Self {
         Self::default()
     }
@@ -59,10 +60,12 @@ impl NearestIndex {
         self.trees.push(StaticTree::build(ids, states));
     }
 
+    /// Number of states indexed.
     pub fn len(&self) -> usize {
         self.loose.len() + self.trees.iter().map(|t| t.ids.len()).sum::<usize>()
     }
 
+    /// Whether no state is indexed.
     pub fn is_empty(&self) -> bool {
         self.len() == 0
     }

@@ -26,6 +26,8 @@ pub struct Rrt {
     /// Longest extension in the state-space metric; `None`: scaled to the
     /// problem ([`RANGE_FRACTION`] of the space's extent).
     pub range: Option<f64>,
+    /// Probability, in [0, 1], that an iteration steers towards a goal sample
+    /// instead of a uniform one.
     pub goal_bias: f64,
 }
 
@@ -39,6 +41,8 @@ impl Default for Rrt {
 }
 
 impl Rrt {
+    /// Settings from `range` (positive, finite) and `goal-bias` (in [0, 1]),
+    /// each defaulted when absent. Errs on a value out of range.
     pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
         let positive = |v: f64| v.is_finite() && v > 0.0;
         Ok(Rrt {

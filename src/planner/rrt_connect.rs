@@ -40,6 +40,8 @@ pub struct RrtConnect {
 }
 
 impl RrtConnect {
+    /// Settings from `range` (positive, finite; absent: scaled to the
+    /// problem). Errs on a value out of range.
     pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
         Ok(RrtConnect {
             range: param(p, "rrt-connect", "range", "positive and finite", |v| {
