@@ -24,7 +24,10 @@ pub use trimesh::MESH_PRUNE_SLACK;
 /// every copy of the model.
 #[derive(Debug, Clone)]
 pub enum Shape {
+    /// A convex primitive (box, cylinder, ball, capsule).
     Convex(Convex),
+    /// A triangle surface with its BVH, shared by every copy of the model;
+    /// only its triangles count, not its inside.
     Mesh(Arc<MeshShape>),
 }
 
@@ -61,6 +64,7 @@ pub struct QueryScratch {
 }
 
 impl QueryScratch {
+    /// Empty scratch; it grows to the models' sizes on first use.
     pub fn new() -> Self {
         Self::default()
     }
@@ -139,8 +143,13 @@ pub(crate) fn distance_split(
 /// unknown), its answer, and for meshes the nearest triangle(s).
 #[derive(Debug, Clone, Copy)]
 pub struct WarmStart {
+    /// Separating axis found last time, in the first shape's (or the mesh's)
+    /// frame; zero when unknown.
     pub axis: Vector,
+    /// The distance answered last time, in metres (infinity: none yet).
     pub last: f64,
+    /// Nearest triangles found last time: the mesh's in `[0]` for a mesh and
+    /// a primitive, one per mesh for two meshes; `u32::MAX` when unknown.
     pub tri: [u32; 2],
 }
 

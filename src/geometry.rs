@@ -8,26 +8,37 @@ use nalgebra::Vector3;
 pub enum Geometry {
     /// Full extents along x, y, z (metres).
     Box {
+        /// Edge lengths along the local x, y, z axes, metres (positive).
         size: Vector3<f64>,
     },
     /// Axis along local z, centred on the origin.
     Cylinder {
+        /// Radius in metres (positive).
         radius: f64,
+        /// Full length along the axis, metres (positive).
         length: f64,
     },
+    /// A ball centred on the origin.
     Sphere {
+        /// Radius in metres (positive).
         radius: f64,
     },
     /// A cylinder of `length` capped by hemispheres of `radius`, along local
     /// z, centred on the origin (total extent `length + 2 radius`).
     Capsule {
+        /// Radius of the cylinder and of its caps, metres (positive).
         radius: f64,
+        /// Length of the cylindrical part, caps excluded, metres (positive).
         length: f64,
     },
     /// A mesh file as the URDF names it; [`crate::mesh::MeshLibrary`] finds
     /// and reads it. Scale factors are non-zero; negative ones mirror.
     Mesh {
+        /// The `filename` attribute as written: a relative path, an absolute
+        /// path, a `file://` or a `package://` URI.
         filename: String,
+        /// Scale factors along x, y, z (URDF `scale`, 1 when absent), applied
+        /// to the file's coordinates.
         scale: Vector3<f64>,
     },
 }

@@ -43,6 +43,8 @@ pub trait Goal: Debug + Send + Sync {
 /// The part's world box clear of the world's box grown by `margin`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ExtractedGoal {
+    /// Growth of the world's box in metres before the part's box must clear
+    /// it (not negative).
     pub margin: f64,
 }
 
@@ -105,8 +107,12 @@ impl Goal for ExtractedGoal {
 /// Within `position` metres (centre) and `angle` radians of `state`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PoseGoal {
+    /// The goal state (the goal pose's centre and rotation).
     pub state: State,
+    /// Largest centre distance from the goal state, in metres.
     pub position: f64,
+    /// Largest rotation from the goal state, in radians (the state space's
+    /// angle; in Euler mode the summed roll, pitch and yaw differences).
     pub angle: f64,
 }
 

@@ -8,6 +8,7 @@ use nalgebra::Point3;
 /// A triangle surface, metres, in the geometry element's frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TriangleMesh {
+    /// Vertex positions, metres, scale already applied.
     pub vertices: Vec<Point3<f64>>,
     /// Counter-clockwise seen from outside (after any mirroring).
     pub triangles: Vec<[u32; 3]>,

@@ -35,9 +35,16 @@ fn representable(base: &Isometry3<f64>) -> bool {
 /// inside.
 #[derive(Debug, Clone)]
 pub struct WorldShape {
+    /// Name of the world link the shape belongs to.
     pub link: String,
+    /// The shape in its own frame (parry convention: cylinders along local
+    /// y).
     pub shape: Shape,
+    /// Pose of the shape in the world frame (including the URDF-z to parry-y
+    /// turn of cylinders).
     pub pose: Pose,
+    /// World-frame bounding box of the placed shape (conservative for
+    /// meshes).
     pub aabb: Aabb,
 }
 
@@ -64,6 +71,8 @@ impl std::fmt::Debug for World {
 }
 
 impl World {
+    /// Loads a primitive-only world URDF (see [`World::from_tree`]); a mesh
+    /// collision element is an error.
     pub fn from_urdf_file(path: impl AsRef<Path>) -> Result<Self, LoadError> {
         let tree = RigidBodyTree::from_urdf_file(path)?;
         Self::from_tree(tree)
@@ -128,10 +137,12 @@ impl World {
         }
     }
 
+    /// The world's kinematic tree, as loaded.
     pub fn tree(&self) -> &RigidBodyTree {
         &self.tree
     }
 
+    /// Every collision shape, placed in the world frame.
     pub fn shapes(&self) -> &[WorldShape] {
         &self.shapes
     }
@@ -147,6 +158,8 @@ impl World {
         aabb_from_parry(&self.aabb)
     }
 
+    /// Whether the broad phase is a BVH (at least [`BVH_MIN_SHAPES`] shapes)
+    /// rather than a flat loop.
     pub fn uses_bvh(&self) -> bool {
         matches!(self.broad, BroadPhase::Bvh(_))
     }

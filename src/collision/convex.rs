@@ -15,10 +15,12 @@ use crate::geometry::Geometry;
 /// enum so every GJK call is monomorphised (no `dyn SupportMap`).
 #[derive(Debug, Clone, Copy)]
 pub enum Convex {
+    /// A box, by its half extents.
     Cuboid(Cuboid),
     /// Parry cylinders run along local y; the URDF-z to parry-y turn lives in
     /// the shape's pose (see [`Convex::from_geometry`]).
     Cylinder(Cylinder),
+    /// A sphere, centred on its origin.
     Ball(Ball),
     /// Along local z, as URDF capsules are (no pose correction).
     Capsule(Capsule),
@@ -68,6 +70,7 @@ impl Convex {
         }
     }
 
+    /// World box of the shape placed at `pose` (tight for each primitive).
     pub fn aabb(&self, pose: &Pose) -> Aabb {
         match self {
             Convex::Cuboid(s) => s.aabb(pose),

@@ -65,14 +65,17 @@ impl MeshShape {
         })
     }
 
+    /// Number of triangles.
     pub fn num_triangles(&self) -> usize {
         self.mesh.num_triangles()
     }
 
+    /// Triangle `i` in the mesh's frame (panics when out of range).
     pub fn triangle(&self, i: u32) -> Triangle {
         self.mesh.triangle(i)
     }
 
+    /// The vertices in the mesh's frame, metres.
     pub fn vertices(&self) -> &[Vector] {
         self.mesh.vertices()
     }

@@ -24,6 +24,8 @@ pub type MeshSource<'a> = dyn FnMut(&ShapeSpec, &str) -> Result<Arc<TriangleMesh
 pub struct PartShape {
     /// Name of the body (link) the shape belongs to.
     pub link: String,
+    /// The shape in its own frame (parry convention: cylinders along local
+    /// y).
     pub shape: Shape,
     /// Pose in the root-link frame, parry convention (cylinder along y).
     pub pose: Pose,
@@ -135,10 +137,13 @@ impl RigidPart {
         Ok(shapes)
     }
 
+    /// Every collision shape, posed in the root-link frame.
     pub fn shapes(&self) -> &[PartShape] {
         &self.shapes
     }
 
+    /// Centre of the shapes' bounding box in the root-link frame: the pivot
+    /// states rotate the part about.
     pub fn centre(&self) -> Point3<f64> {
         self.centre
     }

@@ -24,6 +24,7 @@ pub struct MeshLibrary {
 }
 
 impl MeshLibrary {
+    /// A library that finds files with `resolver`, with an empty cache.
     pub fn new(resolver: MeshResolver) -> Self {
         MeshLibrary {
             resolver,
@@ -31,6 +32,7 @@ impl MeshLibrary {
         }
     }
 
+    /// How mesh URIs are turned into files.
     pub fn resolver(&self) -> &MeshResolver {
         &self.resolver
     }

@@ -59,6 +59,7 @@ impl MeshResolver {
         self
     }
 
+    /// The user's package directories, searched first for `package://` URIs.
     pub fn package_paths(&self) -> &[PathBuf] {
         &self.package_paths
     }

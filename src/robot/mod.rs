@@ -21,17 +21,22 @@ use crate::geometry::Geometry;
 /// How a joint moves its child body.
 #[derive(Debug, Clone, PartialEq)]
 pub enum JointKind {
+    /// Rigidly attached: no joint variable.
     Fixed,
     /// Rotation about `axis` (in the joint frame), within limits.
     Revolute {
+        /// Unit rotation axis in the joint frame; positive values turn
+        /// counter-clockwise about it (radians).
         axis: Unit<Vector3<f64>>,
     },
     /// Rotation about `axis` without limits.
     Continuous {
+        /// Unit rotation axis in the joint frame (radians about it).
         axis: Unit<Vector3<f64>>,
     },
     /// Translation along `axis`, within limits.
     Prismatic {
+        /// Unit translation direction in the joint frame (metres along it).
         axis: Unit<Vector3<f64>>,
     },
 }
@@ -41,14 +46,18 @@ pub enum JointKind {
 pub struct Mimic {
     /// Index of the followed joint's variable in a configuration.
     pub variable: usize,
+    /// Factor applied to the followed joint's value.
     pub multiplier: f64,
+    /// Added after the multiplier (radians, or metres for prismatic joints).
     pub offset: f64,
 }
 
 /// The joint that attaches a body to its parent.
 #[derive(Debug, Clone)]
 pub struct Joint {
+    /// The joint's name in the URDF (unique in the file).
     pub name: String,
+    /// How it moves, with its axis.
     pub kind: JointKind,
     /// Pose of the joint frame in the parent body's frame.
     pub origin: Isometry3<f64>,
@@ -57,6 +66,7 @@ pub struct Joint {
     pub limits: Option<(f64, f64)>,
     /// Index into a configuration vector, for independent movable joints.
     pub variable: Option<usize>,
+    /// Set when the joint follows another (then `variable` is `None`).
     pub mimic: Option<Mimic>,
 }
 
@@ -67,6 +77,7 @@ pub struct ShapeSpec {
     pub body: usize,
     /// Pose of the shape in its body's frame.
     pub origin: Isometry3<f64>,
+    /// The shape, in metres, in the shape's own frame (`origin`).
     pub geometry: Geometry,
     /// RGBA colour of a visual, when the URDF gives one.
     pub rgba: Option<[f64; 4]>,
@@ -77,6 +88,7 @@ pub struct ShapeSpec {
 /// One link of the tree.
 #[derive(Debug, Clone)]
 pub struct Body {
+    /// The link's name in the URDF (unique in the file).
     pub name: String,
     /// Parent body index; `None` only for the root (index 0).
     pub parent: Option<usize>,
@@ -129,22 +141,28 @@ impl RigidBodyTree {
         &self.name
     }
 
+    /// Every body, parents before children, the root first.
     pub fn bodies(&self) -> &[Body] {
         &self.bodies
     }
 
+    /// The root body (the one with no parent): the link whose pose the
+    /// planner moves.
     pub fn root(&self) -> &Body {
         &self.bodies[0]
     }
 
+    /// Index in [`Self::bodies`] of the link named `name`.
     pub fn body_index(&self, name: &str) -> Option<usize> {
         self.bodies.iter().position(|b| b.name == name)
     }
 
+    /// Every `<collision>` shape, each in its body's frame.
     pub fn collisions(&self) -> &[ShapeSpec] {
         &self.collisions
     }
 
+    /// Every `<visual>` shape it can draw, each in its body's frame.
     pub fn visuals(&self) -> &[ShapeSpec] {
         &self.visuals
     }
