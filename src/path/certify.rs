@@ -22,6 +22,8 @@ pub struct Collision {
     /// The motion from row `from_row` to row `from_row + 1` (both 0-based);
     /// equal rows when row 0 itself is in collision.
     pub from_row: usize,
+    /// The row the motion ends at (`from_row + 1`, or `from_row` when row 0
+    /// itself collides).
     pub to_row: usize,
     /// Fraction along the motion of the first colliding state found, or of
     /// where the proof stopped when no state collides (closer than the
@@ -36,14 +38,17 @@ pub struct Collision {
 /// What [`certify`] found.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Certificate {
+    /// Number of rows (states) in the path.
     pub rows: usize,
     /// Every row in bounds and every motion certified.
     pub motions_certified: bool,
     /// Smallest clearance over the rows (metres) and its row.
     pub min_clearance_m: f64,
+    /// The 0-based row where the smallest clearance is.
     pub min_clearance_row: usize,
     /// First row whose centre is outside the space's bounds.
     pub out_of_bounds_row: Option<usize>,
+    /// The first motion (or row 0) that could not be certified, if any.
     pub collision: Option<Collision>,
     /// Whether row 0 is the given start (`None`: no start given).
     pub starts_at_start: Option<bool>,

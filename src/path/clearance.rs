@@ -21,9 +21,11 @@ const MAX_SPLITS: usize = 64;
 /// What the clearance step achieved.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ClearanceReport {
+    /// The clearance asked for, in metres.
     pub target_m: f64,
     /// Smallest waypoint clearance before and after (metres).
     pub before_m: f64,
+    /// Smallest waypoint clearance after the step, in metres.
     pub after_m: f64,
     /// Waypoints of the final path closer than the target.
     pub waypoints_below: Vec<usize>,

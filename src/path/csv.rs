@@ -20,21 +20,38 @@ pub const QUATERNION_NORM_TOLERANCE: f64 = 1e-6;
 /// Why a path file cannot be read.
 #[derive(Debug, Error)]
 pub enum PathFileError {
+    /// The file could not be read.
     #[error("{path}: cannot read file: {source}", path = .path.display())]
     Read {
+        /// The path file.
         path: PathBuf,
+        /// The underlying error.
         source: std::io::Error,
     },
+    /// The first line is not [`HEADER`].
     #[error("{path}: line 1: expected header '{HEADER}', found '{found}'", path = .path.display())]
-    Header { path: PathBuf, found: String },
+    Header {
+        /// The path file.
+        path: PathBuf,
+        /// The first line as found (trimmed).
+        found: String,
+    },
+    /// A row is not seven finite numbers with a (nearly) unit quaternion.
     #[error("{path}: line {line}: {message}", path = .path.display())]
     Row {
+        /// The path file.
         path: PathBuf,
+        /// The 1-based line of the row in the file.
         line: usize,
+        /// What is wrong with the row.
         message: String,
     },
+    /// The file has a header but no rows.
     #[error("{path}: no rows after the header", path = .path.display())]
-    Empty { path: PathBuf },
+    Empty {
+        /// The path file.
+        path: PathBuf,
+    },
 }
 
 /// Writes `x,y,z,qx,qy,qz,qw` rows: the world pose of the robot's root link.

@@ -38,10 +38,15 @@ pub const DEFAULT_SHORTCUTS: usize = 200;
 /// Centre travel (metres) and total rotation (radians) of a path.
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
 pub struct PathLength {
+    /// Distance the part's centre travels, summed over the edges, in metres.
     pub centre_m: f64,
+    /// Rotation summed over the edges, in radians (the state space's angle
+    /// per edge).
     pub rotation_rad: f64,
 }
 
+/// Centre travel and total rotation of `path` in `space` (zero for fewer than
+/// two states).
 pub fn length(space: &StateSpace, path: &[State]) -> PathLength {
     let mut l = PathLength::default();
     for w in path.windows(2) {
@@ -66,14 +71,19 @@ pub fn validate(checker: &mut Checker<'_>, path: &[State]) -> bool {
 /// Why a path could not be resampled.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum PathError {
+    /// The resolution (metres) is not positive and finite.
     #[error("the path resolution {} m must be positive and finite", show(*.0))]
     BadResolution(f64),
     #[error(
         "a path resolution of {} m would need {rows:.3e} rows (at most {max}): use a coarser resolution", show(*.resolution)
     )]
+    /// The resampled path would have more rows than allowed.
     TooManyRows {
+        /// The resolution asked for, in metres.
         resolution: f64,
+        /// The rows it would need.
         rows: f64,
+        /// The most rows allowed.
         max: usize,
     },
 }

@@ -20,8 +20,13 @@ const ROUND_SHORTCUTS: usize = 60;
 /// Cost before and after the anytime rounds.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct OptimizeReport {
+    /// Metric length of the path before the rounds (|Δcentre| + r·angle,
+    /// metres).
     pub cost_before: f64,
+    /// Metric length of the best path found, in metres (never above
+    /// `cost_before`).
     pub cost_after: f64,
+    /// Rounds run before the deadline.
     pub rounds: usize,
     /// Rounds that found a cheaper path.
     pub improved: usize,

@@ -63,9 +63,12 @@ impl Default for PostOptions {
 /// One step's effect.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct StepReport {
+    /// The step's name: `goal`, `shortcut`, `smooth`, `clearance` or
+    /// `optimize`.
     pub step: &'static str,
     /// The path after the step.
     pub quality: PathQuality,
+    /// Wall-clock seconds the step took.
     pub seconds: f64,
     /// Collision and distance queries the step made.
     pub queries: u64,
@@ -74,13 +77,21 @@ pub struct StepReport {
 /// The post-processed path and what each step did.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Processed {
+    /// The post-processed path: start first, last state in the goal, every
+    /// edge `Free` under the checker's edge mode.
     #[serde(skip)]
     pub path: Vec<State>,
+    /// Quality of the raw path, before any step.
     pub raw: PathQuality,
+    /// Quality of the final path.
     pub quality: PathQuality,
+    /// Every step that ran, in order.
     pub steps: Vec<StepReport>,
+    /// What the clearance step achieved, when asked for.
     pub clearance: Option<ClearanceReport>,
+    /// What anytime improvement achieved, when asked for.
     pub optimize: Option<OptimizeReport>,
+    /// Wall-clock seconds of the whole post-processing.
     pub seconds: f64,
     /// The deadline cut some step short.
     pub out_of_time: bool,

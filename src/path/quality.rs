@@ -15,9 +15,12 @@ pub struct PathQuality {
     pub max_rotation_rad: f64,
     /// Length in the state-space metric, |Δcentre| + r·angle (metres).
     pub metric_length: f64,
+    /// Number of states in the path.
     pub waypoints: usize,
 }
 
+/// Quality measures of `path` in `space` (travel and rotation zero for fewer
+/// than two states).
 pub fn quality(space: &StateSpace, path: &[State]) -> PathQuality {
     let mut q = PathQuality {
         waypoints: path.len(),
