@@ -1,7 +1,6 @@
 //! The crate documentation is the README: its "Using the library" section
 //! is compiled and run as a doctest, so the walkthrough cannot go stale.
 #![doc = include_str!("../README.md")]
-
 #![warn(missing_docs)]
 
 pub mod collision;
