@@ -28,7 +28,7 @@ pub enum PathFileError {
         /// The underlying error.
         source: std::io::Error,
     },
-    /// The first line is not [`HEADER`].
+    /// The first line is not the header `x,y,z,qx,qy,qz,qw`.
     #[error("{path}: line 1: expected header '{HEADER}', found '{found}'", path = .path.display())]
     Header {
         /// The path file.
