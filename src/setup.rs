@@ -119,7 +119,7 @@ pub enum Edges {
     Certified {
         /// Clearance in metres every state of a certified edge keeps; `None`:
         /// [`crate::validity::FLOOR_PER_RADIUS`] times the part's radius.
-        /// Must be below half the start's clearance
+        /// Must not exceed half the start's clearance
         /// ([`SetupError::FloorAboveStart`]).
         floor: Option<f64>,
     },
@@ -262,7 +262,7 @@ pub enum SetupError {
     #[error(
         "the clearance floor {} m is above half the start's clearance ({} m): no certified step could leave the start", show(*.floor), show(*.start)
     )]
-    /// The certified floor is at least half the start's clearance, so no
+    /// The certified floor is above half the start's clearance, so no
     /// certified edge could leave the start.
     FloorAboveStart {
         /// The floor asked for, in metres.

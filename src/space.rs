@@ -25,8 +25,7 @@ pub struct State {
     /// its centre).
     pub rotation: UnitQuaternion<f64>,
     /// Fixed-axis roll, pitch, yaw in radians, the source of `rotation` in
-    /// Euler mode; `[0; 3]` (unused) for states of a [`Rotations::Full`]
-    /// space.
+    /// Euler mode; unused (usually zero) in a [`Rotations::Full`] space.
     pub angles: [f64; 3],
 }
 
