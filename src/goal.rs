@@ -100,7 +100,10 @@ impl Goal for ExtractedGoal {
     }
 
     fn describe(&self) -> String {
-        format!("extracted (margin {} m)", self.margin)
+        format!(
+            "extracted (margin {} m)",
+            crate::geometry::show(self.margin)
+        )
     }
 }
 

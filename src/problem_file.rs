@@ -245,6 +245,34 @@ impl ProblemFile {
                 ));
             }
         };
+        // Settings that would not apply are errors, as on the command line.
+        if raw.resolution.is_some() && certified != Some(false) {
+            return Err(field(
+                "resolution",
+                "applies to edges = \"discrete\" only".into(),
+            ));
+        }
+        if raw.floor.is_some() && certified == Some(false) {
+            return Err(field("floor", "applies to certified edges only".into()));
+        }
+        if raw.goal_margin.is_some() && goal_pose.is_some() {
+            return Err(field(
+                "goal_margin",
+                "applies to goal = \"extracted\", not to a goal pose".into(),
+            ));
+        }
+        if goal_tolerance.is_some() && goal_pose.is_none() {
+            return Err(field(
+                "goal_tolerance",
+                "applies to a goal pose, not to goal = \"extracted\"".into(),
+            ));
+        }
+        if raw.goal_bias.is_some() && raw.planner.as_deref().is_some_and(|p| p != "rrt") {
+            return Err(field(
+                "goal_bias",
+                "applies to planner = \"rrt\" only".into(),
+            ));
+        }
         let mut planner_params = Params::new();
         if let Some(r) = raw.range {
             planner_params.insert("range".into(), r);

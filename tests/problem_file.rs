@@ -88,6 +88,14 @@ fn bad_files_name_the_file_and_the_field() {
         ("robot = \"r\"\nworld = \"w\"\ndof = \"x,q\"\n", "dof"),
         ("world = \"w\"\n", "robot"),
         ("robot = \"r\"\nworld = \"w\"\nstart = [1, 2]\n", "start"),
+        (
+            "robot = \"r\"\nworld = \"w\"\nresolution = 0.001\n",
+            "resolution",
+        ),
+        (
+            "robot = \"r\"\nworld = \"w\"\ngoal = [0, 0, 1, 0, 0, 0]\ngoal_margin = 0.1\n",
+            "goal_margin",
+        ),
     ];
     for (text, needle) in cases {
         let err = ProblemFile::parse(text, Path::new("bad.toml")).expect_err(text);
