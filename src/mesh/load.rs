@@ -96,7 +96,19 @@ pub fn load_mesh(file: &Path, scale: &Vector3<f64>) -> Result<TriangleMesh, Mesh
             Parsed::Mesh(e) => e,
         })?;
     check(&raw, file)?;
-    Ok(scaled(raw, scale))
+    let mesh = scaled(raw, scale);
+    // A finite vertex times a finite scale can still overflow.
+    if let Some(index) = mesh
+        .vertices
+        .iter()
+        .position(|v| !v.coords.iter().all(|c| c.is_finite()))
+    {
+        return Err(MeshError::NonFiniteVertex {
+            path: path(),
+            index,
+        });
+    }
+    Ok(mesh)
 }
 
 enum Parsed {
