@@ -1,6 +1,8 @@
 //! The static world: every collision shape of a world URDF at its home
 //! configuration, in world coordinates, with a broad phase.
 
+mod step;
+
 use std::path::Path;
 
 use nalgebra::{Isometry3, Point3};

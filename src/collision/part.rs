@@ -37,6 +37,8 @@ pub struct RigidPart {
     centre: Point3<f64>,
     /// Largest distance from the centre to any point of the part.
     radius: f64,
+    /// Per shape, the largest distance from the centre to its points.
+    reach: Vec<f64>,
     /// Bounding box in the root-link frame.
     bounds: (Point3<f64>, Point3<f64>),
 }
@@ -78,14 +80,16 @@ impl RigidPart {
         let (lo, hi) = aabb_from_parry(&aabb);
         let centre = nalgebra::center(&lo, &hi);
         let c = to_parry(&Isometry3::translation(centre.x, centre.y, centre.z)).translation;
-        let radius = shapes
+        let reach: Vec<f64> = shapes
             .iter()
             .map(|s| s.shape.reach_from(&s.pose, c))
-            .fold(0.0_f64, f64::max);
+            .collect();
+        let radius = reach.iter().copied().fold(0.0_f64, f64::max);
         Ok(RigidPart {
             shapes,
             centre,
             radius,
+            reach,
             bounds: (lo, hi),
         })
     }
@@ -147,6 +151,12 @@ impl RigidPart {
     /// included): the state-space metric and edge certification rely on it.
     pub fn radius(&self) -> f64 {
         self.radius
+    }
+
+    /// Per shape, a bound on |x − centre| over its points (the largest is
+    /// [`Self::radius`]): per-shape motion bounds rely on it.
+    pub fn shape_reach(&self) -> &[f64] {
+        &self.reach
     }
 
     /// Bounding box in the root-link frame (min, max).

@@ -8,7 +8,7 @@ use nalgebra::Vector3;
 use rand::Rng;
 
 use crate::space::{State, StateSpace, uniform_rotation};
-use crate::validity::{Checker, EdgeCheck, GJK_RELATIVE_TOLERANCE};
+use crate::validity::{Checker, GJK_RELATIVE_TOLERANCE};
 
 /// Random moves tried per waypoint and round.
 const TRIES: usize = 12;
@@ -187,8 +187,8 @@ fn push<R: Rng>(
     let Some((_, cand)) = best else {
         return false;
     };
-    let ok = checker.check_edge(&path[k - 1], &cand) == EdgeCheck::Free
-        && checker.check_edge(&cand, &path[k + 1]) == EdgeCheck::Free;
+    let ok = checker.edge_is_free(&path[k - 1], &cand)
+        && checker.edge_is_free(&cand, &path[k + 1]);
     if ok {
         path[k] = cand;
     }

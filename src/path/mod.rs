@@ -148,7 +148,7 @@ fn all_free(checker: &mut Checker<'_>, states: &[State]) -> bool {
     plausible(checker, states)
         && states
             .windows(2)
-            .all(|w| checker.check_edge(&w[0], &w[1]) == crate::validity::EdgeCheck::Free)
+            .all(|w| checker.edge_is_free(&w[0], &w[1]))
 }
 
 /// No collision at the middle, quarter and three-quarter states of each

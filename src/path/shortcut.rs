@@ -15,7 +15,7 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use crate::goal::Goal;
 use crate::space::{Rotations, State, StateSpace};
-use crate::validity::{Checker, EdgeCheck};
+use crate::validity::Checker;
 
 /// Which coordinates a shortcut straightens.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,7 +63,7 @@ pub fn simplify<R: Rng>(
         }
         // The split points lie on already-validated edges; the two partial
         // edges from them are sub-segments of validated edges.
-        if checker.check_edge(&a, &b) == EdgeCheck::Free {
+        if checker.edge_is_free(&a, &b) {
             path = splice(&path, i, &[a, b], j);
         }
     }
@@ -265,7 +265,7 @@ pub(super) fn remove_redundant_until(
 ) -> Vec<State> {
     let mut i = 0;
     while i + 2 < path.len() && deadline.is_none_or(|d| Instant::now() < d) {
-        if checker.check_edge(&path[i], &path[i + 2]) == EdgeCheck::Free {
+        if checker.edge_is_free(&path[i], &path[i + 2]) {
             path.remove(i + 1);
         } else {
             i += 1;

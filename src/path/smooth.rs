@@ -7,7 +7,7 @@
 use std::time::Instant;
 
 use crate::space::State;
-use crate::validity::{Checker, EdgeCheck};
+use crate::validity::Checker;
 
 /// Fractions of the adjacent edges cut away, tried largest first.
 const CUTS: [f64; 3] = [0.5, 0.25, 0.1];
@@ -39,7 +39,7 @@ pub fn smooth(
                 let c2 = super::unit(space.interpolate(&v, &n, h));
                 let new =
                     space.distance(&p, &c1) + space.distance(&c1, &c2) + space.distance(&c2, &n);
-                (old - new > MIN_GAIN * total && checker.check_edge(&c1, &c2) == EdgeCheck::Free)
+                (old - new > MIN_GAIN * total && checker.edge_is_free(&c1, &c2))
                     .then_some((c1, c2))
             });
             if let Some((c1, c2)) = cut {

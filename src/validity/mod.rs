@@ -91,6 +91,11 @@ pub struct Checker<'a> {
     space: &'a StateSpace,
     validator: Arc<dyn MotionValidator>,
     scratch: QueryScratch,
+    /// Per part shape, a bound on the distance of its points from the
+    /// space's pivot (at most the space's radius).
+    reach: Vec<f64>,
+    /// Scratch for per-shape motion rates.
+    rates: Vec<f64>,
     pub counts: QueryCounts,
 }
 
@@ -122,12 +127,24 @@ impl<'a> Checker<'a> {
         space: &'a StateSpace,
         validator: Arc<dyn MotionValidator>,
     ) -> Self {
+        // The part's own reaches are about its centre; about any other
+        // pivot only the space's radius is known to bound them.
+        let reach = if space.pivot() == part.centre() {
+            part.shape_reach()
+                .iter()
+                .map(|r| r.min(space.radius()))
+                .collect()
+        } else {
+            vec![space.radius(); part.shapes().len()]
+        };
         Checker {
             world,
             part,
             space,
             validator,
             scratch: QueryScratch::new(),
+            reach,
+            rates: Vec::new(),
             counts: QueryCounts::default(),
         }
     }
@@ -172,6 +189,54 @@ impl<'a> Checker<'a> {
         (d * (1.0 - GJK_RELATIVE_TOLERANCE), d >= cap)
     }
 
+    /// For the motion from `s` along the edge `a`–`b`: the largest fraction
+    /// `dt` of the edge such that every shape of the part provably keeps at
+    /// least `floor` of clearance while the part moves `dt` of the edge
+    /// from `s`, and whether `dt` reached `cap` (the query stopped there);
+    /// also the motion rate of the slowest shape, so that the clearance at
+    /// `s` is at least `floor + dt·slowest` (a lower bound for the whole
+    /// part).
+    ///
+    /// Why it is a proof: along [`StateSpace::interpolate`] a point at
+    /// distance ρ from the pivot moves at most `|Δcentre| + ρ·angle` per
+    /// unit of edge (the centre moves linearly, the rotation turns by at
+    /// most the angle), so shape `i` moves at most `rate_i = |Δcentre| +
+    /// reach_i·angle` per unit. Its clearance `(1 − tol)·d_i` therefore
+    /// stays above `floor` for `dt ≤ ((1 − tol)·d_i − floor) / rate_i`,
+    /// which is `(1 − tol)·(d_i − floor/(1 − tol)) / rate_i`: the world's
+    /// step bound with margin `floor/(1 − tol)`, shrunk by `1 − tol`.
+    pub fn step_capped(
+        &mut self,
+        s: &State,
+        a: &State,
+        b: &State,
+        floor: f64,
+        cap: f64,
+    ) -> (f64, bool, f64) {
+        self.counts.distance += 1;
+        let shift = (b.centre - a.centre).norm();
+        let angle = self.space.angle_between(a, b);
+        // Rates are kept positive (a shape that does not move keeps its
+        // clearance, and a tiny rate still asks for it to exceed the
+        // floor): a larger rate only shortens the step.
+        let least = (shift + self.space.radius() * angle) * 1e-12 + f64::MIN_POSITIVE;
+        self.rates.clear();
+        self.rates
+            .extend(self.reach.iter().map(|r| (shift + r * angle).max(least)));
+        let slowest = self.rates.iter().copied().fold(f64::INFINITY, f64::min);
+        let keep = 1.0 - GJK_RELATIVE_TOLERANCE;
+        let raw_cap = cap / keep;
+        let t = self.world.step_bound(
+            self.part,
+            &self.space.root_pose(s),
+            &self.rates,
+            floor / keep,
+            raw_cap,
+            &mut self.scratch,
+        );
+        (t * keep, t >= raw_cap, slowest)
+    }
+
     /// Checks the edge from `a` (assumed valid) to `b`.
     pub fn check_edge(&mut self, a: &State, b: &State) -> EdgeCheck {
         self.check_edge_from(a, f64::NAN, b).check
@@ -183,6 +248,13 @@ impl<'a> Checker<'a> {
     pub fn check_edge_from(&mut self, a: &State, a_clearance: f64, b: &State) -> EdgeReport {
         let v = Arc::clone(&self.validator);
         v.check(self, a, a_clearance, b)
+    }
+
+    /// Is the edge from `a` to `b` free? What post-processing asks of a
+    /// candidate edge (no prefix, no end clearance).
+    pub fn edge_is_free(&mut self, a: &State, b: &State) -> bool {
+        let v = Arc::clone(&self.validator);
+        v.check_free(self, a, b)
     }
 
     /// Re-validates an accepted edge, in either direction (the validator's

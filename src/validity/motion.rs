@@ -16,6 +16,12 @@ pub trait MotionValidator: Debug + Send + Sync {
     /// NaN when unknown) to `b` while planning.
     fn check(&self, c: &mut Checker<'_>, a: &State, a_clearance: f64, b: &State) -> EdgeReport;
 
+    /// Is the edge from `a` to `b` free (the `Free` answer of
+    /// [`Self::check`], by whatever proof the validator has)?
+    fn check_free(&self, c: &mut Checker<'_>, a: &State, b: &State) -> bool {
+        self.check(c, a, f64::NAN, b).check == EdgeCheck::Free
+    }
+
     /// Re-checks an accepted edge, in either direction.
     fn verify(&self, c: &mut Checker<'_>, a: &State, b: &State) -> bool;
 
@@ -49,9 +55,9 @@ pub enum ValidityError {
 /// minimum step only makes the test stricter: never less safe.)
 const MIN_STEP_OF_EDGE: f64 = 1e-6;
 
-/// Proven free: the edge is covered with intervals on which no point of the
-/// part moves further than the clearance at the interval's start, keeping
-/// at least `floor` everywhere.
+/// Proven free: the edge is covered with intervals on which no point of any
+/// shape of the part moves further than that shape's clearance at the
+/// interval's start (less `floor`), keeping at least `floor` everywhere.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CertifiedValidator {
     pub floor: f64,
@@ -73,6 +79,7 @@ impl CertifiedValidator {
         a_clearance: f64,
         b: &State,
         min_step: f64,
+        per_shape: bool,
     ) -> EdgeReport {
         let floor = self.floor;
         let report = |check, end_clearance| EdgeReport {
@@ -90,25 +97,44 @@ impl CertifiedValidator {
         // The last checked state with some room, where a kept prefix ends.
         let (mut roomy, mut roomy_d) = (0.0, f64::NAN);
         loop {
-            // No need to know the clearance beyond what the rest of the edge
-            // uses: the cap lets GJK and the pair loop stop early. (Asked
-            // above the need by the shrink factor: a capped answer then
-            // proves the rest of the edge.)
-            let cap = ((1.0 - t) * length + floor) / (1.0 - GJK_RELATIVE_TOLERANCE);
-            let (d, capped) = if t == 0.0 && a_clearance >= floor + min_step {
-                (a_clearance, a_clearance >= cap)
+            // Each step is a fraction `dt` of the edge on which the clearance
+            // provably stays at least `floor + (dt − u)·rate` a fraction `u`
+            // further on. No need to look beyond the rest of the edge: the
+            // cap lets the pair search stop early.
+            let cap = 1.0 - t;
+            let (dt, capped, rate, d, gain) = if t == 0.0 && a_clearance >= floor + min_step {
+                // The known clearance, spent at the whole part's rate.
+                let dt = (a_clearance - floor) / length;
+                (dt, dt >= cap, length, a_clearance, a_clearance - floor)
             } else {
                 let s = if t == 0.0 {
                     *a
                 } else {
                     space.interpolate(a, b, t)
                 };
-                c.clearance_capped(&s, cap)
+                if per_shape {
+                    // Shapes near the pivot move slower, so the step is the
+                    // smallest over shapes (see `Checker::step_capped`).
+                    // Asked for a minimum step beyond the rest: near the
+                    // edge's end the rest is below the rounding of a
+                    // distance, and a bound asked for just the rest could
+                    // fall short of it by rounding, step after step.
+                    let ask = cap + min_step / length;
+                    let (dt, _, slowest) = c.step_capped(&s, a, b, floor, ask);
+                    (dt, dt >= cap, slowest, floor + dt * slowest, dt * length)
+                } else {
+                    // Every point moves at most `length` per unit of edge.
+                    // (Asked above the need by the shrink factor: a capped
+                    // answer then proves the rest of the edge.)
+                    let want = (cap * length + floor) / (1.0 - GJK_RELATIVE_TOLERANCE);
+                    let (d, capped) = c.clearance_capped(&s, want);
+                    ((d - floor) / length, capped, length, d, d - floor)
+                }
             };
             if capped {
-                return report(EdgeCheck::Free, d - (1.0 - t) * length);
+                return report(EdgeCheck::Free, floor + (dt - cap) * rate);
             }
-            if d < floor + min_step {
+            if gain < min_step {
                 return if roomy > 0.0 {
                     report(EdgeCheck::Prefix(roomy), roomy_d)
                 } else if last_good > 0.0 {
@@ -118,14 +144,15 @@ impl CertifiedValidator {
                 };
             }
             (last_good, last_d) = (t, d);
-            if d >= prefix_room {
+            // Room is judged by the step the state allows in the edge's own
+            // metric (for the whole-part bound: its clearance); only where a
+            // prefix ends depends on it, never a proof.
+            if floor + dt * length >= prefix_room {
                 (roomy, roomy_d) = (t, d);
             }
-            // Every state within (d - floor) of s, in point displacement,
-            // keeps at least `floor` of clearance.
-            t += (d - floor) / length;
+            t += dt;
             if t >= 1.0 {
-                return report(EdgeCheck::Free, d - (1.0 - last_good) * length);
+                return report(EdgeCheck::Free, floor + (t - 1.0) * rate);
             }
         }
     }
@@ -133,9 +160,18 @@ impl CertifiedValidator {
 
 impl MotionValidator for CertifiedValidator {
     // While planning, a step must gain at least `floor` of point
-    // displacement, so an edge grazing an obstacle fails fast.
+    // displacement, so an edge grazing an obstacle fails fast. Planning
+    // keeps the whole-part bound: where a blocked edge's prefix ends
+    // follows its clearance, and the per-shape bound (which proves more,
+    // for fewer queries) moved those ends and with them the raw paths.
     fn check(&self, c: &mut Checker<'_>, a: &State, a_clearance: f64, b: &State) -> EdgeReport {
-        self.certify(c, a, a_clearance, b, self.floor)
+        self.certify(c, a, a_clearance, b, self.floor, false)
+    }
+
+    // Post-processing only asks whether an edge is free: the per-shape
+    // bound, with the planner's minimum step.
+    fn check_free(&self, c: &mut Checker<'_>, a: &State, b: &State) -> bool {
+        self.certify(c, a, f64::NAN, b, self.floor, true).check == EdgeCheck::Free
     }
 
     // A planned edge only guarantees `floor` between its own checked
@@ -143,8 +179,8 @@ impl MotionValidator for CertifiedValidator {
     // still keeps `floor`, down to a hundredth of it.
     fn verify(&self, c: &mut Checker<'_>, a: &State, b: &State) -> bool {
         let min_step = self.floor * 0.01;
-        self.certify(c, a, f64::NAN, b, min_step).check == EdgeCheck::Free
-            || self.certify(c, b, f64::NAN, a, min_step).check == EdgeCheck::Free
+        self.certify(c, a, f64::NAN, b, min_step, true).check == EdgeCheck::Free
+            || self.certify(c, b, f64::NAN, a, min_step, true).check == EdgeCheck::Free
     }
 
     fn is_certified(&self) -> bool {
