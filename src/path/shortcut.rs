@@ -17,6 +17,11 @@ use crate::goal::Goal;
 use crate::space::{Rotations, State, StateSpace};
 use crate::validity::Checker;
 
+/// A partial shortcut must shorten the path by at least this fraction of
+/// its metric length to be certified: certifying costs the same whatever
+/// the gain, and the many tiny gains late in the loop add up to little.
+const MIN_GAIN_OF_PATH: f64 = 3e-3;
+
 /// Which coordinates a shortcut straightens.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum ShortcutKind {
@@ -138,7 +143,8 @@ pub fn partial_shortcuts<R: Rng>(
         old.extend_from_slice(&path[i + 1..=j]);
         old.push(b);
         let new = straighten(space, &old, kind);
-        if metric_length(space, &new) >= metric_length(space, &old) * (1.0 - 1e-9) {
+        let gain = metric_length(space, &old) - metric_length(space, &new);
+        if gain <= metric_length(space, &old) * 1e-9 || gain < MIN_GAIN_OF_PATH * metric_length(space, &path) {
             continue;
         }
         if all_free(checker, &new) {

@@ -83,12 +83,8 @@ impl World {
         }
         let shapes = part.shapes();
         let t_of = |k: u128| f64::from_bits((k >> 64) as u64);
-        pairs.sort_unstable();
         let mut best = cap;
-        for &k in pairs.iter() {
-            if t_of(k) >= best {
-                break;
-            }
+        let mut eval = |k: u128, best: f64, simplex: &mut _| {
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
             let limit = (margin + best * rates[i]).min(reach);
@@ -102,8 +98,24 @@ impl World {
                 &mut warm[i * n_world + j],
             );
             // What a mesh traversal skipped is part of the answer too.
-            let d = seen.min(skipped);
-            best = best.min((d - margin) / rates[i]);
+            (seen.min(skipped) - margin) / rates[i]
+        };
+        // The most promising pair first: its answer usually rules out most
+        // others, so only the few left need sorting.
+        let Some(first) = pairs.iter().copied().min() else {
+            return best;
+        };
+        best = best.min(eval(first, best, simplex));
+        if best.is_nan() || best <= 0.0 {
+            return 0.0;
+        }
+        pairs.retain(|&k| k != first && t_of(k) < best);
+        pairs.sort_unstable();
+        for &k in pairs.iter() {
+            if t_of(k) >= best {
+                break;
+            }
+            best = best.min(eval(k, best, simplex));
             if best.is_nan() || best <= 0.0 {
                 return 0.0;
             }
