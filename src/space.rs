@@ -227,6 +227,27 @@ impl StateSpace {
         }
     }
 
+    /// At most [`Self::angle_between`], without trigonometry. With full
+    /// rotations the angle θ of `a⁻¹·b` is 2·atan2(|v|, |w|) for its
+    /// quaternion (w, v), and atan2(y, x) ≥ y / |(x, y)| = sin of itself
+    /// (φ ≥ sin φ), with |(w, v)| = 1; the factor 1 − 1e-12 absorbs the
+    /// rounding of the norm and of atan2 (within an ulp or two).
+    #[inline]
+    pub fn angle_lower_bound(&self, a: &State, b: &State) -> f64 {
+        match &self.rotations {
+            Rotations::Full => {
+                let q = a.rotation.quaternion().conjugate() * b.rotation.quaternion();
+                let n = q.coords.norm();
+                if n > 0.0 {
+                    2.0 * q.imag().norm() / n * (1.0 - 1e-12)
+                } else {
+                    0.0
+                }
+            }
+            Rotations::Euler { .. } => self.angle_between(a, b),
+        }
+    }
+
     /// |Δcentre| + r·(rotation angle): an upper bound on the displacement
     /// of every point of the part along [`Self::interpolate`].
     pub fn distance(&self, a: &State, b: &State) -> f64 {

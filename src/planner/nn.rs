@@ -157,6 +157,11 @@ fn distance_below(space: &StateSpace, a: &State, b: &State, bound: f64) -> Optio
     if centre >= bound {
         return None;
     }
+    // Then a bound on the angle without trigonometry: most candidates
+    // that pass the centre test fail this one.
+    if centre + space.radius() * space.angle_lower_bound(a, b) >= bound {
+        return None;
+    }
     let d = centre + space.radius() * space.angle_between(a, b);
     (d < bound).then_some(d)
 }

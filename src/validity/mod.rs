@@ -94,8 +94,10 @@ pub struct Checker<'a> {
     /// Per part shape, a bound on the distance of its points from the
     /// space's pivot (at most the space's radius).
     reach: Vec<f64>,
-    /// Scratch for per-shape motion rates.
+    /// Per-shape motion rates of the edge last given to `set_motion`, and
+    /// the smallest.
     rates: Vec<f64>,
+    slowest: f64,
     pub counts: QueryCounts,
 }
 
@@ -145,6 +147,7 @@ impl<'a> Checker<'a> {
             scratch: QueryScratch::new(),
             reach,
             rates: Vec::new(),
+            slowest: f64::NAN,
             counts: QueryCounts::default(),
         }
     }
@@ -189,7 +192,8 @@ impl<'a> Checker<'a> {
         (d * (1.0 - GJK_RELATIVE_TOLERANCE), d >= cap)
     }
 
-    /// For the motion from `s` along the edge `a`–`b`: the largest fraction
+    /// For the motion from `s` along the edge last given to
+    /// [`Self::set_motion`], `a`–`b`: the largest fraction
     /// `dt` of the edge such that every shape of the part provably keeps at
     /// least `floor` of clearance while the part moves `dt` of the edge
     /// from `s`, and whether `dt` reached `cap` (the query stopped there);
@@ -205,25 +209,8 @@ impl<'a> Checker<'a> {
     /// stays above `floor` for `dt ≤ ((1 − tol)·d_i − floor) / rate_i`,
     /// which is `(1 − tol)·(d_i − floor/(1 − tol)) / rate_i`: the world's
     /// step bound with margin `floor/(1 − tol)`, shrunk by `1 − tol`.
-    pub fn step_capped(
-        &mut self,
-        s: &State,
-        a: &State,
-        b: &State,
-        floor: f64,
-        cap: f64,
-    ) -> (f64, bool, f64) {
+    pub fn step_capped(&mut self, s: &State, floor: f64, cap: f64) -> (f64, bool, f64) {
         self.counts.distance += 1;
-        let shift = (b.centre - a.centre).norm();
-        let angle = self.space.angle_between(a, b);
-        // Rates are kept positive (a shape that does not move keeps its
-        // clearance, and a tiny rate still asks for it to exceed the
-        // floor): a larger rate only shortens the step.
-        let least = (shift + self.space.radius() * angle) * 1e-12 + f64::MIN_POSITIVE;
-        self.rates.clear();
-        self.rates
-            .extend(self.reach.iter().map(|r| (shift + r * angle).max(least)));
-        let slowest = self.rates.iter().copied().fold(f64::INFINITY, f64::min);
         let keep = 1.0 - GJK_RELATIVE_TOLERANCE;
         let raw_cap = cap / keep;
         let t = self.world.step_bound(
@@ -234,7 +221,22 @@ impl<'a> Checker<'a> {
             raw_cap,
             &mut self.scratch,
         );
-        (t * keep, t >= raw_cap, slowest)
+        (t * keep, t >= raw_cap, self.slowest)
+    }
+
+    /// Sets the per-shape motion rates [`Self::step_capped`] uses, for the
+    /// edge from `a` to `b` (once per edge: the angle costs an atan2).
+    pub fn set_motion(&mut self, a: &State, b: &State) {
+        let shift = (b.centre - a.centre).norm();
+        let angle = self.space.angle_between(a, b);
+        // Rates are kept positive (a shape that does not move keeps its
+        // clearance, and a tiny rate still asks for it to exceed the
+        // floor): a larger rate only shortens the step.
+        let least = (shift + self.space.radius() * angle) * 1e-12 + f64::MIN_POSITIVE;
+        self.rates.clear();
+        self.rates
+            .extend(self.reach.iter().map(|r| (shift + r * angle).max(least)));
+        self.slowest = self.rates.iter().copied().fold(f64::INFINITY, f64::min);
     }
 
     /// Checks the edge from `a` (assumed valid) to `b`.

@@ -96,6 +96,9 @@ impl CertifiedValidator {
         let (mut t, mut last_good, mut last_d) = (0.0, 0.0, f64::NAN);
         // The last checked state with some room, where a kept prefix ends.
         let (mut roomy, mut roomy_d) = (0.0, f64::NAN);
+        if per_shape {
+            c.set_motion(a, b);
+        }
         loop {
             // Each step is a fraction `dt` of the edge on which the clearance
             // provably stays at least `floor + (dt − u)·rate` a fraction `u`
@@ -120,7 +123,7 @@ impl CertifiedValidator {
                     // distance, and a bound asked for just the rest could
                     // fall short of it by rounding, step after step.
                     let ask = cap + min_step / length;
-                    let (dt, _, slowest) = c.step_capped(&s, a, b, floor, ask);
+                    let (dt, _, slowest) = c.step_capped(&s, floor, ask);
                     (dt, dt >= cap, slowest, floor + dt * slowest, dt * length)
                 } else {
                     // Every point moves at most `length` per unit of edge.
