@@ -187,8 +187,7 @@ fn push<R: Rng>(
     let Some((_, cand)) = best else {
         return false;
     };
-    let ok = checker.edge_is_free(&path[k - 1], &cand)
-        && checker.edge_is_free(&cand, &path[k + 1]);
+    let ok = checker.edge_is_free(&path[k - 1], &cand) && checker.edge_is_free(&cand, &path[k + 1]);
     if ok {
         path[k] = cand;
     }

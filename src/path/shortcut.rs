@@ -144,7 +144,9 @@ pub fn partial_shortcuts<R: Rng>(
         old.push(b);
         let new = straighten(space, &old, kind);
         let gain = metric_length(space, &old) - metric_length(space, &new);
-        if gain <= metric_length(space, &old) * 1e-9 || gain < MIN_GAIN_OF_PATH * metric_length(space, &path) {
+        if gain <= metric_length(space, &old) * 1e-9
+            || gain < MIN_GAIN_OF_PATH * metric_length(space, &path)
+        {
             continue;
         }
         if all_free(checker, &new) {

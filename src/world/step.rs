@@ -8,7 +8,9 @@ use nalgebra::Isometry3;
 use parry3d_f64::bounding_volume::BoundingVolume;
 
 use super::{BroadPhase, World, representable};
-use crate::collision::{QueryScratch, RigidPart, ScratchParts, WarmStart, aabb_distance, distance_split};
+use crate::collision::{
+    QueryScratch, RigidPart, ScratchParts, WarmStart, aabb_distance, distance_split,
+};
 
 impl World {
     /// `min` over the part's shapes `i` of `(d_i − margin) / rates[i]`,
