@@ -91,8 +91,18 @@ pub fn improve_goal<R: Rng>(
     // which gives an incumbent; earlier points are tried only with
     // candidates that beat it. At most two candidates per point.
     candidates.retain(|c| c.0 < current * (1.0 - 1e-9));
-    candidates.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.total_cmp(&b.0)));
     let mut best: Option<(f64, usize, State, State)> = None;
+    // The cheapest candidate first, once: when it joins (a part lifted
+    // straight out of its hole from the start) nothing can beat it, and
+    // the chain of ever better ends below, each a full certification, is
+    // skipped.
+    if let Some(&c) = candidates.iter().min_by(|a, b| a.0.total_cmp(&b.0))
+        && (c.2 == c.3 || (space.in_bounds(&c.3) && super::all_free(checker, &[c.2, c.3])))
+    {
+        best = Some(c);
+        candidates.clear();
+    }
+    candidates.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.total_cmp(&b.0)));
     let (mut checks, mut tried_here, mut here) = (0, 0, None);
     for (cost, edge, p, g) in candidates {
         if checks >= MAX_EDGE_CHECKS || Instant::now() >= deadline {
