@@ -469,7 +469,11 @@ impl<'m> Setup<'m> {
                     self.path_resolution,
                     MAX_PATH_ROWS,
                 )?;
-                solution.min_clearance = Some(path::min_clearance(&mut certifier, &dense));
+                solution.min_clearance = Some(path::min_clearance_spaced(
+                    &mut certifier,
+                    &dense,
+                    self.path_resolution,
+                ));
                 solution.dense = dense;
             }
             solution.post_queries = checker.counts.since(&before);

@@ -126,6 +126,39 @@ pub fn min_clearance(checker: &mut Checker<'_>, states: &[State]) -> f64 {
     best
 }
 
+/// States skipped at most after one query of [`min_clearance_spaced`].
+const MAX_SKIP: usize = 16;
+
+/// [`min_clearance`] of `states` no two consecutive of which are more than
+/// `spacing` apart (point displacement, as [`resample`] makes them), for
+/// fewer queries: a state whose clearance is at least `d` leaves at least
+/// `d − k·spacing` to the state `k` further on (no point moved further), so
+/// while that stays at or above the smallest so far, those states cannot
+/// lower it and are not queried. The answer is still a lower bound on
+/// every state's clearance (it can only be the same as or above
+/// [`min_clearance`]'s, which also bounds the skipped states' shrunk GJK
+/// answers). Each query asks for up to [`MAX_SKIP`] spacings above the
+/// smallest so far.
+pub fn min_clearance_spaced(checker: &mut Checker<'_>, states: &[State], spacing: f64) -> f64 {
+    let mut best = f64::INFINITY;
+    let mut i = 0;
+    while i < states.len() {
+        let cap = best + MAX_SKIP as f64 * spacing;
+        let (d, capped) = checker.clearance_capped(&states[i], cap);
+        if !capped {
+            best = best.min(d);
+        }
+        // The states i + 1 ..= i + skip keep at least d − skip·spacing ≥ best.
+        let skip = if best.is_finite() && spacing > 0.0 {
+            (((d - best) / spacing).floor().max(0.0) as usize).min(MAX_SKIP)
+        } else {
+            0
+        };
+        i += 1 + skip;
+    }
+    best
+}
+
 /// `s` with its quaternion re-normalised. Slerp and quaternion products
 /// let the norm drift by rounding, and the drift compounds over generations
 /// of derived states; nalgebra's slerp treats a dot product >= 1 as "same
