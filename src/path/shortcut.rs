@@ -15,7 +15,12 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use crate::goal::Goal;
 use crate::space::{Rotations, State, StateSpace};
-use crate::validity::{Checker, EdgeCheck};
+use crate::validity::Checker;
+
+/// A partial shortcut must shorten the path by at least this fraction of
+/// its metric length to be certified: certifying costs the same whatever
+/// the gain, and the many tiny gains late in the loop add up to little.
+const MIN_GAIN_OF_PATH: f64 = 3e-3;
 
 /// Which coordinates a shortcut straightens.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,7 +68,7 @@ pub fn simplify<R: Rng>(
         }
         // The split points lie on already-validated edges; the two partial
         // edges from them are sub-segments of validated edges.
-        if checker.check_edge(&a, &b) == EdgeCheck::Free {
+        if checker.edge_is_free(&a, &b) {
             path = splice(&path, i, &[a, b], j);
         }
     }
@@ -138,7 +143,10 @@ pub fn partial_shortcuts<R: Rng>(
         old.extend_from_slice(&path[i + 1..=j]);
         old.push(b);
         let new = straighten(space, &old, kind);
-        if metric_length(space, &new) >= metric_length(space, &old) * (1.0 - 1e-9) {
+        let gain = metric_length(space, &old) - metric_length(space, &new);
+        if gain <= metric_length(space, &old) * 1e-9
+            || gain < MIN_GAIN_OF_PATH * metric_length(space, &path)
+        {
             continue;
         }
         if all_free(checker, &new) {
@@ -265,7 +273,7 @@ pub(super) fn remove_redundant_until(
 ) -> Vec<State> {
     let mut i = 0;
     while i + 2 < path.len() && deadline.is_none_or(|d| Instant::now() < d) {
-        if checker.check_edge(&path[i], &path[i + 2]) == EdgeCheck::Free {
+        if checker.edge_is_free(&path[i], &path[i + 2]) {
             path.remove(i + 1);
         } else {
             i += 1;
