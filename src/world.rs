@@ -206,6 +206,24 @@ impl World {
         })
     }
 
+    /// Places the part's shapes in `scratch` and returns a distance no
+    /// pair can exceed: twice the diagonal of the box around the world and
+    /// the part, a finite stand-in for "no limit" (GJK misreports contact
+    /// when handed a huge one).
+    pub(crate) fn place_within_reach(
+        &self,
+        part: &RigidPart,
+        base: &Isometry3<f64>,
+        scratch: &mut QueryScratch,
+    ) -> f64 {
+        part.place(base, scratch);
+        let mut around = self.aabb;
+        for a in scratch.aabbs() {
+            around.merge(a);
+        }
+        (around.maxs - around.mins).length() * 2.0 + 1.0
+    }
+
     /// Smallest distance between the part and the world (0 when touching),
     /// or `cap` if it is at least `cap`. Pairs are visited in order of their
     /// box distance, which bounds the true distance from below, so most of
@@ -220,15 +238,7 @@ impl World {
         if !representable(base) {
             return 0.0;
         }
-        part.place(base, scratch);
-        // No pair is further apart than the diagonal of the box around the
-        // world and the part: a finite stand-in for "no cap" (GJK misreports
-        // contact when handed a huge limit).
-        let mut around = self.aabb;
-        for a in scratch.aabbs() {
-            around.merge(a);
-        }
-        let reach = (around.maxs - around.mins).length() * 2.0 + 1.0;
+        let reach = self.place_within_reach(part, base, scratch);
         let cap = if cap.is_finite() {
             cap.min(reach)
         } else {

@@ -34,14 +34,7 @@ impl World {
         if !representable(base) {
             return 0.0;
         }
-        part.place(base, scratch);
-        // As in `distance`: no pair is further apart than this, a finite
-        // stand-in for "no limit" (GJK misreports contact for huge limits).
-        let mut around = self.aabb;
-        for a in scratch.aabbs() {
-            around.merge(a);
-        }
-        let reach = (around.maxs - around.mins).length() * 2.0 + 1.0;
+        let reach = self.place_within_reach(part, base, scratch);
         let ScratchParts {
             poses,
             aabbs,
