@@ -3,6 +3,8 @@
 
 mod step;
 
+pub use step::EdgeMotion;
+
 use std::path::Path;
 
 use nalgebra::{Isometry3, Point3};

@@ -10,8 +10,9 @@ use std::sync::Arc;
 pub use motion::{CertifiedValidator, DiscreteValidator, MotionValidator, ValidityError};
 
 use crate::collision::{QueryScratch, RigidPart};
-use crate::space::{State, StateSpace};
-use crate::world::World;
+use crate::space::{Rotations, State, StateSpace};
+use crate::world::{EdgeMotion, World};
+use parry3d_f64::math::{Pose, Vector};
 
 /// Relative convergence tolerance of parry's GJK, sqrt(10·ε); every
 /// distance is shrunk by it before it is trusted.
@@ -104,13 +105,10 @@ pub struct Checker<'a> {
     space: &'a StateSpace,
     validator: Arc<dyn MotionValidator>,
     scratch: QueryScratch,
-    /// Per part shape, a bound on the distance of its points from the
-    /// space's pivot (at most the space's radius).
-    reach: Vec<f64>,
-    /// Per-shape motion rates of the edge last given to `set_motion`, and
-    /// the smallest.
-    rates: Vec<f64>,
-    slowest: f64,
+    /// The edge last given to `set_motion`, with the part's per-shape
+    /// reaches (about the pivot, at most the space's radius, and about
+    /// each shape's own origin).
+    motion: EdgeMotion,
     /// Queries this checker has made so far.
     pub counts: QueryCounts,
 }
@@ -156,15 +154,23 @@ impl<'a> Checker<'a> {
         } else {
             vec![space.radius(); part.shapes().len()]
         };
+        let own = part
+            .shapes()
+            .iter()
+            .map(|s| s.shape.reach_from(&Pose::IDENTITY, Vector::ZERO))
+            .collect();
         Checker {
             world,
             part,
             space,
             validator,
             scratch: QueryScratch::new(),
-            reach,
-            rates: Vec::new(),
-            slowest: f64::NAN,
+            motion: EdgeMotion {
+                reach,
+                own,
+                pivot: space.pivot(),
+                ..EdgeMotion::default()
+            },
             counts: QueryCounts::default(),
         }
     }
@@ -212,50 +218,60 @@ impl<'a> Checker<'a> {
     }
 
     /// For the motion from `s` along the edge last given to
-    /// [`Self::set_motion`], `a`–`b`: the largest fraction
-    /// `dt` of the edge such that every shape of the part provably keeps at
-    /// least `floor` of clearance while the part moves `dt` of the edge
-    /// from `s`, and whether `dt` reached `cap` (the query stopped there);
-    /// also the motion rate of the slowest shape, so that the clearance at
-    /// `s` is at least `floor + dt·slowest` (a lower bound for the whole
-    /// part).
+    /// [`Self::set_motion`], `a`–`b`: the largest fraction `dt` of the edge
+    /// such that every shape of the part provably keeps at least `floor` of
+    /// clearance while the part moves `dt` of the edge from `s`, and
+    /// whether `dt` reached `cap` (the query stopped there). The proofs are
+    /// in [`World::step_bound`]; `dt` bounds the progress, not the
+    /// clearance at `s` (sliding along a wall, a thin gap lasts long).
     ///
-    /// Why it is a proof: along [`StateSpace::interpolate`] a point at
-    /// distance ρ from the pivot moves at most `|Δcentre| + ρ·angle` per
-    /// unit of edge (the centre moves linearly, the rotation turns by at
-    /// most the angle), so shape `i` moves at most `rate_i = |Δcentre| +
-    /// reach_i·angle` per unit. Its clearance `(1 − tol)·d_i` therefore
-    /// stays above `floor` for `dt ≤ ((1 − tol)·d_i − floor) / rate_i`,
-    /// which is `(1 − tol)·(d_i − floor/(1 − tol)) / rate_i`: the world's
-    /// step bound with margin `floor/(1 − tol)`, shrunk by `1 − tol`.
-    pub fn step_capped(&mut self, s: &State, floor: f64, cap: f64) -> (f64, bool, f64) {
+    /// GJK's distances are trusted shrunk by `1 − tol`: the step of
+    /// `(1 − tol)·d − floor` is `(1 − tol)·(d − floor/(1 − tol))`, the
+    /// world's step bound with margin `floor/(1 − tol)`, shrunk by
+    /// `1 − tol` (for gaps along a plane as for distances).
+    pub fn step_capped(&mut self, s: &State, floor: f64, cap: f64) -> (f64, bool) {
         self.counts.distance += 1;
         let keep = 1.0 - GJK_RELATIVE_TOLERANCE;
         let raw_cap = cap / keep;
         let t = self.world.step_bound(
             self.part,
             &self.space.root_pose(s),
-            &self.rates,
+            &self.motion,
             floor / keep,
             raw_cap,
             &mut self.scratch,
         );
-        (t * keep, t >= raw_cap, self.slowest)
+        (t * keep, t >= raw_cap)
     }
 
-    /// Sets the per-shape motion rates [`Self::step_capped`] uses, for the
-    /// edge from `a` to `b` (once per edge: the angle costs an atan2).
+    /// Sets the motion [`Self::step_capped`] bounds, the edge from `a` to
+    /// `b` (once per edge: the angle costs an atan2). Per shape, points
+    /// within `reach_i` of the pivot move at most `|Δcentre| +
+    /// reach_i·angle` per unit of edge; the centre moves linearly and a
+    /// slerp turns about one fixed world axis (that of `b·a⁻¹`).
     pub fn set_motion(&mut self, a: &State, b: &State) {
-        let shift = (b.centre - a.centre).norm();
+        let shift = b.centre - a.centre;
         let angle = self.space.angle_between(a, b);
+        let m = &mut self.motion;
+        m.shift = Vector::new(shift.x, shift.y, shift.z);
+        m.angle = angle;
+        // Near a half turn slerp's axis is ill-conditioned (and opposite
+        // rotations take a fallback path): any axis is assumed then.
+        m.axis = match self.space.rotations() {
+            Rotations::Full if angle < std::f64::consts::PI * 0.99 => (b.rotation
+                * a.rotation.inverse())
+            .axis()
+            .map(|u| Vector::new(u.x, u.y, u.z)),
+            _ => None,
+        };
         // Rates are kept positive (a shape that does not move keeps its
         // clearance, and a tiny rate still asks for it to exceed the
         // floor): a larger rate only shortens the step.
-        let least = (shift + self.space.radius() * angle) * 1e-12 + f64::MIN_POSITIVE;
-        self.rates.clear();
-        self.rates
-            .extend(self.reach.iter().map(|r| (shift + r * angle).max(least)));
-        self.slowest = self.rates.iter().copied().fold(f64::INFINITY, f64::min);
+        let norm = shift.norm();
+        let least = (norm + self.space.radius() * angle) * 1e-12 + f64::MIN_POSITIVE;
+        m.rates.clear();
+        m.rates
+            .extend(m.reach.iter().map(|r| (norm + r * angle).max(least)));
     }
 
     /// Checks the edge from `a` (assumed valid) to `b`.

@@ -66,7 +66,8 @@ const MIN_STEP_OF_EDGE: f64 = 1e-6;
 
 /// Proven free: the edge is covered with intervals on which no point of any
 /// shape of the part moves further than that shape's clearance at the
-/// interval's start (less `floor`), keeping at least `floor` everywhere.
+/// interval's start (less `floor`), or further towards a world shape than
+/// a plane separating them allows, keeping at least `floor` everywhere.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CertifiedValidator {
     /// Clearance in metres that every state of an accepted edge keeps; 0
@@ -129,15 +130,16 @@ impl CertifiedValidator {
                     space.interpolate(a, b, t)
                 };
                 if per_shape {
-                    // Shapes near the pivot move slower, so the step is the
-                    // smallest over shapes (see `Checker::step_capped`).
+                    // Per shape and per separating plane (see
+                    // `Checker::step_capped`): the step proves the floor
+                    // only, so the clearance known is the floor.
                     // Asked for a minimum step beyond the rest: near the
                     // edge's end the rest is below the rounding of a
                     // distance, and a bound asked for just the rest could
                     // fall short of it by rounding, step after step.
                     let ask = cap + min_step / length;
-                    let (dt, _, slowest) = c.step_capped(&s, floor, ask);
-                    (dt, dt >= cap, slowest, floor + dt * slowest, dt * length)
+                    let (dt, _) = c.step_capped(&s, floor, ask);
+                    (dt, dt >= cap, 0.0, floor, dt * length)
                 } else {
                     // Every point moves at most `length` per unit of edge.
                     // (Asked above the need by the shrink factor: a capped
@@ -178,14 +180,15 @@ impl MotionValidator for CertifiedValidator {
     // While planning, a step must gain at least `floor` of point
     // displacement, so an edge grazing an obstacle fails fast. Planning
     // keeps the whole-part bound: where a blocked edge's prefix ends
-    // follows its clearance, and the per-shape bound (which proves more,
-    // for fewer queries) moved those ends and with them the raw paths.
+    // follows its clearance, and the per-shape and per-plane bounds
+    // (which prove more, for fewer queries) moved those ends and with them
+    // the raw paths, with no gain overall (measured on the SM-465).
     fn check(&self, c: &mut Checker<'_>, a: &State, a_clearance: f64, b: &State) -> EdgeReport {
         self.certify(c, a, a_clearance, b, self.floor, false)
     }
 
-    // Post-processing only asks whether an edge is free: the per-shape
-    // bound, with the planner's minimum step.
+    // Post-processing only asks whether an edge is free: the per-shape and
+    // per-plane bounds, with the planner's minimum step.
     fn check_free(&self, c: &mut Checker<'_>, a: &State, b: &State) -> bool {
         self.certify(c, a, f64::NAN, b, self.floor, true).check == EdgeCheck::Free
     }

@@ -1,32 +1,94 @@
-//! Per-shape step bounds: how far along an edge the part can move before
-//! any of its shapes could come within a margin of the world. A shape whose
-//! points are within `reach_i` of the pivot moves at most
-//! `|Δcentre| + reach_i·angle` per unit of edge (its rate), so shapes near
-//! the pivot may move further than the whole part's radius allows.
+//! Step bounds: how far along an edge the part can move before any of its
+//! shapes could come within a margin of the world.
+//!
+//! Two proofs, and each pair of shapes takes the better:
+//! - *Isotropic, per shape*: a shape whose points are within `reach_i` of
+//!   the pivot moves at most `|Δcentre| + reach_i·angle` per unit of edge
+//!   (its rate), so its clearance `d_i` lasts `(d_i − margin) / rate_i`.
+//! - *Directional, per pair* (conservative advancement against a
+//!   separating plane): when a plane with unit normal `n` (pointing from
+//!   the part's shape to the world's) separates the two shapes with gap
+//!   `g`, they stay separated by more than `margin` while no point of the
+//!   part's shape moves more than `g − margin` *along `n`*. Along an edge a
+//!   point moves along `n` by at most `Δcentre·n + angle·ρ·|n × u|` per unit
+//!   (`u` the fixed rotation axis of a slerp, `ρ` the shape's distance from
+//!   the axis line through the pivot: a rotation about `u` moves points
+//!   only perpendicular to `u`, by at most the angle times their distance
+//!   from the axis). Sliding along a wall, or lifting a peg out of its
+//!   hole, then barely counts against the gap, however thin it is.
+//!
+//! Planes come from two places: the axes along which the boxes of a pair
+//! are apart (free: no GJK at all), and the separating axis GJK leaves for
+//! a convex pair. A mesh is not convex, so its pairs keep the isotropic
+//! bound (its GJK axis separates one triangle only).
 
-use nalgebra::Isometry3;
-use parry3d_f64::bounding_volume::BoundingVolume;
+use nalgebra::{Isometry3, Point3};
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::math::Vector;
 
 use super::{BroadPhase, World, representable};
 use crate::collision::{
-    QueryScratch, RigidPart, ScratchParts, WarmStart, aabb_distance, distance_split,
+    QueryScratch, RigidPart, ScratchParts, Shape, WarmStart, aabb_distance, distance_split,
 };
 
+/// The motion of one edge per unit of its parameter, as step bounds need
+/// it (see [`crate::validity::Checker::set_motion`]).
+#[derive(Debug, Clone, Default)]
+pub struct EdgeMotion {
+    /// Per part shape, `|Δcentre| + reach_i·angle` (positive): the most
+    /// any of its points moves per unit of edge, in any direction.
+    pub rates: Vec<f64>,
+    /// Per part shape, a bound on the distance of its points from the
+    /// pivot.
+    pub reach: Vec<f64>,
+    /// Per part shape, a bound on the distance of its points from the
+    /// origin of its own pose.
+    pub own: Vec<f64>,
+    /// The pivot's displacement over the edge (world frame, metres).
+    pub shift: Vector,
+    /// The rotation over the edge (radians; for Euler-angle edges a bound
+    /// on the angle turned).
+    pub angle: f64,
+    /// The world axis the edge turns about, when it is fixed (slerp);
+    /// `None` when it may change along the edge.
+    pub axis: Option<Vector>,
+    /// The point the part turns about, in its root-link frame.
+    pub pivot: Point3<f64>,
+}
+
+impl EdgeMotion {
+    /// How fast shape `i`'s points approach a plane of unit normal `n`,
+    /// per unit of edge, with `rho` its distance from the rotation axis
+    /// (kept positive: a tiny rate still asks the gap to exceed the
+    /// margin, and absorbs the rounding of the axis and of `n`).
+    #[inline]
+    fn rate_along(&self, i: usize, n: Vector, rho: f64) -> f64 {
+        let turn = match self.axis {
+            Some(u) => self.angle * rho * n.cross(u).length(),
+            None => self.angle * rho,
+        };
+        (self.shift.dot(n) + turn).max(0.0) + self.rates[i] * 1e-9 + f64::MIN_POSITIVE
+    }
+}
+
 impl World {
-    /// `min` over the part's shapes `i` of `(d_i − margin) / rates[i]`,
-    /// where `d_i` is the distance from shape `i` to the world (GJK's
-    /// answer, before any tolerance shrink), or `cap` when that minimum is
-    /// at least `cap`. 0 when a shape is within `margin` (or touching), and
-    /// for unrepresentable poses. `rates` must be positive, one per shape.
+    /// The largest fraction `t` (up to `cap`) of the edge described by
+    /// `motion`, from the root-link pose `base`, over
+    /// which every shape of the part provably stays more than `margin` from
+    /// the world (using GJK's answers before any tolerance shrink). 0 when
+    /// a shape is within `margin` (or touching), and for unrepresentable
+    /// poses.
     ///
-    /// One search over all pairs: a pair is handed to GJK only when its box
-    /// distance could still lower the minimum, with the limit beyond which
-    /// it could not (`margin + best·rate`), so most pairs never are.
+    /// One search over all pairs: each pair's box gives a bound first (its
+    /// box distance, and every axis its boxes are apart along), and a pair
+    /// is handed to GJK only when that bound could still lower the minimum,
+    /// with the limit beyond which its isotropic bound could not; its
+    /// separating axis then gives the directional bound too.
     pub fn step_bound(
         &self,
         part: &RigidPart,
         base: &Isometry3<f64>,
-        rates: &[f64],
+        motion: &EdgeMotion,
         margin: f64,
         cap: f64,
         scratch: &mut QueryScratch,
@@ -48,31 +110,59 @@ impl World {
             warm.clear();
             warm.resize(aabbs.len() * n_world, WarmStart::default());
         }
-        // Box distances bound shape distances from below, so `lb_t` bounds
-        // the pair's share of the minimum from below (clamped at 0 so that
-        // the float bits sort like the value).
-        let lb_t = |lb: f64, i: usize| ((lb - margin) / rates[i]).max(0.0);
+        let rates = &motion.rates;
+        let p = base * motion.pivot;
+        let pivot = Vector::new(p.x, p.y, p.z);
+        // Each shape's distance from the rotation axis line.
+        let rho = |i: usize| match motion.axis {
+            Some(u) => {
+                let q = poses[i].translation - pivot;
+                ((q - u * q.dot(u)).length() + motion.own[i]).min(motion.reach[i])
+            }
+            None => motion.reach[i],
+        };
+        // A pair's bound from its boxes alone, given shape `i`'s rates
+        // towards the planes x_k = const (+e_k, then −e_k), clamped at 0 so
+        // that the float bits sort like the value.
+        let box_bound = |a: &Aabb, b: &Aabb, i: usize, towards: &[[f64; 2]; 3]| {
+            let mut t = (aabb_distance(a, b) - margin) / rates[i];
+            for (k, [plus, minus]) in towards.iter().enumerate() {
+                let (up, down) = (b.mins[k] - a.maxs[k], a.mins[k] - b.maxs[k]);
+                if up > margin {
+                    t = t.max((up - margin) / plus);
+                } else if down > margin {
+                    t = t.max((down - margin) / minus);
+                }
+            }
+            t.max(0.0)
+        };
         let key = |t: f64, i: usize, j: usize| {
             ((t.to_bits() as u128) << 64) | ((i as u128) << 32) | j as u128
         };
         for (i, a) in aabbs.iter().enumerate() {
-            let grow = (margin + cap * rates[i]).min(reach);
-            match &self.broad {
-                BroadPhase::Flat => {
-                    for (j, w) in self.shapes.iter().enumerate() {
-                        let t = lb_t(aabb_distance(a, &w.aabb), i);
-                        if t < cap {
-                            pairs.push(key(t, i, j));
-                        }
-                    }
+            let rho_i = rho(i);
+            let towards = [0, 1, 2].map(|k| {
+                let mut n = Vector::ZERO;
+                n[k] = 1.0;
+                [
+                    motion.rate_along(i, n, rho_i),
+                    motion.rate_along(i, -n, rho_i),
+                ]
+            });
+            let mut consider = |j: usize| {
+                let t = box_bound(a, &self.shapes[j].aabb, i, &towards);
+                if t < cap {
+                    pairs.push(key(t, i, j));
                 }
+            };
+            match &self.broad {
+                BroadPhase::Flat => (0..n_world).for_each(&mut consider),
                 BroadPhase::Bvh(bvh) => {
-                    for j in bvh.intersect_aabb(&a.loosened(grow)) {
-                        let t = lb_t(aabb_distance(a, &self.shapes[j as usize].aabb), i);
-                        if t < cap {
-                            pairs.push(key(t, i, j as usize));
-                        }
-                    }
+                    // Beyond this box distance the isotropic bound alone
+                    // reaches the cap.
+                    let grow = (margin + cap * rates[i]).min(reach);
+                    bvh.intersect_aabb(&a.loosened(grow))
+                        .for_each(|j| consider(j as usize));
                 }
             }
         }
@@ -83,6 +173,7 @@ impl World {
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
             let limit = (margin + best * rates[i]).min(reach);
+            let cache = &mut warm[i * n_world + j];
             let (seen, skipped) = distance_split(
                 &shapes[i].shape,
                 &poses[i],
@@ -90,10 +181,27 @@ impl World {
                 &w.pose,
                 limit,
                 simplex,
-                &mut warm[i * n_world + j],
+                cache,
             );
             // What a mesh traversal skipped is part of the answer too.
-            (seen.min(skipped) - margin) / rates[i]
+            let d = seen.min(skipped);
+            if d >= limit {
+                return best;
+            }
+            let mut t = ((d - margin) / rates[i]).max(t_of(k));
+            // GJK's axis (in the part shape's frame) separates a convex
+            // pair with gap `d`: the plane through its support points does.
+            let convex = matches!(
+                (&shapes[i].shape, &w.shape),
+                (Shape::Convex(_), Shape::Convex(_))
+            );
+            if convex
+                && d > margin
+                && let Some(n) = (poses[i].rotation * cache.axis).try_normalize()
+            {
+                t = t.max((d - margin) / motion.rate_along(i, n, rho(i)));
+            }
+            t
         };
         // The most promising pair first: its answer usually rules out most
         // others, so only the few left need sorting.
@@ -101,6 +209,7 @@ impl World {
             return best;
         };
         best = best.min(eval(first, best, simplex));
+        // NaN (never for representable inputs) is no clearance.
         if best.is_nan() || best <= 0.0 {
             return 0.0;
         }
