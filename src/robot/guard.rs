@@ -11,6 +11,7 @@
 //! (rare) keeps its own wording.
 
 use std::collections::HashSet;
+use std::ops::Range;
 use std::path::Path;
 
 use crate::error::UrdfError;
@@ -20,13 +21,23 @@ use crate::error::UrdfError;
 /// far below what overflows the parser's recursion on a small thread stack.
 pub const MAX_DEPTH: usize = 64;
 
-/// One start tag.
+/// One element, by its start tag.
 #[derive(Debug)]
-struct Element {
-    name: String,
+pub(super) struct Element {
+    pub(super) name: String,
     attrs: Vec<(String, String)>,
-    parent: Option<usize>,
+    pub(super) parent: Option<usize>,
     line: usize,
+    /// The whole element in the text, start tag to end tag.
+    pub(super) range: Range<usize>,
+}
+
+/// A scanned file: its elements in document order, and what inside the
+/// root element no URDF reader looks at (comments, whitespace between
+/// tags), which may be cut from the text a parser is given.
+pub(super) struct Scan {
+    pub(super) elements: Vec<Element>,
+    pub(super) trivia: Vec<Range<usize>>,
 }
 
 /// A problem found in the text, before it is given the file's path.
@@ -44,27 +55,38 @@ fn issue(line: usize, element: impl Into<String>, message: impl Into<String>) ->
     }
 }
 
-/// The XML-level checks only (nesting depth, namespaces, tags closed):
-/// what any XML parser, not just urdf-rs's, may be run on afterwards.
-pub(super) fn check_xml(text: &str, path: &Path) -> Result<(), UrdfError> {
-    scan(text).map(|_| ()).map_err(|i| UrdfError::Parse {
+/// The XML-level checks (nesting depth, namespaces, tags closed): what
+/// any XML parser, not just urdf-rs's, may be run on afterwards. The scan
+/// is kept, so the file is read once for all the checks that follow.
+pub(super) fn scan_xml(text: &str, path: &Path) -> Result<Scan, UrdfError> {
+    scan(text).map_err(|i| UrdfError::Parse {
         path: path.to_path_buf(),
         message: format!("line {}: {}: {}", i.line, i.element, i.message),
     })
 }
 
-/// Scans and checks `text`; errors name `path`.
-pub(super) fn check(text: &str, path: &Path) -> Result<(), UrdfError> {
-    let elements = scan(text).map_err(|i| UrdfError::Parse {
-        path: path.to_path_buf(),
-        message: format!("line {}: {}: {}", i.line, i.element, i.message),
-    })?;
-    validate(&elements).map_err(|i| UrdfError::Invalid {
+/// The URDF structure of a scanned file; elements marked in `cut` (and
+/// everything inside them) are left out, as the parser will not see them.
+/// Line numbers are the file's own.
+pub(super) fn validate_scan(
+    elements: &[Element],
+    cut: &[bool],
+    path: &Path,
+) -> Result<(), UrdfError> {
+    validate(elements, cut).map_err(|i| UrdfError::Invalid {
         path: path.to_path_buf(),
         line: i.line,
         element: i.element,
         message: i.message,
     })
+}
+
+/// Scans and checks `text`; errors name `path`.
+#[cfg(test)]
+fn check(text: &str, path: &Path) -> Result<(), UrdfError> {
+    let scan = scan_xml(text, path)?;
+    let cut = vec![false; scan.elements.len()];
+    validate_scan(&scan.elements, &cut, path)
 }
 
 /// Skips to just past `end`, or returns None when it never comes.
@@ -76,10 +98,16 @@ fn is_name_end(c: u8) -> bool {
     c.is_ascii_whitespace() || c == b'/' || c == b'>' || c == b'='
 }
 
+/// XML's whitespace (not `is_ascii_whitespace`, which takes form feed too).
+fn is_xml_space(b: u8) -> bool {
+    matches!(b, b' ' | b'\t' | b'\r' | b'\n')
+}
+
 /// The elements of `text` in document order, with nesting checked.
-fn scan(text: &str) -> Result<Vec<Element>, Issue> {
+fn scan(text: &str) -> Result<Scan, Issue> {
     let bytes = text.as_bytes();
     let mut out: Vec<Element> = Vec::new();
+    let mut trivia = Vec::new();
     let mut open: Vec<usize> = Vec::new();
     let mut i = 0;
     let mut line = 1;
@@ -92,11 +120,18 @@ fn scan(text: &str) -> Result<Vec<Element>, Issue> {
     let unterminated =
         |line: usize, what: &str| issue(line, what, "is not terminated before the end of the file");
     while let Some(k) = text[i..].find('<') {
+        if !open.is_empty() && k > 0 && bytes[i..i + k].iter().all(|&b| is_xml_space(b)) {
+            trivia.push(i..i + k);
+        }
         i += k;
         line_at(i, &mut line);
         let rest = &text[i..];
         if rest.starts_with("<!--") {
+            let start = i;
             i = skip_past(text, i + 4, "-->").ok_or_else(|| unterminated(line, "comment"))?;
+            if !open.is_empty() {
+                trivia.push(start..i);
+            }
         } else if rest.starts_with("<![CDATA[") {
             i = skip_past(text, i + 9, "]]>").ok_or_else(|| unterminated(line, "CDATA section"))?;
         } else if rest.starts_with("<?") {
@@ -115,9 +150,16 @@ fn scan(text: &str) -> Result<Vec<Element>, Issue> {
         } else if let Some(tail) = rest.strip_prefix("</") {
             let len = tail.bytes().take_while(|&c| !is_name_end(c)).count();
             let name = &tail[..len];
+            // The root's end tag ends the scan; what follows is the parser's.
+            let end = skip_past(text, i + 2, ">");
             match open.pop() {
-                Some(e) if open.is_empty() && out[e].name == name => break,
-                Some(e) if out[e].name == name => {}
+                Some(e) if open.is_empty() && out[e].name == name => {
+                    out[e].range.end = end.unwrap_or(text.len());
+                    break;
+                }
+                Some(e) if out[e].name == name => {
+                    out[e].range.end = end.unwrap_or(text.len());
+                }
                 Some(e) => {
                     return Err(issue(
                         line,
@@ -127,7 +169,7 @@ fn scan(text: &str) -> Result<Vec<Element>, Issue> {
                 }
                 None => return Err(issue(line, format!("</{name}>"), "closes nothing")),
             }
-            i = skip_past(text, i + 2, ">").ok_or_else(|| unterminated(line, "end tag"))?;
+            i = end.ok_or_else(|| unterminated(line, "end tag"))?;
         } else {
             let (element, end, self_closing) = start_tag(text, i, line)?;
             let index = out.len();
@@ -168,7 +210,10 @@ fn scan(text: &str) -> Result<Vec<Element>, Issue> {
     if out.is_empty() {
         return Err(issue(line, "<robot>", "the file has no XML elements"));
     }
-    Ok(out)
+    Ok(Scan {
+        elements: out,
+        trivia,
+    })
 }
 
 /// Parses the start tag at `i`; returns it, the index after it and whether
@@ -205,6 +250,7 @@ fn start_tag(text: &str, i: usize, line: usize) -> Result<(Element, usize, bool)
                 attrs,
                 parent: None,
                 line,
+                range: i..j + 2,
             };
             return Ok((element, j + 2, true));
         }
@@ -245,11 +291,13 @@ fn start_tag(text: &str, i: usize, line: usize) -> Result<(Element, usize, bool)
         }
         attrs.push((attr, value));
     }
+    // The end is set when the end tag is found.
     let element = Element {
         name,
         attrs,
         parent: None,
         line,
+        range: i..j + 1,
     };
     Ok((element, j + 1, false))
 }
@@ -267,7 +315,8 @@ fn check_namespace(attr: &str, value: &str) -> Result<(), String> {
 }
 
 impl Element {
-    fn attr(&self, name: &str) -> Option<&str> {
+    /// The value of attribute `name`, as written (entities not decoded).
+    pub(super) fn attr(&self, name: &str) -> Option<&str> {
         self.attrs
             .iter()
             .find(|(a, _)| a == name)
@@ -304,16 +353,23 @@ fn context(elements: &[Element], index: usize) -> String {
     parts.join(" ")
 }
 
-/// Checks the URDF structure urdf-rs relies on, element by element.
-fn validate(elements: &[Element]) -> Result<(), Issue> {
-    // Child lists up front: searching the flat list per element would be
-    // quadratic in the file's size.
+/// Child lists of the elements not in `cut`: searching the flat list per
+/// element would be quadratic in the file's size.
+pub(super) fn children(elements: &[Element], cut: &[bool]) -> Vec<Vec<usize>> {
     let mut kids: Vec<Vec<usize>> = vec![Vec::new(); elements.len()];
     for (i, e) in elements.iter().enumerate() {
-        if let Some(p) = e.parent {
+        if let Some(p) = e.parent
+            && !cut[i]
+        {
             kids[p].push(i);
         }
     }
+    kids
+}
+
+/// Checks the URDF structure urdf-rs relies on, element by element.
+fn validate(elements: &[Element], cut: &[bool]) -> Result<(), Issue> {
+    let kids = children(elements, cut);
     let root = &elements[0];
     if root.name != "robot" {
         return Err(issue(
@@ -323,6 +379,9 @@ fn validate(elements: &[Element]) -> Result<(), Issue> {
         ));
     }
     for (i, e) in elements.iter().enumerate() {
+        if cut[i] {
+            continue;
+        }
         let fail = |message: String| Err(issue(e.line, context(elements, i), message));
         let parent = e.parent.map(|p| elements[p].name.as_str());
         let require = |attr: &str| -> Result<&str, Issue> {

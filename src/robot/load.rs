@@ -14,12 +14,13 @@ use crate::geometry::{Geometry, MAX_COORDINATE, within_limit};
 pub(super) fn build(text: &str, path: &Path) -> Result<RigidBodyTree, UrdfError> {
     let p = || path.to_path_buf();
     // The XML itself is checked before any parser sees it (deep nesting
-    // overflows parsers' stacks); then pictures-only problems are cut out
-    // (with a warning each), and the guard checks what is left.
-    super::guard::check_xml(text, path)?;
-    let (text, warnings) = super::sanitize::clean(text, path)?;
-    super::guard::check(&text, path)?;
-    let robot = parse(&text, path)?;
+    // overflows parsers' stacks); then pictures-only problems are marked to
+    // be cut out (with a warning each), and the guard checks what is left:
+    // all on one scan of the text.
+    let scan = super::guard::scan_xml(text, path)?;
+    let super::sanitize::Cuts { cut, warnings } = super::sanitize::cuts(&scan.elements, path)?;
+    super::guard::validate_scan(&scan.elements, &cut, path)?;
+    let robot = super::minify::parse(text, &scan, &cut, path)?;
     if robot.links.is_empty() {
         return Err(UrdfError::NoLinks { path: p() });
     }
@@ -450,29 +451,6 @@ fn mesh_scale(scale: Option<[f64; 3]>, link: &str, path: &Path) -> Result<Vector
     Ok(Vector3::from(s))
 }
 
-/// urdf-rs's parse, with any panic inside it contained.
-fn parse(text: &str, path: &Path) -> Result<urdf_rs::Robot, UrdfError> {
-    let p = || path.to_path_buf();
-    // Parse from a string we read ourselves: urdf-rs's file helpers expand
-    // `package://` through ROS tools, which must never run from here.
-    // The guard rejects every construct known to panic the parser; this
-    // contains any that fuzzing has not found yet, as an input error.
-    let parsed = std::panic::catch_unwind(|| urdf_rs::read_from_string(text)).map_err(|_| {
-        UrdfError::Parse {
-            path: p(),
-            message: "the XML parser (urdf-rs) failed internally on this file".into(),
-        }
-    })?;
-    parsed.map_err(|e| UrdfError::Parse {
-        path: p(),
-        message: e
-            .to_string()
-            .split_whitespace()
-            .collect::<Vec<_>>()
-            .join(" "),
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -481,7 +459,8 @@ mod tests {
     fn a_parser_panic_is_an_input_error() {
         // Past the guard (which rejects it first), this panics RustyXML.
         let text = r#"<robot name="r" xmlns:xmlns="a"><link name="a"/></robot>"#;
-        let e = parse(text, Path::new("t.urdf")).expect_err("cannot parse");
+        let e =
+            super::super::minify::parse_text(text, Path::new("t.urdf")).expect_err("cannot parse");
         assert!(e.to_string().starts_with("t.urdf: malformed URDF"), "{e}");
     }
 }

@@ -7,6 +7,7 @@
 
 mod guard;
 mod load;
+mod minify;
 mod sanitize;
 
 pub use guard::MAX_DEPTH;

@@ -9,60 +9,71 @@ use std::borrow::Cow;
 use std::ops::Range;
 use std::path::Path;
 
-use roxmltree::{Document, Node, ParsingOptions};
-
+use super::guard::{Element, children};
 use crate::error::UrdfError;
 
 const GEOMETRIES: [&str; 5] = ["box", "cylinder", "sphere", "mesh", "capsule"];
 
-/// The text urdf-rs should read, and the warnings for what was cut.
-pub(super) fn clean<'t>(
-    text: &'t str,
-    path: &Path,
-) -> Result<(Cow<'t, str>, Vec<String>), UrdfError> {
-    let options = ParsingOptions {
-        allow_dtd: true,
-        ..ParsingOptions::default()
-    };
-    // Malformed XML is urdf-rs's to report, as before.
-    let Ok(doc) = Document::parse_with_options(text, options) else {
-        return Ok((Cow::Borrowed(text), Vec::new()));
-    };
-    let mut cut = Vec::new();
+/// What to cut from a scanned file: a flag per element (set for everything
+/// inside a cut element too), and the warnings, one per cut.
+pub(super) struct Cuts {
+    pub(super) cut: Vec<bool>,
+    pub(super) warnings: Vec<String>,
+}
+
+/// Decides the cuts on the guard's scan, so the file is not parsed again
+/// for them.
+pub(super) fn cuts(elements: &[Element], path: &Path) -> Result<Cuts, UrdfError> {
+    let none = vec![false; elements.len()];
+    let kids = children(elements, &none);
+    let mut cut = none;
     let mut warnings = Vec::new();
     let mut warn = |what: String| warnings.push(format!("{}: {what}", path.display()));
-    let robot = doc.root_element();
-    for material in elements(robot, "material") {
+    let named = |of: usize, name: &'static str| {
+        kids[of]
+            .iter()
+            .copied()
+            .filter(move |&c| local_name(&elements[c]) == name)
+    };
+    let textures_without_file = |material: usize| {
+        named(material, "texture").filter(|&t| elements[t].attr("filename").is_none())
+    };
+    let shape = |element: usize| {
+        let geometry = named(element, "geometry").next()?;
+        kids[geometry].first().copied()
+    };
+    let robot = 0;
+    for material in named(robot, "material") {
         for texture in textures_without_file(material) {
             warn(format!(
                 "material '{}': <texture> has no filename; ignored",
-                material.attribute("name").unwrap_or("")
+                elements[material].attr("name").unwrap_or("")
             ));
-            cut.push(texture.range());
+            cut[texture] = true;
         }
     }
-    for link in elements(robot, "link") {
-        let name = link.attribute("name").unwrap_or("");
-        for visual in elements(link, "visual") {
-            if let Some(problem) = visual_problem(visual) {
+    for link in named(robot, "link") {
+        let name = elements[link].attr("name").unwrap_or("");
+        for visual in named(link, "visual") {
+            if let Some(problem) = visual_problem(shape(visual).map(|s| &elements[s])) {
                 warn(format!(
                     "link '{name}': {problem}; the visual is ignored (visuals do not affect planning)"
                 ));
-                cut.push(visual.range());
+                cut[visual] = true;
                 continue;
             }
-            for material in elements(visual, "material") {
+            for material in named(visual, "material") {
                 for texture in textures_without_file(material) {
                     warn(format!(
                         "link '{name}': visual material's <texture> has no filename; ignored"
                     ));
-                    cut.push(texture.range());
+                    cut[texture] = true;
                 }
             }
         }
-        for collision in elements(link, "collision") {
+        for collision in named(link, "collision") {
             if let Some(kind) = shape(collision)
-                .map(|s| s.tag_name().name())
+                .map(|s| local_name(&elements[s]))
                 .filter(|k| !GEOMETRIES.contains(k))
             {
                 return Err(UrdfError::UnsupportedGeometry {
@@ -73,45 +84,43 @@ pub(super) fn clean<'t>(
             }
         }
     }
-    if cut.is_empty() {
-        return Ok((Cow::Borrowed(text), warnings));
+    // Parents come before their children in document order.
+    for i in 0..elements.len() {
+        if let Some(p) = elements[i].parent
+            && cut[p]
+        {
+            cut[i] = true;
+        }
     }
-    Ok((Cow::Owned(without(text, cut)), warnings))
+    Ok(Cuts { cut, warnings })
 }
 
-fn visual_problem(visual: Node) -> Option<String> {
-    let Some(shape) = shape(visual) else {
+/// An element's name without its namespace prefix, as XML readers match
+/// names.
+fn local_name(e: &Element) -> &str {
+    e.name.rsplit(':').next().unwrap_or(&e.name)
+}
+
+fn visual_problem(shape: Option<&Element>) -> Option<String> {
+    let Some(shape) = shape else {
         return Some("<visual> has no geometry".into());
     };
-    let kind = shape.tag_name().name();
+    let kind = local_name(shape);
     if !GEOMETRIES.contains(&kind) {
         return Some(format!("visual geometry <{kind}> is unsupported"));
     }
-    if kind == "mesh" && shape.attribute("filename").is_none() {
+    if kind == "mesh" && shape.attr("filename").is_none() {
         return Some("visual <mesh> has no filename".into());
     }
     None
 }
 
-/// The first element inside `<geometry>`.
-fn shape<'a, 'i>(element: Node<'a, 'i>) -> Option<Node<'a, 'i>> {
-    elements(element, "geometry")
-        .next()?
-        .children()
-        .find(Node::is_element)
-}
-
-fn textures_without_file<'a, 'i>(material: Node<'a, 'i>) -> impl Iterator<Item = Node<'a, 'i>> {
-    elements(material, "texture").filter(|t| t.attribute("filename").is_none())
-}
-
-fn elements<'a, 'i>(node: Node<'a, 'i>, name: &'static str) -> impl Iterator<Item = Node<'a, 'i>> {
-    node.children().filter(move |n| n.has_tag_name(name))
-}
-
 /// `text` without the byte ranges `cut` (a range inside another is
 /// covered by it).
-fn without(text: &str, mut cut: Vec<Range<usize>>) -> String {
+pub(super) fn without<'t>(text: &'t str, mut cut: Vec<Range<usize>>) -> Cow<'t, str> {
+    if cut.is_empty() {
+        return Cow::Borrowed(text);
+    }
     cut.sort_by_key(|r| r.start);
     let mut out = String::with_capacity(text.len());
     let mut at = 0;
@@ -123,12 +132,23 @@ fn without(text: &str, mut cut: Vec<Range<usize>>) -> String {
         at = r.end;
     }
     out.push_str(&text[at..]);
-    out
+    Cow::Owned(out)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The text without what is cut, and the warnings.
+    fn clean<'t>(text: &'t str, path: &Path) -> Result<(Cow<'t, str>, Vec<String>), UrdfError> {
+        let scan = super::super::guard::scan_xml(text, path)?;
+        let Cuts { cut, warnings } = cuts(&scan.elements, path)?;
+        let ranges = (0..cut.len())
+            .filter(|&i| cut[i] && scan.elements[i].parent.is_none_or(|p| !cut[p]))
+            .map(|i| scan.elements[i].range.clone())
+            .collect();
+        Ok((without(text, ranges), warnings))
+    }
 
     const URDF: &str = r#"<robot name="r">
   <material name="skin"><texture/></material>
