@@ -247,6 +247,34 @@ fn bench_runs_the_planner_and_goal_it_is_given() {
         csv.iter().all(|r| r[1] == "rrt" && r[2].contains("pose")),
         "{text}"
     );
+    // What a user waits for beyond the search: loading and writing, in the
+    // table and (last, by name) in the CSV.
+    assert!(
+        text.contains("load ms") && text.contains("whole ms"),
+        "{text}"
+    );
+    let header: Vec<&str> = text
+        .lines()
+        .find(|l| l.starts_with("problem,planner,"))
+        .expect("csv header")
+        .split(',')
+        .collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).expect(name);
+    let (total, load, write, whole) = (
+        column("total_s"),
+        column("load_s"),
+        column("write_s"),
+        column("whole_s"),
+    );
+    for r in &csv {
+        // Counted from the end: the quoted goal holds commas.
+        let v = |i: usize| -> f64 { r[r.len() - (header.len() - i)].parse().expect("a number") };
+        assert!(v(load) > 0.0 && v(write) >= 0.0, "{r:?}");
+        assert!(
+            (v(whole) - (v(load) + v(total) + v(write))).abs() < 1e-9,
+            "{r:?}"
+        );
+    }
     assert!(!text.contains("extracted"), "{text}");
     bin()
         .args(["bench", "--robot", ROBOT, "--world", WORLD, "--runs", "0"])

@@ -33,6 +33,15 @@ pub enum Command {
     /// Print whether the robot at a base pose collides, and its distance.
     Check(CheckArgs),
     /// Run many seeded plans per planner and goal; print a table and CSV.
+    ///
+    /// Table columns (medians over the runs): plan ms is the search, total
+    /// ms the run after loading (search, post-processing, certification,
+    /// resampling), post ms the part after the search, load ms reading the
+    /// problem file and models and setting the problem up, and whole ms
+    /// what one `rrt-planner --problem FILE --path FILE.csv` waits for short
+    /// of starting the process: load + total + writing the path CSV. The
+    /// CSV has each run's planning_s, post_s and total_s, and (last)
+    /// load_s, write_s and whole_s.
     Bench(Box<BenchArgs>),
     /// Certify a path file (x,y,z,qx,qy,qz,qw rows) as the planner certifies its edges.
     Verify(Box<VerifyArgs>),

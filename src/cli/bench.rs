@@ -1,7 +1,10 @@
 //! `bench`: seeded runs per planner and goal through the same library
 //! pipeline as planning (run N is exactly the plan `--seed N` gives), as a
-//! table and as CSV.
+//! table and as CSV. Besides the search and post-processing it times what
+//! else a user of `rrt-planner --problem` waits for: loading the problem
+//! and models, and writing the path CSV.
 
+use std::io::Write;
 use std::path::Path;
 use std::time::Instant;
 
@@ -23,6 +26,11 @@ struct Run {
     planning_s: f64,
     post_s: f64,
     total_s: f64,
+    /// Reading the problem file and models, and setting the problem up:
+    /// once per problem and row, the same for each of the row's runs.
+    load_s: f64,
+    /// Writing the final path as CSV (0 when there was none to write).
+    write_s: f64,
     queries: u64,
     length_m: f64,
     rotation_rad: f64,
@@ -61,6 +69,7 @@ pub fn run(a: &BenchArgs) -> Result<(), CliError> {
     let mut runs = Vec::new();
     let mut rows = Vec::new();
     for file in files {
+        let loading = Instant::now();
         let inputs = setup::inputs(&a.robot, &a.world, &a.joints, &a.package_paths, file)?;
         let models = setup::load(
             &inputs.robot,
@@ -68,28 +77,32 @@ pub fn run(a: &BenchArgs) -> Result<(), CliError> {
             &inputs.joints,
             &inputs.package_paths,
         )?;
+        let load_s = loading.elapsed().as_secs_f64();
         let name = inputs
             .file
             .as_ref()
             .map(|f| f.name.clone())
             .unwrap_or_else(|| inputs.world.display().to_string());
-        bench_problem(
-            a,
-            &models,
-            inputs.file.as_ref(),
-            &name,
-            &mut runs,
-            &mut rows,
-        )?;
+        let problem = Problem {
+            models: &models,
+            file: inputs.file.as_ref(),
+            name: &name,
+            load_s,
+        };
+        bench_problem(a, &problem, &mut runs, &mut rows)?;
     }
-    print_table(&runs, &rows);
-    println!(
-        "({} runs in {:.1} s)",
+    // New columns go at the end, so scripts reading the older ones by
+    // position keep working.
+    let csv = to_csv(&runs);
+    let text = format!(
+        "{}({} runs in {:.1} s)\n\n{csv}\n",
+        table(&runs, &rows),
         runs.len(),
         started.elapsed().as_secs_f64()
     );
-    let csv = to_csv(&runs);
-    println!("\n{csv}");
+    // A closed pipe (`| head`) ends the output, not the run: the CSV file
+    // is still written.
+    let _ = std::io::stdout().write_all(text.as_bytes());
     if let Some(f) = &a.csv {
         super::plan::write_atomic("--csv", f, |out| out.write_all(csv.as_bytes()))?;
     }
@@ -99,14 +112,22 @@ pub fn run(a: &BenchArgs) -> Result<(), CliError> {
 /// Table rows: (problem, goal, planner).
 type Row = (String, String, String);
 
+/// One problem of the bench, loaded.
+struct Problem<'a> {
+    models: &'a rrt_planner::setup::Models,
+    file: Option<&'a ProblemFile>,
+    name: &'a str,
+    /// Seconds reading the problem file and loading the models.
+    load_s: f64,
+}
+
 fn bench_problem(
     a: &BenchArgs,
-    models: &rrt_planner::setup::Models,
-    file: Option<&ProblemFile>,
-    problem: &str,
+    pb: &Problem<'_>,
     runs: &mut Vec<Run>,
     rows: &mut Vec<Row>,
 ) -> Result<(), CliError> {
+    let (models, file, problem) = (pb.models, pb.file, pb.name);
     let mut planners: Vec<String> = a.search.planner.iter().cloned().collect();
     planners.extend(a.planners.iter().cloned());
     if planners.is_empty()
@@ -140,17 +161,37 @@ fn bench_problem(
                 options.planner_params.remove("goal-bias");
             }
             let goal = goal_name(&options.goal);
+            let setting_up = Instant::now();
             let s = Setup::new(models, options).map_err(CliError::from_setup)?;
+            let load_s = pb.load_s + setting_up.elapsed().as_secs_f64();
             rows.push((problem.to_string(), goal.clone(), planner.clone()));
             for seed in 1..=a.runs {
                 let sol = s
                     .solve(seed, &mut |_, _| {})
                     .map_err(CliError::from_setup)?;
-                runs.push(record(&s, &sol, problem, planner, goal.clone()));
+                let mut run = record(&s, &sol, problem, planner, goal.clone());
+                run.load_s = load_s;
+                run.write_s = write_seconds(&s, &sol)?;
+                runs.push(run);
             }
         }
     }
     Ok(())
+}
+
+/// Seconds writing the path CSV a plan with `--path` writes (to an
+/// anonymous temporary file: the same formatting and system calls).
+fn write_seconds(s: &Setup<'_>, sol: &Solution) -> Result<f64, CliError> {
+    if !sol.verified {
+        return Ok(0.0);
+    }
+    let started = Instant::now();
+    let err = |e: std::io::Error| CliError::Output(format!("timing the path CSV: {e}"));
+    let file = tempfile::tempfile().map_err(err)?;
+    let mut out = std::io::BufWriter::new(file);
+    path::write_csv(&mut out, &s.problem().space, &sol.dense).map_err(err)?;
+    out.flush().map_err(err)?;
+    Ok(started.elapsed().as_secs_f64())
 }
 
 fn record(s: &Setup<'_>, sol: &Solution, problem: &str, planner: &str, goal: String) -> Run {
@@ -168,6 +209,8 @@ fn record(s: &Setup<'_>, sol: &Solution, problem: &str, planner: &str, goal: Str
         planning_s: sol.planning_seconds,
         post_s: sol.post_seconds,
         total_s: sol.total_seconds,
+        load_s: 0.0,
+        write_s: 0.0,
         queries: sol.stats().queries.total() + sol.post_queries.total(),
         length_m: q.map_or(f64::NAN, |l| l.centre_m),
         rotation_rad: q.map_or(f64::NAN, |l| l.rotation_rad),
@@ -189,9 +232,9 @@ fn sorted(v: impl Iterator<Item = f64>) -> Vec<f64> {
     v
 }
 
-fn print_table(runs: &[Run], rows: &[Row]) {
-    println!(
-        "{:<16} {:<12} {:<40} {:>7} {:>8} {:>10} {:>9} {:>10} {:>9} {:>12} {:>9} {:>8} {:>8}",
+fn table(runs: &[Run], rows: &[Row]) -> String {
+    let mut out = format!(
+        "{:<16} {:<12} {:<40} {:>7} {:>8} {:>10} {:>9} {:>10} {:>9} {:>9} {:>9} {:>12} {:>9} {:>8} {:>8}\n",
         "problem",
         "planner",
         "goal",
@@ -201,6 +244,8 @@ fn print_table(runs: &[Run], rows: &[Row]) {
         "p90 ms",
         "total ms",
         "post ms",
+        "load ms",
+        "whole ms",
         "queries/run",
         "length m",
         "turn rad",
@@ -216,13 +261,15 @@ fn print_table(runs: &[Run], rows: &[Row]) {
             let plan = sorted(rs.iter().map(|r| r.planning_s * 1e3));
             let total = sorted(rs.iter().map(|r| r.total_s * 1e3));
             let post = sorted(rs.iter().map(|r| r.post_s * 1e3));
+            let load = sorted(rs.iter().map(|r| r.load_s * 1e3));
+            let whole = sorted(rs.iter().map(|r| r.whole_s() * 1e3));
             let queries = sorted(rs.iter().map(|r| r.queries as f64));
             let solved: Vec<&&Run> = rs.iter().filter(|r| r.solved).collect();
             let length = sorted(solved.iter().map(|r| r.length_m));
             let turn = sorted(solved.iter().map(|r| r.rotation_rad));
             let max_turn = sorted(solved.iter().map(|r| r.max_rotation_rad));
-            println!(
-                "{:<16} {:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>12.0} {:>9.3} {:>8.3} {:>8.3}",
+            out += &format!(
+                "{:<16} {:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>9.1} {:>9.1} {:>12.0} {:>9.3} {:>8.3} {:>8.3}\n",
                 problem,
                 p,
                 goal,
@@ -233,6 +280,8 @@ fn print_table(runs: &[Run], rows: &[Row]) {
                 quantile(&plan, 0.9),
                 quantile(&total, 0.5),
                 quantile(&post, 0.5),
+                quantile(&load, 0.5),
+                quantile(&whole, 0.5),
                 quantile(&queries, 0.5),
                 quantile(&length, 0.5),
                 quantile(&turn, 0.5),
@@ -240,15 +289,24 @@ fn print_table(runs: &[Run], rows: &[Row]) {
             );
         }
     }
+    out
+}
+
+impl Run {
+    /// What one `rrt-planner --problem ... --path FILE.csv` run waits for,
+    /// less starting the process: loading, search, post-processing, writing.
+    fn whole_s(&self) -> f64 {
+        self.load_s + self.total_s + self.write_s
+    }
 }
 
 fn to_csv(runs: &[Run]) -> String {
     let mut s = String::from(
-        "problem,planner,goal,seed,solved,verified,planning_s,post_s,total_s,queries,length_m,rotation_rad,max_rotation_rad\n",
+        "problem,planner,goal,seed,solved,verified,planning_s,post_s,total_s,queries,length_m,rotation_rad,max_rotation_rad,load_s,write_s,whole_s\n",
     );
     for r in runs {
         s += &format!(
-            "\"{}\",{},\"{}\",{},{},{},{},{},{},{},{},{},{}\n",
+            "\"{}\",{},\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             r.problem,
             r.planner,
             r.goal,
@@ -261,7 +319,10 @@ fn to_csv(runs: &[Run]) -> String {
             r.queries,
             r.length_m,
             r.rotation_rad,
-            r.max_rotation_rad
+            r.max_rotation_rad,
+            r.load_s,
+            r.write_s,
+            r.whole_s()
         );
     }
     s
