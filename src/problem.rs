@@ -117,7 +117,17 @@ pub enum ProblemError {
         /// The centre's world z, in metres.
         z: f64,
     },
-    /// A bounds minimum is not below its maximum (or is NaN).
+    /// A bounds value is NaN or infinite: no box, empty or not.
+    #[error("the bounds' {which} {axis} is {}, not a finite number", crate::geometry::show(*.value))]
+    NonFiniteBounds {
+        /// `"minimum"` or `"maximum"`.
+        which: &'static str,
+        /// The axis, `'x'`, `'y'` or `'z'`.
+        axis: char,
+        /// The value given.
+        value: f64,
+    },
+    /// A bounds minimum is not below its maximum.
     #[error("the bounds' minimum {axis} {min} is not below its maximum {max}")]
     EmptyBounds {
         /// The axis, `'x'`, `'y'` or `'z'`.
@@ -210,6 +220,11 @@ impl Problem {
             }
         };
         for (i, axis) in ['x', 'y', 'z'].into_iter().enumerate() {
+            for (which, value) in [("minimum", bounds.0[i]), ("maximum", bounds.1[i])] {
+                if !value.is_finite() {
+                    return Err(ProblemError::NonFiniteBounds { which, axis, value });
+                }
+            }
             if bounds.0[i].partial_cmp(&bounds.1[i]) != Some(std::cmp::Ordering::Less) {
                 return Err(ProblemError::EmptyBounds {
                     axis,

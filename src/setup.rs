@@ -222,6 +222,12 @@ pub const DEFAULT_TIME_LIMIT: f64 = 10.0;
 pub const MAX_TIME_LIMIT: f64 = 3.2e7;
 /// Resampled paths longer than this many rows are refused.
 pub const MAX_PATH_ROWS: usize = 10_000_000;
+/// Shortest planner range accepted, as a fraction of the search space's
+/// extent: a shorter step would need more than ten million steps to cross
+/// the space, and steps far shorter than that round to no move at all (the
+/// trees fill with copies of their roots until the time limit). The tiny
+/// ranges tests use on purpose (10 µm in a room) stay above it.
+pub const MIN_RANGE_PER_EXTENT: f64 = 1e-7;
 /// Default path resolution, as a fraction of the part's radius (1 mm for
 /// the SM-465 mainshaft).
 pub const PATH_RESOLUTION_PER_RADIUS: f64 = 2.6e-3;
@@ -256,6 +262,16 @@ pub enum SetupError {
     /// limit.
     #[error("the optimisation budget {} s must be positive and within the time limit", show(*.0))]
     Optimize(f64),
+    /// The planner's range is below [`MIN_RANGE_PER_EXTENT`] of the search
+    /// space's extent.
+    #[error("the range {} is below a ten-millionth of the search space's extent (at least {}): steps that short cannot cross it", show(*.range), show(*.min))]
+    RangeTooShort {
+        /// The range given (state-space distance: metres, with rotations
+        /// as the part's radius times the angle).
+        range: f64,
+        /// The shortest accepted for this problem.
+        min: f64,
+    },
     /// The clearance target (metres) is not positive and finite.
     #[error("the clearance target {} m must be positive and finite", show(*.0))]
     Clearance(f64),
@@ -380,6 +396,14 @@ impl<'m> Setup<'m> {
         planner::create(&options.planner, &options.planner_params)?;
         let problem = Problem::new(&models.world, &models.part, &spec)?;
         let extent = problem.space.extent();
+        if let Some(&range) = options.planner_params.get("range")
+            && range < extent * MIN_RANGE_PER_EXTENT
+        {
+            return Err(SetupError::RangeTooShort {
+                range,
+                min: extent * MIN_RANGE_PER_EXTENT,
+            });
+        }
         let default_floor = crate::validity::FLOOR_PER_RADIUS * scale;
         let (planning, certifier): (Arc<dyn MotionValidator>, Arc<dyn MotionValidator>) =
             match options.edges {

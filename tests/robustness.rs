@@ -414,3 +414,87 @@ fn absurdly_fine_resolutions_are_flag_errors() {
     ]);
     assert_names(&text, &["--path-resolution", "1e-300", "rows"]);
 }
+
+/// A range far below the space's extent once filled the trees with copies
+/// of their roots until the time limit.
+#[test]
+fn a_range_too_short_to_move_is_refused_naming_the_flag() {
+    let text = input_error(&["--robot", ROBOT, "--world", WORLD, "--range", "5e-324"]);
+    assert_names(&text, &["--range", "5e-324", "extent"]);
+}
+
+/// NaN bounds (possible through the library) once read "not below its
+/// maximum".
+#[test]
+fn non_finite_bounds_are_reported_as_such() {
+    use nalgebra::Vector3;
+    use rrt_planner::problem::ProblemError;
+    use rrt_planner::setup::{Models, Options, Setup, SetupError};
+
+    let models = Models::load(Path::new(ROBOT), Path::new(WORLD), &[]).expect("loads");
+    for (lo, hi) in [
+        (Vector3::new(f64::NAN, -1.0, -1.0), Vector3::repeat(1.0)),
+        (Vector3::repeat(-1.0), Vector3::new(1.0, f64::INFINITY, 1.0)),
+    ] {
+        let options = Options {
+            bounds: Some((lo, hi)),
+            ..Options::default()
+        };
+        match Setup::new(&models, options) {
+            Err(e @ SetupError::Problem(ProblemError::NonFiniteBounds { .. })) => {
+                assert!(e.to_string().contains("not a finite number"), "{e}");
+            }
+            Err(e) => panic!("expected NonFiniteBounds, got: {e}"),
+            Ok(_) => panic!("accepted bounds {lo:?} to {hi:?}"),
+        }
+    }
+}
+
+/// Runs the binary with its stdout a pipe already closed (as `| head -1`
+/// leaves it); returns the exit code after checking it did not panic.
+fn with_closed_stdout(args: &[&str]) -> Option<i32> {
+    let (reader, writer) = std::io::pipe().expect("pipe");
+    drop(reader);
+    let out = std::process::Command::new(assert_cmd::cargo::cargo_bin("rrt-planner"))
+        .args(args)
+        .stdout(writer)
+        .stderr(std::process::Stdio::piped())
+        .output()
+        .expect("runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    assert_ne!(out.status.code(), Some(101), "{args:?}: {stderr}");
+    out.status.code()
+}
+
+#[test]
+fn a_closed_stdout_ends_output_without_a_panic() {
+    assert_eq!(with_closed_stdout(&["--help"]), Some(0));
+    assert_eq!(with_closed_stdout(&["--version"]), Some(0));
+    let no_time = [
+        "--robot",
+        ROBOT,
+        "--world",
+        WORLD,
+        "--time-limit",
+        "0.000001",
+    ];
+    // Not solved in a microsecond: exit 1, after the summary is printed.
+    assert_eq!(with_closed_stdout(&no_time), Some(1));
+    assert_eq!(
+        with_closed_stdout(&[&no_time[..], &["--json"]].concat()),
+        Some(1)
+    );
+    let bench = [
+        "bench",
+        "--problem",
+        "problems/blind-peg.toml",
+        "--runs",
+        "1",
+    ];
+    assert_eq!(with_closed_stdout(&bench), Some(0));
+    assert_eq!(
+        with_closed_stdout(&["check", "--robot", ROBOT, "--world", WORLD]),
+        Some(0)
+    );
+}

@@ -63,6 +63,6 @@ pub fn check(a: &CheckArgs) -> Result<(), CliError> {
 /// What the loader left out goes to stderr, so stdout stays pure JSON.
 fn print_warnings(tree: &RigidBodyTree) {
     for w in tree.warnings() {
-        eprintln!("warning: {w}");
+        say!("warning: {w}");
     }
 }

@@ -3,6 +3,15 @@
 //! codes, in one place ([`CliError::code`]): 0 done, 1 no path or not
 //! verified (or not valid), 2 bad input, 3 an output could not be written.
 
+/// `eprintln!` that does not panic when stderr is a closed pipe: the
+/// message is lost, but the exit code still tells.
+macro_rules! say {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stderr(), $($arg)*);
+    }};
+}
+
 mod args;
 mod bench;
 mod inspect;
@@ -59,13 +68,15 @@ pub fn main() -> ExitCode {
         Err(e) => {
             use clap::error::ErrorKind;
             if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
-                print!("{e}");
+                // `--help | head -1` closes the pipe early: not an error.
+                use std::io::Write as _;
+                let _ = write!(std::io::stdout(), "{e}");
                 return ExitCode::SUCCESS;
             }
             // clap's first line names the flag and the problem; the usage
             // lines after it are noise for a one-line report.
             let text = e.to_string();
-            eprintln!("{}", text.lines().next().unwrap_or("invalid arguments"));
+            say!("{}", text.lines().next().unwrap_or("invalid arguments"));
             return ExitCode::from(2);
         }
     };
@@ -80,8 +91,8 @@ pub fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             match &e {
-                CliError::Failed(msg) => eprintln!("{msg}"),
-                CliError::Input(msg) | CliError::Output(msg) => eprintln!("error: {msg}"),
+                CliError::Failed(msg) => say!("{msg}"),
+                CliError::Input(msg) | CliError::Output(msg) => say!("error: {msg}"),
             }
             ExitCode::from(e.code())
         }

@@ -193,7 +193,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         .iter()
         .chain(models.world.tree().warnings())
     {
-        eprintln!("warning: {w}");
+        say!("warning: {w}");
     }
     for (flag, file) in [
         ("--path", &a.path),
@@ -266,7 +266,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     if let Some(r) = a.search.range
         && r > problem.space.extent()
     {
-        eprintln!(
+        say!(
             "warning: --range {r} is beyond the space's extent ({:.4} m): steps are at most the extent",
             problem.space.extent()
         );

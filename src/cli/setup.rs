@@ -217,7 +217,10 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
             P::StartInCollision(_) | P::StartIsGoal => "--start",
             P::OutOfBounds { which: "start", .. } => "--start",
             P::GoalInCollision(_) | P::OutOfBounds { .. } | P::GoalOnLockedAxis(_) => "--goal",
-            P::EmptyBounds { .. } | P::NoGoalStates(_) | P::Space(_) => "--bounds",
+            P::EmptyBounds { .. }
+            | P::NonFiniteBounds { .. }
+            | P::NoGoalStates(_)
+            | P::Space(_) => "--bounds",
             P::NoDof => "--dof",
             P::BadTolerance => "--goal-margin/--goal-tolerance",
         },
@@ -237,5 +240,6 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
         SetupError::PathResolution(_) => "--path-resolution",
         SetupError::Optimize(_) => "--optimize",
         SetupError::Clearance(_) => "--clearance",
+        SetupError::RangeTooShort { .. } => "--range",
     })
 }

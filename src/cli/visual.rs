@@ -53,7 +53,7 @@ pub fn scene(models: &Models, q: &[f64]) -> Result<Scene, CliError> {
     )
     .map_err(|e| CliError::Input(e.to_string()))?;
     for w in warnings {
-        eprintln!("warning: {w}");
+        say!("warning: {w}");
     }
     Ok(scene)
 }

@@ -229,8 +229,9 @@ impl Tree {
     }
 
     /// The id of the node nearest to `q` in the state-space metric, and its
-    /// distance (`(0, inf)` for an empty tree).
-    pub fn nearest(&self, problem: &Problem, q: &State) -> (usize, f64) {
+    /// distance; `None` for an empty tree (or a query no node is a finite
+    /// distance from).
+    pub fn nearest(&self, problem: &Problem, q: &State) -> Option<(usize, f64)> {
         self.index.nearest(&problem.space, &self.states, q)
     }
 

@@ -70,8 +70,10 @@ impl NearestIndex {
         self.len() == 0
     }
 
-    /// The id and distance of the state nearest to `q`.
-    pub fn nearest(&self, space: &StateSpace, states: &[State], q: &State) -> (usize, f64) {
+    /// The id and distance of the state nearest to `q`; `None` when the
+    /// index is empty (or no distance to `q` is finite), so that no caller
+    /// can mistake "nothing" for node 0.
+    pub fn nearest(&self, space: &StateSpace, states: &[State], q: &State) -> Option<(usize, f64)> {
         self.nearest_counted(space, states, q).0
     }
 
@@ -81,8 +83,8 @@ impl NearestIndex {
         space: &StateSpace,
         states: &[State],
         q: &State,
-    ) -> ((usize, f64), usize) {
-        let mut best = (0, f64::INFINITY);
+    ) -> (Option<(usize, f64)>, usize) {
+        let mut best = (usize::MAX, f64::INFINITY);
         let mut visits = self.loose.len();
         for &id in &self.loose {
             if let Some(d) = distance_below(space, &states[id as usize], q, best.1) {
@@ -116,7 +118,7 @@ impl NearestIndex {
                 stack.push((near.0, near.1, lb));
             }
         }
-        (best, visits)
+        ((best.0 != usize::MAX).then_some(best), visits)
     }
 }
 
@@ -201,7 +203,7 @@ mod tests {
         }
         for _ in 0..300 {
             let q = space.sample(&mut rng);
-            let (id, d) = index.nearest(&space, &states, &q);
+            let (id, d) = index.nearest(&space, &states, &q).expect("not empty");
             let brute = states
                 .iter()
                 .map(|s| space.distance(s, &q))
@@ -258,7 +260,8 @@ mod tests {
                 k as f64 * 1.1e-3 - 0.01,
                 if k % 2 == 0 { 0.0 } else { 1e-3 },
             );
-            let ((id, d), visits) = index.nearest_counted(&space, &states, &q);
+            let (found, visits) = index.nearest_counted(&space, &states, &q);
+            let (id, d) = found.expect("not empty");
             let brute = states
                 .iter()
                 .map(|s| space.distance(s, &q))
@@ -281,10 +284,23 @@ mod tests {
             states.push(at(0.25, 0.25));
             index.insert(&states);
         }
-        let ((_, d), visits) = index.nearest_counted(&space, &states, &at(0.25, 0.25));
-        assert_eq!(d, 0.0);
+        let (found, visits) = index.nearest_counted(&space, &states, &at(0.25, 0.25));
+        assert_eq!(found.map(|f| f.1), Some(0.0));
         assert!(visits <= BUCKET + 16, "visited {visits}");
-        let ((_, d), _) = index.nearest_counted(&space, &states, &at(0.5, 0.25));
+        let (found, _) = index.nearest_counted(&space, &states, &at(0.5, 0.25));
+        let d = found.expect("not empty").1;
         assert!((d - 0.25).abs() < 1e-12);
+    }
+
+    #[test]
+    fn an_empty_index_has_no_nearest_state() {
+        let space = line_space();
+        let index = NearestIndex::new();
+        assert_eq!(index.nearest(&space, &[], &at(0.25, 0.25)), None);
+        // A state left out of the index is not found either.
+        assert_eq!(
+            index.nearest(&space, &[at(0.25, 0.25)], &at(0.25, 0.25)),
+            None
+        );
     }
 }

@@ -85,7 +85,9 @@ impl Planner for Rrt {
             if ctx.record_samples {
                 samples.push(target.centre);
             }
-            let (near, _) = tree.nearest(problem, &target);
+            let Some((near, _)) = tree.nearest(problem, &target) else {
+                continue;
+            };
             if let Some((id, _)) = extend(problem, checker, &mut tree, near, &target, range)
                 && problem.is_goal(checker, &tree.states[id])
             {

@@ -96,7 +96,9 @@ impl Planner for RrtConnect {
             if ctx.record_samples {
                 samples.push(target.centre);
             }
-            let (near, _) = trees[a].nearest(problem, &target);
+            let Some((near, _)) = trees[a].nearest(problem, &target) else {
+                continue;
+            };
             if let Some((new, _)) = extend(problem, checker, &mut trees[a], near, &target, range) {
                 let q = trees[a].states[new];
                 let b = 1 - a;
@@ -135,7 +137,7 @@ fn connect(
     range: f64,
     budget: &Budget,
 ) -> Option<usize> {
-    let (mut from, _) = tree.nearest(problem, target);
+    let (mut from, _) = tree.nearest(problem, target)?;
     loop {
         // Each step is bounded, but their number is not (a tiny range in a
         // large space), so the deadline is checked here too.
