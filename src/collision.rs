@@ -6,10 +6,12 @@
 
 mod convex;
 mod mesh_shape;
+mod near;
 mod part;
 mod trimesh;
 
 use std::sync::Arc;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector};
@@ -17,6 +19,7 @@ use parry3d_f64::query::gjk::VoronoiSimplex;
 
 pub use convex::Convex;
 pub use mesh_shape::MeshShape;
+pub(crate) use near::NearLists;
 pub use part::{MeshSource, PartShape, RigidPart};
 pub use trimesh::MESH_PRUNE_SLACK;
 
@@ -61,6 +64,14 @@ pub struct QueryScratch {
     /// Per (robot shape, world shape) pair, row-major.
     warm: Vec<WarmStart>,
     simplex: Option<VoronoiSimplex>,
+    near: NearLists,
+}
+
+/// A fresh identity for an immutable model (part or world), so that
+/// scratch caches made for one are never used for another.
+pub(crate) fn next_model_id() -> u64 {
+    static NEXT: AtomicU64 = AtomicU64::new(0);
+    NEXT.fetch_add(1, Ordering::Relaxed)
 }
 
 impl QueryScratch {
@@ -178,7 +189,27 @@ pub(crate) struct ScratchParts<'a> {
     pub simplex: &'a mut VoronoiSimplex,
 }
 
+/// The scratch split for queries that go through [`NearLists`] and place
+/// shapes one at a time.
+pub(crate) struct NearParts<'a> {
+    pub aabbs: &'a [Aabb],
+    pub pairs: &'a mut Vec<u128>,
+    pub warm: &'a mut Vec<WarmStart>,
+    pub simplex: &'a mut VoronoiSimplex,
+    pub near: &'a mut NearLists,
+}
+
 impl QueryScratch {
+    pub(crate) fn near_parts(&mut self) -> NearParts<'_> {
+        NearParts {
+            aabbs: &self.aabbs,
+            pairs: &mut self.pairs,
+            warm: &mut self.warm,
+            simplex: self.simplex.get_or_insert_with(VoronoiSimplex::new),
+            near: &mut self.near,
+        }
+    }
+
     pub(crate) fn aabbs(&self) -> &[Aabb] {
         &self.aabbs
     }

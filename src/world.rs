@@ -11,8 +11,8 @@ use parry3d_f64::math::Pose;
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::collision::{
-    MeshSource, QueryScratch, RigidPart, ScratchParts, Shape, WarmStart, aabb_distance,
-    distance_split, intersects,
+    MeshSource, NearParts, QueryScratch, RigidPart, ScratchParts, Shape, WarmStart, aabb_distance,
+    distance_split, intersects, next_model_id,
 };
 use crate::error::{LoadError, ModelError};
 use crate::geometry::within_limit;
@@ -22,6 +22,13 @@ use crate::robot::RigidBodyTree;
 /// Above this many shapes the world gets a BVH; below it a flat loop with an
 /// AABB pre-filter is faster (measured on the 26-shape SM-465 case).
 pub const BVH_MIN_SHAPES: usize = 64;
+
+/// How far beyond a part shape's box its list of nearby world shapes
+/// looks, relative to the part's radius: a list outlives moves of about
+/// this much (a few edge-validation steps of a part among close
+/// obstacles), and costs one scan of the world to make. Any positive value
+/// gives the same answers.
+const NEAR_GROW_REL: f64 = 0.05;
 
 /// Can the geometry represent the part at this pose? Queries answer "in
 /// contact" (collision, zero distance) for poses that are not finite or
@@ -61,6 +68,8 @@ pub struct World {
     shapes: Vec<WorldShape>,
     aabb: Aabb,
     broad: BroadPhase,
+    /// Tells scratch caches which world filled them.
+    id: u64,
 }
 
 impl std::fmt::Debug for World {
@@ -136,6 +145,7 @@ impl World {
             shapes,
             aabb,
             broad,
+            id: next_model_id(),
         }
     }
 
@@ -166,15 +176,19 @@ impl World {
         matches!(self.broad, BroadPhase::Bvh(_))
     }
 
-    /// Calls `f` with every world shape whose box meets `aabb`, until `f`
-    /// returns true; returns whether it did.
-    #[inline]
-    fn any_candidate(&self, aabb: &Aabb, mut f: impl FnMut(usize) -> bool) -> bool {
+    /// Pushes every world shape whose box is within `reach` of `aabb`.
+    fn fill_near(&self, aabb: &Aabb, reach: f64, out: &mut Vec<u32>) {
+        let near = |j: usize| aabb_distance(aabb, &self.shapes[j].aabb) <= reach;
         match &self.broad {
-            BroadPhase::Flat => {
-                (0..self.shapes.len()).any(|j| self.shapes[j].aabb.intersects(aabb) && f(j))
-            }
-            BroadPhase::Bvh(bvh) => bvh.intersect_aabb(aabb).any(|j| f(j as usize)),
+            BroadPhase::Flat => out.extend(
+                (0..self.shapes.len())
+                    .filter(|&j| near(j))
+                    .map(|j| j as u32),
+            ),
+            BroadPhase::Bvh(bvh) => out.extend(
+                bvh.intersect_aabb(&aabb.loosened(reach))
+                    .filter(|&j| near(j as usize)),
+            ),
         }
     }
 
@@ -189,20 +203,28 @@ impl World {
         if !representable(base) {
             return true;
         }
-        part.place(base, scratch);
-        let ScratchParts {
-            poses,
+        let b = part.place_boxes(base, scratch);
+        let grow = NEAR_GROW_REL * part.radius();
+        let NearParts {
             aabbs,
             simplex,
+            near,
             ..
-        } = scratch.split();
+        } = scratch.near_parts();
+        near.keep_for(self.id, part.id(), aabbs.len());
         let shapes = part.shapes();
         (0..shapes.len()).any(|i| {
-            aabbs[i].intersects(&self.aabb)
-                && self.any_candidate(&aabbs[i], |j| {
-                    let w = &self.shapes[j];
-                    intersects(&shapes[i].shape, &poses[i], &w.shape, &w.pose, simplex)
-                })
+            let a = &aabbs[i];
+            let list = near.near(i, a, 0.0, grow, |f, r, out| self.fill_near(f, r, out));
+            // Most shapes meet no world box: place them only when one does.
+            let mut pose = None;
+            list.iter().any(|&j| {
+                let w = &self.shapes[j as usize];
+                w.aabb.intersects(a) && {
+                    let p = pose.get_or_insert_with(|| part.shape_pose(&b, i));
+                    intersects(&shapes[i].shape, p, &w.shape, &w.pose, simplex)
+                }
+            })
         })
     }
 
@@ -217,8 +239,13 @@ impl World {
         scratch: &mut QueryScratch,
     ) -> f64 {
         part.place(base, scratch);
+        self.reach_around(scratch.aabbs())
+    }
+
+    /// [`Self::place_within_reach`]'s distance, for placed boxes.
+    fn reach_around(&self, aabbs: &[Aabb]) -> f64 {
         let mut around = self.aabb;
-        for a in scratch.aabbs() {
+        for a in aabbs {
             around.merge(a);
         }
         (around.maxs - around.mins).length() * 2.0 + 1.0
@@ -238,19 +265,22 @@ impl World {
         if !representable(base) {
             return 0.0;
         }
-        let reach = self.place_within_reach(part, base, scratch);
+        let b = part.place_boxes(base, scratch);
+        let reach = self.reach_around(scratch.aabbs());
         let cap = if cap.is_finite() {
             cap.min(reach)
         } else {
             reach
         };
-        let ScratchParts {
-            poses,
+        let grow = NEAR_GROW_REL * part.radius();
+        let NearParts {
             aabbs,
             pairs,
             warm,
             simplex,
-        } = scratch.split();
+            near,
+        } = scratch.near_parts();
+        near.keep_for(self.id, part.id(), aabbs.len());
         pairs.clear();
         let n_world = self.shapes.len();
         if warm.len() != aabbs.len() * n_world {
@@ -263,23 +293,11 @@ impl World {
             ((lb.to_bits() as u128) << 64) | ((i as u128) << 32) | j as u128
         };
         for (i, a) in aabbs.iter().enumerate() {
-            match &self.broad {
-                BroadPhase::Flat => {
-                    for (j, w) in self.shapes.iter().enumerate() {
-                        let lb = aabb_distance(a, &w.aabb);
-                        if lb < cap {
-                            pairs.push(key(lb, i, j));
-                        }
-                    }
-                }
-                BroadPhase::Bvh(bvh) => {
-                    let grown = a.loosened(cap);
-                    for j in bvh.intersect_aabb(&grown) {
-                        let lb = aabb_distance(a, &self.shapes[j as usize].aabb);
-                        if lb < cap {
-                            pairs.push(key(lb, i, j as usize));
-                        }
-                    }
+            let list = near.near(i, a, cap, grow, |f, r, out| self.fill_near(f, r, out));
+            for &j in list {
+                let lb = aabb_distance(a, &self.shapes[j as usize].aabb);
+                if lb < cap {
+                    pairs.push(key(lb, i, j as usize));
                 }
             }
         }
@@ -293,7 +311,7 @@ impl World {
             let w = &self.shapes[j];
             distance_split(
                 &shapes[i].shape,
-                &poses[i],
+                &part.shape_pose(&b, i),
                 &w.shape,
                 &w.pose,
                 best,

@@ -3,7 +3,7 @@
 
 use nalgebra::Isometry3;
 use parry3d_f64::bounding_volume::Aabb;
-use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::math::{Mat3, Pose, Vector};
 use parry3d_f64::query::details::intersection_test_support_map_support_map_with_params;
 use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SupportMap};
@@ -87,6 +87,34 @@ impl Convex {
             Convex::Ball(s) => s.aabb(pose),
             Convex::Capsule(s) => s.aabb(pose),
         }
+    }
+
+    /// World box of the shape with rotation `r·m` (`r` the base's, `m` the
+    /// shape's own) and centre `centre`: [`Self::aabb`] without
+    /// quaternions. Padded by a few ulps of its coordinates, so that the
+    /// matrix and quaternion roundings (which differ) cannot leave a point
+    /// of the shape outside.
+    #[inline]
+    pub(crate) fn aabb_rotated(&self, r: &Mat3, m: &Mat3, centre: Vector) -> Aabb {
+        let mut centre = centre;
+        let half = match self {
+            Convex::Cuboid(s) => (*r * *m).abs() * s.half_extents,
+            Convex::Cylinder(s) => {
+                let a = *r * m.y_axis;
+                let side = (Vector::ONE - a * a).max(Vector::ZERO);
+                a.abs() * s.half_height
+                    + Vector::new(side.x.sqrt(), side.y.sqrt(), side.z.sqrt()) * s.radius
+            }
+            Convex::Ball(s) => Vector::splat(s.radius),
+            Convex::Capsule(s) => {
+                let rm = *r * *m;
+                centre += rm * s.center();
+                (rm * (s.segment.b - s.segment.a)).abs() * 0.5 + s.radius
+            }
+        };
+        let pad = (centre.abs().max_element() + half.max_element()) * AABB_PAD_ULPS;
+        let half = half + pad;
+        Aabb::new(centre - half, centre + half)
     }
 
     /// Upper bound of |x − c| over the placed shape: its bounding sphere
@@ -221,6 +249,10 @@ pub(crate) fn support_maps_distance<G1: SupportMap, G2: SupportMap>(
         }
     }
 }
+
+/// Relative padding of [`Convex::aabb_rotated`]: a few rotations and
+/// products, each within an ulp or so.
+const AABB_PAD_ULPS: f64 = 16.0 * f64::EPSILON;
 
 /// Below this gap (metres) a cached axis is used only when its bracket is
 /// tight.

@@ -6,9 +6,9 @@ use std::sync::Arc;
 
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
-use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::math::{Mat3, Pose, Vector};
 
-use super::{Convex, MeshShape, QueryScratch, Shape};
+use super::{Convex, MeshShape, QueryScratch, Shape, next_model_id};
 use crate::error::ModelError;
 use crate::geometry::{Geometry, within_limit};
 use crate::math::{aabb_from_parry, to_parry};
@@ -43,6 +43,12 @@ pub struct RigidPart {
     reach: Vec<f64>,
     /// Bounding box in the root-link frame.
     bounds: (Point3<f64>, Point3<f64>),
+    /// Per shape, its pose as a rotation matrix: boxes are placed by a few
+    /// matrix products, without quaternions.
+    rot: Vec<Mat3>,
+    /// Tells scratch caches which part filled them (clones share it: the
+    /// part is immutable).
+    id: u64,
 }
 
 impl RigidPart {
@@ -87,12 +93,18 @@ impl RigidPart {
             .map(|s| s.shape.reach_from(&s.pose, c))
             .collect();
         let radius = reach.iter().copied().fold(0.0_f64, f64::max);
+        let rot = shapes
+            .iter()
+            .map(|s| Mat3::from_quat(s.pose.rotation))
+            .collect();
         Ok(RigidPart {
             shapes,
             centre,
             radius,
             reach,
             bounds: (lo, hi),
+            rot,
+            id: next_model_id(),
         })
     }
 
@@ -181,14 +193,40 @@ impl RigidPart {
 
     /// Fills the scratch with world poses and boxes of every shape.
     pub(crate) fn place(&self, base: &Isometry3<f64>, scratch: &mut QueryScratch) {
-        let b = to_parry(base);
+        let b = self.place_boxes(base, scratch);
         scratch.poses.clear();
+        scratch.poses.extend(self.shapes.iter().map(|s| b * s.pose));
+    }
+
+    /// Fills the scratch with the world boxes of every shape only, and
+    /// returns the parry base pose: queries that reach few pairs place
+    /// those shapes with [`Self::shape_pose`]. The base rotation becomes a
+    /// matrix once, so that each primitive's box costs a matrix-vector
+    /// product or two (quaternion products cost several times that).
+    pub(crate) fn place_boxes(&self, base: &Isometry3<f64>, scratch: &mut QueryScratch) -> Pose {
+        let b = to_parry(base);
+        let r = Mat3::from_quat(b.rotation);
         scratch.aabbs.clear();
-        for s in &self.shapes {
-            let p = b * s.pose;
-            scratch.aabbs.push(s.shape.aabb(&p));
-            scratch.poses.push(p);
+        for (s, m) in self.shapes.iter().zip(&self.rot) {
+            let centre = r * s.pose.translation + b.translation;
+            scratch.aabbs.push(match &s.shape {
+                Shape::Convex(c) => c.aabb_rotated(&r, m, centre),
+                Shape::Mesh(mesh) => mesh.aabb(&(b * s.pose)),
+            });
         }
+        b
+    }
+
+    /// World pose of shape `i` for a parry base pose (see
+    /// [`Self::place_boxes`]).
+    #[inline]
+    pub(crate) fn shape_pose(&self, base: &Pose, i: usize) -> Pose {
+        *base * self.shapes[i].pose
+    }
+
+    /// Which part this is, for scratch caches.
+    pub(crate) fn id(&self) -> u64 {
+        self.id
     }
 }
 
