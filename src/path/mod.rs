@@ -183,24 +183,44 @@ pub(crate) fn unit(s: State) -> State {
 }
 
 /// Are all edges from `states[0]` through the rest `Free`? (Each new edge
-/// of a post-processing step goes through here.) Most candidate edges of a
-/// shortcut collide, and a collision query at a few interior states finds
-/// that far cheaper than certification, so those go first; only edges that
-/// pass them are certified.
+/// of a post-processing step goes through here.)
 fn all_free(checker: &mut Checker<'_>, states: &[State]) -> bool {
-    plausible(checker, states)
-        && states
-            .windows(2)
-            .all(|w| checker.edge_is_free(&w[0], &w[1]))
+    first_blocked(checker, states, 0).is_none()
 }
 
-/// No collision at the middle, quarter and three-quarter states of each
-/// edge (a necessary condition for `Free`, not a proof).
-fn plausible(checker: &mut Checker<'_>, states: &[State]) -> bool {
+/// The index of an edge of `states` that is not `Free` (edge `k` joins
+/// `states[k]` and `states[k + 1]`), or `None` when every edge is.
+///
+/// Most candidate edges of a shortcut collide, and a collision query at a
+/// few interior states finds that far cheaper than certification, so
+/// those go first; only edges that pass them are certified. Edge `hint`
+/// is looked at first at every stage: a caller trying a run of similar
+/// candidates passes where the last one failed, which is where the next
+/// one most likely fails too (the order decides only the cost, never the
+/// answer).
+fn first_blocked(checker: &mut Checker<'_>, states: &[State], hint: usize) -> Option<usize> {
+    let edges = states.len().saturating_sub(1);
+    if edges == 0 {
+        return None;
+    }
+    let hint = hint.min(edges - 1);
     let space = checker.space();
-    [0.5, 0.25, 0.75].iter().all(|&t| {
-        states
-            .windows(2)
-            .all(|w| checker.is_valid(&space.interpolate(&w[0], &w[1], t)))
-    })
+    // No collision at the middle, quarter and three-quarter states of an
+    // edge: a necessary condition for `Free`, not a proof.
+    let plausible = |checker: &mut Checker<'_>, k: usize, t: f64| {
+        checker.is_valid(&space.interpolate(&states[k], &states[k + 1], t))
+    };
+    const AT: [f64; 3] = [0.5, 0.25, 0.75];
+    if !AT.iter().all(|&t| plausible(checker, hint, t))
+        || !checker.edge_is_free(&states[hint], &states[hint + 1])
+    {
+        return Some(hint);
+    }
+    let rest = || (0..edges).filter(|&k| k != hint);
+    for t in AT {
+        if let Some(k) = rest().find(|&k| !plausible(checker, k, t)) {
+            return Some(k);
+        }
+    }
+    rest().find(|&k| !checker.edge_is_free(&states[k], &states[k + 1]))
 }

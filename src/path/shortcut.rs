@@ -10,7 +10,7 @@ use std::time::Instant;
 
 use rand::Rng;
 
-use super::{all_free, metric_length, unit};
+use super::{all_free, first_blocked, metric_length, unit};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 use crate::goal::Goal;
@@ -21,6 +21,13 @@ use crate::validity::Checker;
 /// its metric length to be certified: certifying costs the same whatever
 /// the gain, and the many tiny gains late in the loop add up to little.
 const MIN_GAIN_OF_PATH: f64 = 3e-3;
+/// Partial shortcuts stop after this many attempts in a row, per waypoint
+/// of the path, find nothing to keep (and at least [`MIN_STALL`]): a
+/// shortened path has few places left to improve, and random attempts
+/// there mostly repeat failures, each a certification or its start.
+const STALL_PER_WAYPOINT: usize = 4;
+/// The least run of fruitless attempts before partial shortcuts stop.
+const MIN_STALL: usize = 16;
 
 /// Which coordinates a shortcut straightens.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -106,7 +113,9 @@ fn splice(path: &[State], i: usize, middle: &[State], j: usize) -> Vec<State> {
 }
 
 /// Random whole-state, translation-only, rotation-only and (with full
-/// rotations) twist-removing shortcuts, in equal shares, `attempts` of them or until `deadline`. A candidate is
+/// rotations) twist-removing shortcuts, in equal shares: at most
+/// `attempts` of them, fewer when a run of attempts (scaled with the
+/// path's waypoints) keeps nothing, or until `deadline`. A candidate is
 /// kept when it is shorter in the metric and every new edge is `Free`.
 /// The path's ends never move.
 pub fn partial_shortcuts<R: Rng>(
@@ -120,10 +129,15 @@ pub fn partial_shortcuts<R: Rng>(
     // Twists are taken in SO(3); with locked Euler angles they could leave
     // the allowed rotations.
     let full = matches!(space.rotations(), Rotations::Full);
+    let mut fruitless = 0;
     for _ in 0..attempts {
-        if path.len() < 3 || Instant::now() >= deadline {
+        if path.len() < 3
+            || Instant::now() >= deadline
+            || fruitless >= (STALL_PER_WAYPOINT * path.len()).max(MIN_STALL)
+        {
             break;
         }
+        fruitless += 1;
         // Half the partial moves go all the way, half part of the way.
         let keep = if rng.random::<bool>() {
             0.0
@@ -151,6 +165,7 @@ pub fn partial_shortcuts<R: Rng>(
         }
         if all_free(checker, &new) {
             path = splice(&path, i, &new, j);
+            fruitless = 0;
         }
     }
     path
@@ -210,6 +225,9 @@ pub fn untwist_suffixes(
     }
     for axis in 0..3 {
         let mut i = 0;
+        // Where the last suffix failed (a path edge index): the next
+        // suffix, much like it, is checked there first.
+        let mut hint = 0usize;
         while i + 1 < path.len() {
             if Instant::now() >= deadline {
                 return path;
@@ -234,9 +252,20 @@ pub fn untwist_suffixes(
                     *e = old;
                 }
             }
-            if metric_length(space, &suffix) < metric_length(space, &path[i..]) * (1.0 - 1e-9)
-                && all_free(checker, &suffix)
-            {
+            // Once a suffix is untwisted, the later suffixes of the same axis
+            // differ from it by rounding only: the gain threshold keeps them
+            // from being certified again for nothing.
+            let gain = metric_length(space, &path[i..]) - metric_length(space, &suffix);
+            let worth = gain > 0.0 && gain >= MIN_GAIN_OF_PATH * metric_length(space, &path);
+            let blocked = if worth {
+                first_blocked(checker, &suffix, hint.saturating_sub(i))
+            } else {
+                Some(0)
+            };
+            if let (true, Some(k)) = (worth, blocked) {
+                hint = i + k;
+            }
+            if blocked.is_none() {
                 path.truncate(i);
                 path.extend(suffix);
             }
@@ -260,12 +289,23 @@ fn swing(q: UnitQuaternion<f64>, axis: usize) -> UnitQuaternion<f64> {
     }
 }
 
-/// Drops waypoints whose neighbours are joined by a `Free` edge.
+/// Drops waypoints a `Free` edge can skip: from each kept waypoint, the
+/// furthest later waypoint it joins, found by bisection.
 pub fn remove_redundant(checker: &mut Checker<'_>, path: Vec<State>) -> Vec<State> {
     remove_redundant_until(checker, path, None)
 }
 
 /// [`remove_redundant`], stopping at `deadline` if given.
+///
+/// Why bisection: a raw path has dozens of waypoints, and trying to skip
+/// them one at a time certifies ever longer edges from the same waypoint,
+/// each from scratch. The direct edge to the path's end is tried first
+/// (it often collides, found in a query or two), then bisection between
+/// the furthest waypoint known to join and the nearest known not to:
+/// about log2(n) certifications per kept waypoint. (Visibility is not
+/// monotone along the path, so this finds a furthest joinable waypoint
+/// before a blocked one, not always the furthest of all; either way every
+/// new edge is certified.)
 pub(super) fn remove_redundant_until(
     checker: &mut Checker<'_>,
     mut path: Vec<State>,
@@ -273,11 +313,20 @@ pub(super) fn remove_redundant_until(
 ) -> Vec<State> {
     let mut i = 0;
     while i + 2 < path.len() && deadline.is_none_or(|d| Instant::now() < d) {
-        if checker.edge_is_free(&path[i], &path[i + 2]) {
-            path.remove(i + 1);
-        } else {
-            i += 1;
+        let last = path.len() - 1;
+        // `ok` is joined to `i` (the next waypoint always is); `bad` is not,
+        // or lies past the end.
+        let (mut ok, mut bad) = (i + 1, last + 1);
+        while bad - ok > 1 && deadline.is_none_or(|d| Instant::now() < d) {
+            let j = if bad > last { last } else { (ok + bad) / 2 };
+            if first_blocked(checker, &[path[i], path[j]], 0).is_none() {
+                ok = j;
+            } else {
+                bad = j;
+            }
         }
+        path.drain(i + 1..ok);
+        i += 1;
     }
     path
 }
