@@ -360,3 +360,52 @@ fn clearance_step_reports_where_the_target_is_met() {
     assert!(c.waypoints_below.is_empty(), "{c:?}");
     assert!(c.after_m >= 0.001, "{c:?}");
 }
+
+/// Redundant-waypoint removal (by bisection over the waypoints) keeps a
+/// sub-list of the raw path's own waypoints with both ends, every new edge
+/// certified and densely collision-free.
+#[test]
+fn redundant_waypoint_removal_keeps_raw_waypoints_and_certification() {
+    let m = load("urdf/mainshaft.urdf", "urdf/case.urdf");
+    let spec = spec(extracted());
+    let opts = PostOptions::default();
+    for seed in [3, 4] {
+        let label = format!("sm465 redundant seed {seed}");
+        let (problem, raw, _) = plan_and_process(&m, &spec, &opts, seed);
+        let mut checker = Checker::new(
+            &m.world,
+            &m.part,
+            &problem.space,
+            EdgeMode::Certified {
+                floor: rrt_planner::validity::FLOOR_PER_RADIUS * m.scale(),
+            },
+        );
+        let kept = path::remove_redundant(&mut checker, raw.clone());
+        assert!(kept.len() <= raw.len(), "{label}");
+        assert_eq!(kept.first(), raw.first(), "{label}");
+        assert_eq!(kept.last(), raw.last(), "{label}");
+        // A sub-list, in order: every kept state is a raw waypoint after
+        // the previous one.
+        let mut at = 0;
+        for s in &kept {
+            at += raw[at..]
+                .iter()
+                .position(|r| r == s)
+                .unwrap_or_else(|| panic!("{label}: a state not in the raw path"));
+        }
+        assert!(path::validate(&mut checker, &kept), "{label}");
+        dense_check(&m.part, &m.world, &spec, &problem, &kept, &label);
+    }
+}
+
+/// Post-processing is deterministic per seed (every random choice comes
+/// from the given generator), the early stops included.
+#[test]
+fn post_processing_is_deterministic_per_seed() {
+    let m = load("urdf/mainshaft.urdf", "urdf/case.urdf");
+    let spec = spec(extracted());
+    let opts = PostOptions::default();
+    let (_, _, a) = plan_and_process(&m, &spec, &opts, 5);
+    let (_, _, b) = plan_and_process(&m, &spec, &opts, 5);
+    assert_eq!(a.path, b.path);
+}
