@@ -27,7 +27,7 @@ const MIN_GAIN_OF_PATH: f64 = 3e-3;
 /// there mostly repeat failures, each a certification or its start.
 const STALL_PER_WAYPOINT: usize = 4;
 /// The least run of fruitless attempts before partial shortcuts stop.
-const MIN_STALL: usize = 16;
+const MIN_STALL: usize = 40;
 
 /// Which coordinates a shortcut straightens.
 #[derive(Debug, Clone, Copy, PartialEq)]
