@@ -8,6 +8,7 @@ mod convex;
 mod mesh_shape;
 mod near;
 mod part;
+mod round;
 mod trimesh;
 
 use std::sync::Arc;

@@ -9,6 +9,7 @@ use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SupportMap};
 
 use super::WarmStart;
+use super::round::Known;
 use crate::geometry::Geometry;
 
 /// A convex primitive as parry holds it. `Copy`, and matched in a closed
@@ -140,6 +141,9 @@ pub fn intersects(
     simplex: &mut VoronoiSimplex,
 ) -> bool {
     let pos12 = pa.inv_mul(pb);
+    if let Some(hit) = super::round::intersects(a, b, &pos12) {
+        return hit;
+    }
     with_pair!(a, b, |g1, g2| support_maps_intersect(
         &pos12, g1, g2, simplex
     ))
@@ -159,9 +163,44 @@ pub fn distance_capped(
     warm: &mut WarmStart,
 ) -> f64 {
     let pos12 = pa.inv_mul(pb);
-    with_pair!(a, b, |g1, g2| support_maps_distance(
+    let known = super::round::distance_capped(a, b, &pos12, cap, warm);
+    if let Known::Answer(d) = known {
+        return d;
+    }
+    let d = with_pair!(a, b, |g1, g2| support_maps_distance(
         &pos12, g1, g2, cap, simplex, warm
-    ))
+    ));
+    // GJK stalls on near-parallel cylinders, and may call a gap of microns
+    // contact; the larger of two proven bounds stands.
+    match known {
+        Known::Bound(lower, n) if lower > d => {
+            (warm.axis, warm.last) = (n, lower);
+            lower
+        }
+        _ => d,
+    }
+}
+
+/// Along a unit axis `n` (in `g1`'s frame), the support points of the two
+/// shapes give a proven lower bound of their distance (the separating-axis
+/// gap `n·s2 − n·s1`) and an upper bound (the distance of those two points
+/// of the shapes). Every answer stored with an axis is this gap, so that
+/// the axis certifies it.
+#[inline]
+pub(crate) fn axis_bracket<G1: SupportMap, G2: SupportMap>(
+    pos12: &Pose,
+    g1: &G1,
+    g2: &G2,
+    n: Vector,
+) -> (f64, f64) {
+    let (s1, s2) = (g1.local_support_point(n), g2.support_point(pos12, -n));
+    (n.dot(s2) - n.dot(s1), (s2 - s1).length())
+}
+
+/// [`axis_bracket`] for two primitives, `b` at `pos12` from `a`.
+#[inline]
+pub(crate) fn convex_bracket(a: &Convex, b: &Convex, pos12: &Pose, n: Vector) -> (f64, f64) {
+    with_pair!(a, b, |g1, g2| axis_bracket(pos12, g1, g2, n))
 }
 
 /// GJK intersection test of `g1` (at the identity) and `g2` at `pos12`.
@@ -189,13 +228,7 @@ pub(crate) fn support_maps_distance<G1: SupportMap, G2: SupportMap>(
     warm: &mut WarmStart,
 ) -> f64 {
     let WarmStart { axis, last, .. } = warm;
-    // Along any unit axis n, the support points of the two shapes give a
-    // proven lower bound (the separating-axis gap) and an upper bound (their
-    // distance: both are points of the shapes).
-    let probe = |n: Vector| {
-        let (s1, s2) = (g1.local_support_point(n), g2.support_point(pos12, -n));
-        (n.dot(s2) - n.dot(s1), (s2 - s1).length())
-    };
+    let probe = |n: Vector| axis_bracket(pos12, g1, g2, n);
     // The axis that separated this pair at the previous query usually still
     // brackets the distance tightly after the small moves along an edge;
     // then GJK is not needed at all.
