@@ -73,7 +73,19 @@ fn round_pairs_match_parry_on_random_poses() {
         let (a, b) = (random_round(&mut rng), random_round(&mut rng));
         let pa = random_pose(&mut rng);
         let mut pb = pa * random_pose(&mut rng);
-        if k % 2 == 0 {
+        if let (1, Convex::Cylinder(c1), Convex::Cylinder(c2)) = (k % 4, a, b) {
+            // End to end, or nearly (discs facing): the capsules around
+            // them meet, so only the cylinders' axes can separate them.
+            let gap = [1e-2, 1e-4, 1e-6, 1e-9, -1e-6][rng.random_range(0..5)];
+            let side = Vector::new(
+                rng.random_range(-0.1..0.1),
+                0.0,
+                rng.random_range(-0.1..0.1),
+            );
+            let tilt = [0.0, 1e-6, 1e-3][rng.random_range(0..3)];
+            let along = Vector::Y * (c1.half_height + c2.half_height + gap);
+            pb = pa * Pose::from_parts(along + side, Rotation::from_axis_angle(Vector::X, tilt));
+        } else if k % 2 == 0 {
             let gap = match rng.random_range(0..7) {
                 // Anywhere in the band where parry's GJK stalls, and past it.
                 6 => 10f64.powf(rng.random_range(-7.0..-2.0)),
