@@ -30,6 +30,15 @@ const MAX_GOAL_ROOTS: usize = 8;
 const ROOT_CANDIDATES: usize = 8;
 /// Chance per round of adding another goal root while below the maximum.
 const NEW_ROOT_CHANCE: f64 = 0.05;
+/// A tree with more than this many times the other's nodes stops taking
+/// turns until the other catches up. Why: when one end sits in a confined
+/// space (a part inside its case) and the other in the open, the open tree
+/// grows at every turn while the confined one's extensions mostly stop at
+/// a wall, and strict alternation then spends half the search filling the
+/// open space. (Measured, 100 seeds: SM-465 planning median -35 %, 90th
+/// percentile -47 %; always extending the smaller tree did as well there
+/// but solved fewer symmetric puzzles, twist-key 21 of 40 against 29.)
+pub const BALANCE: f64 = 2.0;
 
 /// RRT-Connect's own settings.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -113,7 +122,7 @@ impl Planner for RrtConnect {
                     break;
                 }
             }
-            a = 1 - a;
+            a = next_to_extend(a, trees[0].len(), trees[1].len());
         }
         Outcome {
             path: solution,
@@ -124,6 +133,19 @@ impl Planner for RrtConnect {
             trees: trees.into(),
             samples,
         }
+    }
+}
+
+/// Which tree extends next after tree `a` did: the other one, unless the
+/// trees' sizes differ by more than [`BALANCE`] times.
+fn next_to_extend(a: usize, n0: usize, n1: usize) -> usize {
+    let (n0, n1) = (n0 as f64, n1 as f64);
+    if n0 > BALANCE * n1 {
+        1
+    } else if n1 > BALANCE * n0 {
+        0
+    } else {
+        1 - a
     }
 }
 
