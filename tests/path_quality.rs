@@ -226,10 +226,10 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// turns the mainshaft 0.6 rad).
 const ROTATION_EXTRACTED: f64 = 0.7;
 /// Reaching the level reference pose means turning back as well. The
-/// target is 0.9 rad; today's post-processing reaches a median of about
-/// 1.1 (20 seeds through the CLI's pipeline: 1.10; these five: 1.21), so
-/// this bound guards what is reached, not the target.
-const ROTATION_POSE: f64 = 1.3;
+/// target is 0.9 rad; with balanced trees and deflating the CLI's pipeline
+/// reaches a median of about 0.97 over 100 seeds (these five: 0.88, seed 5
+/// keeps 1.30), so this bound guards what is reached, not the target.
+const ROTATION_POSE: f64 = 1.0;
 
 /// Seeds of the SM-465 quality tests.
 const SM465_SEEDS: [u64; 5] = [1, 2, 3, 4, 5];
@@ -278,6 +278,43 @@ fn mainshaft_reaches_the_reference_pose_with_little_turning() {
     assert!(r <= ROTATION_POSE, "median rotation {r} rad");
 }
 
+/// Turning less at each waypoint lowers the reference-pose paths' rotation
+/// (the goal's orientation is the start's, so all of it is out and back)
+/// below what the other steps leave on the same raw paths, and keeps them
+/// certified.
+#[test]
+fn deflating_lowers_the_pose_paths_rotation() {
+    let m = load("urdf/mainshaft.urdf", "urdf/case.urdf");
+    let (part, world) = (&m.part, &m.world);
+    let spec = spec(GoalSpec::Pose {
+        pose: Isometry3::translation(0.0, -0.160, 0.370),
+        position: 1e-3,
+        angle: 1e-2,
+    });
+    let without = PostOptions {
+        deflate: false,
+        ..PostOptions::default()
+    };
+    let (mut on, mut off) = (Vec::new(), Vec::new());
+    for seed in SM465_SEEDS {
+        let (problem, _, done) = plan_and_process(&m, &spec, &PostOptions::default(), seed);
+        dense_check(
+            part,
+            world,
+            &spec,
+            &problem,
+            &done.path,
+            &format!("deflated seed {seed}"),
+        );
+        on.push(done.quality.rotation_rad);
+        let (_, _, plain) = plan_and_process(&m, &spec, &without, seed);
+        off.push(plain.quality.rotation_rad);
+    }
+    let (a, b) = (on.iter().sum::<f64>(), off.iter().sum::<f64>());
+    eprintln!("rotation with deflate {on:?}, without {off:?}");
+    assert!(a < b * 0.97, "deflating turned {a} rad in all, without {b}");
+}
+
 /// Every step, including the optional clearance and anytime ones, keeps
 /// the path certified, and the length-lowering steps never lengthen it.
 #[test]
@@ -301,6 +338,7 @@ fn every_post_processing_step_keeps_the_path_certified() {
                 "goal",
                 "shortcut",
                 "goal",
+                "deflate",
                 "smooth",
                 "clearance",
                 "optimize"

@@ -8,9 +8,11 @@
 //!    ([`partial_shortcuts`]), then drop redundant waypoints;
 //! 3. move the end and untwist again (the shortened path may now leave
 //!    earlier);
-//! 4. corner cutting ([`smooth`]);
-//! 5. a clearance margin, if asked ([`push_clearance`]);
-//! 6. anytime improvement within a budget, if asked ([`optimize`]).
+//! 4. turning less at each waypoint, the centre giving way ([`deflate`]):
+//!    what a shortcut cannot do when the straight version collides;
+//! 5. corner cutting ([`smooth`]);
+//! 6. a clearance margin, if asked ([`push_clearance`]);
+//! 7. anytime improvement within a budget, if asked ([`optimize`]).
 //!
 //! Every step keeps only `Free` edges; the caller re-validates the result
 //! with [`super::validate`] like any path.
@@ -20,8 +22,8 @@ use std::time::{Duration, Instant};
 use rand::Rng;
 
 use super::{
-    ClearanceReport, OptimizeReport, PathQuality, improve_goal, optimize, partial_shortcuts,
-    push_clearance, quality, smooth, untwist_suffixes,
+    ClearanceReport, OptimizeReport, PathQuality, deflate, improve_goal, optimize,
+    partial_shortcuts, push_clearance, quality, smooth, untwist_suffixes,
 };
 use crate::problem::Problem;
 use crate::space::State;
@@ -40,6 +42,8 @@ pub struct PostOptions {
     pub shortcuts: usize,
     /// Move the path's end within a region goal.
     pub better_goal: bool,
+    /// Lower each waypoint's turn, moving its centre if need be.
+    pub deflate: bool,
     /// Corner cutting after shortcutting.
     pub smooth: bool,
     /// Keep at least this clearance (metres) where the geometry allows.
@@ -53,6 +57,7 @@ impl Default for PostOptions {
         PostOptions {
             shortcuts: super::DEFAULT_SHORTCUTS,
             better_goal: true,
+            deflate: true,
             smooth: true,
             clearance: None,
             optimize: None,
@@ -63,8 +68,8 @@ impl Default for PostOptions {
 /// One step's effect.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct StepReport {
-    /// The step's name: `goal`, `shortcut`, `smooth`, `clearance` or
-    /// `optimize`.
+    /// The step's name: `goal`, `shortcut`, `deflate`, `smooth`,
+    /// `clearance` or `optimize`.
     pub step: &'static str,
     /// The path after the step.
     pub quality: PathQuality,
@@ -145,6 +150,11 @@ pub fn post_process<R: Rng>(
         }
         path = untwist_suffixes(checker, goal, path, deadline);
         step("goal", checker, &path, t0, q0);
+        if opts.deflate {
+            let (t0, q0) = (Instant::now(), queries(checker));
+            path = deflate(checker, path, rng, deadline);
+            step("deflate", checker, &path, t0, q0);
+        }
         if opts.smooth {
             let (t0, q0) = (Instant::now(), queries(checker));
             path = smooth(checker, path, SMOOTH_PASSES, deadline);
