@@ -38,6 +38,20 @@ pub trait Goal: Debug + Send + Sync {
 
     /// A short description for reports, e.g. `extracted (margin 0.01 m)`.
     fn describe(&self) -> String;
+
+    /// The shift of `p` along the unit axis `axis` (0: x, 1: y, 2: z) in
+    /// direction `sign` (±1) past which the goal holds, when the goal
+    /// knows it in closed form; `None` (the default): found by bisection.
+    /// [`ways_out`] checks the answer, so it may be a shade short.
+    fn exit_shift(
+        &self,
+        _checker: &Checker<'_>,
+        _p: &State,
+        _axis: usize,
+        _sign: f64,
+    ) -> Option<f64> {
+        None
+    }
 }
 
 /// The part's world box clear of the world's box grown by `margin`.
@@ -61,6 +75,21 @@ const WAY_OUT_SHARE: f64 = 0.25;
 impl Goal for ExtractedGoal {
     fn is_satisfied(&self, checker: &mut Checker<'_>, s: &State) -> bool {
         checker.outside_world(s, self.margin)
+    }
+
+    /// A translation moves the part's world box by itself, so the shift
+    /// that clears the grown world box along an axis is a difference of
+    /// box faces (plus a nanometre-scale nudge past the strict inequality).
+    fn exit_shift(&self, checker: &Checker<'_>, p: &State, axis: usize, sign: f64) -> Option<f64> {
+        let b = checker.part_box(p);
+        let (lo, hi) = checker.world_box();
+        let gap = if sign > 0.0 {
+            hi[axis] + self.margin - b.mins[axis]
+        } else {
+            b.maxs[axis] - (lo[axis] - self.margin)
+        };
+        gap.is_finite()
+            .then(|| gap.max(0.0) * (1.0 + 1e-12) + 1e-12)
     }
 
     fn sample(
@@ -188,6 +217,13 @@ fn shortest_shift(
     };
     if room <= 0.0 || !goal.is_satisfied(checker, &at(room)) {
         return None;
+    }
+    let axis = dir.iamax();
+    if let Some(s) = goal.exit_shift(checker, p, axis, dir[axis])
+        && s <= room
+        && goal.is_satisfied(checker, &at(s))
+    {
+        return Some((s, at(s)));
     }
     let (mut lo, mut hi) = (0.0, room);
     // 24 halvings: ~1e-7 of the room, far below any goal tolerance.

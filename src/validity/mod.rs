@@ -306,6 +306,16 @@ impl<'a> Checker<'a> {
         self.world.contacts(self.part, &self.space.root_pose(s))
     }
 
+    /// The part's world box at `s`.
+    pub fn part_box(&self, s: &State) -> parry3d_f64::bounding_volume::Aabb {
+        self.part.world_aabb(&self.space.root_pose(s))
+    }
+
+    /// The world's box (all obstacles).
+    pub fn world_box(&self) -> (nalgebra::Point3<f64>, nalgebra::Point3<f64>) {
+        self.world.bounds()
+    }
+
     /// Is the part's box clear of the world's box grown by `margin`?
     pub fn outside_world(&self, s: &State, margin: f64) -> bool {
         let aabb = self.part.world_aabb(&self.space.root_pose(s));
