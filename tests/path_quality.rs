@@ -280,7 +280,8 @@ fn mainshaft_reaches_the_reference_pose_with_little_turning() {
 
 /// Turning less at each waypoint lowers the reference-pose paths' rotation
 /// (the goal's orientation is the start's, so all of it is out and back)
-/// below what the other steps leave on the same raw paths, and keeps them
+/// below what the other steps leave on the same raw paths (20 seeds: the
+/// effect is a few per cent, seed by seed it varies), and keeps them
 /// certified.
 #[test]
 fn deflating_lowers_the_pose_paths_rotation() {
@@ -296,7 +297,7 @@ fn deflating_lowers_the_pose_paths_rotation() {
         ..PostOptions::default()
     };
     let (mut on, mut off) = (Vec::new(), Vec::new());
-    for seed in SM465_SEEDS {
+    for seed in 1..=20 {
         let (problem, _, done) = plan_and_process(&m, &spec, &PostOptions::default(), seed);
         dense_check(
             part,
@@ -312,7 +313,9 @@ fn deflating_lowers_the_pose_paths_rotation() {
     }
     let (a, b) = (on.iter().sum::<f64>(), off.iter().sum::<f64>());
     eprintln!("rotation with deflate {on:?}, without {off:?}");
-    assert!(a < b * 0.97, "deflating turned {a} rad in all, without {b}");
+    assert!(a < b * 0.98, "deflating turned {a} rad in all, without {b}");
+    let (a, b) = (median(on), median(off));
+    assert!(a < b * 0.98, "deflating: median rotation {a} rad, without {b}");
 }
 
 /// Every step, including the optional clearance and anytime ones, keeps

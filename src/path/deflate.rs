@@ -22,15 +22,15 @@ use crate::validity::Checker;
 /// Shares of the excess turn removed, tried in this order per waypoint.
 const SHARES: [f64; 3] = [1.0, 0.5, 0.25];
 /// Centre moves tried per share (besides keeping the centre).
-const MOVES: usize = 4;
+const MOVES: usize = 8;
 /// Passes over the path at most.
-const PASSES: usize = 12;
+const PASSES: usize = 30;
 /// A waypoint is worth trying when it turns the part this much (radians)
 /// beyond the shortest turn between its neighbours.
 const MIN_EXCESS: f64 = 1e-3;
 /// A pass that shortens the path by less than this share of it ends the
 /// step.
-const MIN_PASS_GAIN: f64 = 1e-4;
+const MIN_PASS_GAIN: f64 = 1e-5;
 
 /// Lowers the path's rotation waypoint by waypoint (see the module notes);
 /// stops after [`PASSES`] passes, a pass that gains little, or `deadline`.

@@ -3,9 +3,10 @@
 //! 1. move the end within a region goal ([`improve_goal`]): a raw path
 //!    often wanders on after it could have left straight, and everything
 //!    after that point is wasted work for the later steps;
-//! 2. twist removal from suffixes ([`untwist_suffixes`]), then whole,
-//!    translation-only, rotation-only and twist shortcuts
-//!    ([`partial_shortcuts`]), then drop redundant waypoints;
+//! 2. drop redundant waypoints, twist removal from suffixes
+//!    ([`untwist_suffixes`]), then whole, translation-only, rotation-only
+//!    and twist shortcuts ([`partial_shortcuts`]), then drop redundant
+//!    waypoints again;
 //! 3. move the end and untwist again (the shortened path may now leave
 //!    earlier);
 //! 4. turning less at each waypoint, the centre giving way ([`deflate`]):
@@ -137,6 +138,10 @@ pub fn post_process<R: Rng>(
             step("goal", checker, &path, t0, q0);
         }
         let (t0, q0) = (Instant::now(), queries(checker));
+        // Redundant waypoints go first: raw paths have dozens, bisection
+        // drops most in a few certifications, and untwisting and the
+        // partial shortcuts' stall rule both cost in proportion to them.
+        path = super::shortcut::remove_redundant_until(checker, path, Some(deadline));
         path = untwist_suffixes(checker, goal, path, deadline);
         path = partial_shortcuts(checker, path, opts.shortcuts, rng, deadline);
         path = super::shortcut::remove_redundant_until(checker, path, Some(deadline));
