@@ -315,7 +315,10 @@ fn deflating_lowers_the_pose_paths_rotation() {
     eprintln!("rotation with deflate {on:?}, without {off:?}");
     assert!(a < b * 0.98, "deflating turned {a} rad in all, without {b}");
     let (a, b) = (median(on), median(off));
-    assert!(a < b * 0.98, "deflating: median rotation {a} rad, without {b}");
+    assert!(
+        a < b * 0.98,
+        "deflating: median rotation {a} rad, without {b}"
+    );
 }
 
 /// Every step, including the optional clearance and anytime ones, keeps

@@ -8,6 +8,7 @@ use rand::Rng;
 use super::{
     Budget, Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, extend, param,
 };
+use crate::goal::ways_out;
 use crate::problem::Problem;
 use crate::space::State;
 use crate::validity::Checker;
@@ -89,8 +90,24 @@ impl Planner for RrtConnect {
             {
                 // Of a few valid goal states, root the one nearest the start:
                 // for a region goal far roots only lengthen every CONNECT.
-                let best = (0..ROOT_CANDIDATES)
+                let mut candidates: Vec<State> = (0..ROOT_CANDIDATES)
                     .filter_map(|_| problem.goal.sample(checker, rng, Some(&problem.start), 100))
+                    .collect();
+                // The first root also considers the start's shortest straight
+                // ways out (a peg lifted out of its hole): the nearest goal
+                // state whenever it is free, and then one CONNECT is the
+                // whole search. A random sample finds it only by chance, and
+                // from anywhere else the goal tree must thread the hole's
+                // fit (30 um for mm-pin) to meet the start.
+                if roots == 0 && region {
+                    for (_, g) in ways_out(checker, &*problem.goal, &problem.start) {
+                        if problem.space.in_bounds(&g) && checker.is_valid(&g) {
+                            candidates.push(g);
+                        }
+                    }
+                }
+                let best = candidates
+                    .into_iter()
                     .map(|g| (problem.space.distance(&problem.start, &g), g))
                     .min_by(|a, b| a.0.total_cmp(&b.0));
                 if let Some((_, g)) = best {
