@@ -11,7 +11,8 @@
 //!    earlier);
 //! 4. turning less at each waypoint, the centre giving way ([`deflate`]):
 //!    what a shortcut cannot do when the straight version collides;
-//! 5. corner cutting ([`smooth`]);
+//! 5. corner cutting ([`smooth`]), then deflating again: the corners are
+//!    new waypoints, each free to turn less;
 //! 6. a clearance margin, if asked ([`push_clearance`]);
 //! 7. anytime improvement within a budget, if asked ([`optimize`]).
 //!
@@ -164,6 +165,12 @@ pub fn post_process<R: Rng>(
             let (t0, q0) = (Instant::now(), queries(checker));
             path = smooth(checker, path, SMOOTH_PASSES, deadline);
             step("smooth", checker, &path, t0, q0);
+        }
+        // Corner cutting leaves new waypoints, each free to turn less.
+        if opts.deflate && opts.smooth {
+            let (t0, q0) = (Instant::now(), queries(checker));
+            path = deflate(checker, path, rng, deadline);
+            step("deflate", checker, &path, t0, q0);
         }
         if let Some(target) = opts.clearance {
             let (t0, q0) = (Instant::now(), queries(checker));
