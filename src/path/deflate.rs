@@ -24,7 +24,7 @@ const SHARES: [f64; 3] = [1.0, 0.5, 0.25];
 /// Centre moves tried per share (besides keeping the centre).
 const MOVES: usize = 8;
 /// Passes over the path at most.
-const PASSES: usize = 30;
+const PASSES: usize = 6;
 /// A waypoint is worth trying when it turns the part this much (radians)
 /// beyond the shortest turn between its neighbours.
 const MIN_EXCESS: f64 = 1e-3;
