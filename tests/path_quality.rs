@@ -36,6 +36,15 @@ fn spec(goal: GoalSpec) -> ProblemSpec {
     }
 }
 
+/// The SM-465's reference pose goal: lifted out and forward, level.
+fn reference_pose() -> GoalSpec {
+    GoalSpec::Pose {
+        pose: Isometry3::translation(0.0, -0.160, 0.370),
+        position: 1e-3,
+        angle: 1e-2,
+    }
+}
+
 fn extracted() -> GoalSpec {
     GoalSpec::Extracted {
         margin: GOAL_MARGIN,
@@ -259,11 +268,7 @@ fn mainshaft_comes_out_with_little_turning() {
 fn mainshaft_reaches_the_reference_pose_with_little_turning() {
     let m = load("urdf/mainshaft.urdf", "urdf/case.urdf");
     let (part, world) = (&m.part, &m.world);
-    let spec = spec(GoalSpec::Pose {
-        pose: Isometry3::translation(0.0, -0.160, 0.370),
-        position: 1e-3,
-        angle: 1e-2,
-    });
+    let spec = spec(reference_pose());
     let mut rot = Vec::new();
     for seed in SM465_SEEDS {
         let (problem, _, done) = plan_and_process(&m, &spec, &PostOptions::default(), seed);
@@ -287,11 +292,7 @@ fn mainshaft_reaches_the_reference_pose_with_little_turning() {
 fn deflating_lowers_the_pose_paths_rotation() {
     let m = load("urdf/mainshaft.urdf", "urdf/case.urdf");
     let (part, world) = (&m.part, &m.world);
-    let spec = spec(GoalSpec::Pose {
-        pose: Isometry3::translation(0.0, -0.160, 0.370),
-        position: 1e-3,
-        angle: 1e-2,
-    });
+    let spec = spec(reference_pose());
     let without = PostOptions {
         deflate: false,
         ..PostOptions::default()
