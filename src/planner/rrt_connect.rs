@@ -36,9 +36,10 @@ const NEW_ROOT_CHANCE: f64 = 0.05;
 /// space (a part inside its case) and the other in the open, the open tree
 /// grows at every turn while the confined one's extensions mostly stop at
 /// a wall, and strict alternation then spends half the search filling the
-/// open space. (Measured, 100 seeds: SM-465 planning median -35 %, 90th
-/// percentile -47 %; always extending the smaller tree did as well there
-/// but solved fewer symmetric puzzles, twist-key 21 of 40 against 29.)
+/// open space. (Measured, 100 seeds, back to back: SM-465 planning median
+/// -20 to -35 %, 90th percentile -15 to -47 % over several runs; always
+/// extending the smaller tree did as well there but solved fewer
+/// symmetric puzzles, twist-key 21 of 40 against 29.)
 pub const BALANCE: f64 = 2.0;
 
 /// RRT-Connect's own settings.
