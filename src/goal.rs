@@ -39,17 +39,11 @@ pub trait Goal: Debug + Send + Sync {
     /// A short description for reports, e.g. `extracted (margin 0.01 m)`.
     fn describe(&self) -> String;
 
-    /// The shift of `p` along the unit axis `axis` (0: x, 1: y, 2: z) in
-    /// direction `sign` (±1) past which the goal holds, when the goal
-    /// knows it in closed form; `None` (the default): found by bisection.
-    /// [`ways_out`] checks the answer, so it may be a shade short.
-    fn exit_shift(
-        &self,
-        _checker: &Checker<'_>,
-        _p: &State,
-        _axis: usize,
-        _sign: f64,
-    ) -> Option<f64> {
+    /// The shift of `p` along the unit direction `dir` past which the goal
+    /// holds, when the goal knows it in closed form; `None` (the default):
+    /// found by bisection. [`ways_out`] checks the answer, so it may be a
+    /// shade short.
+    fn exit_shift(&self, _checker: &Checker<'_>, _p: &State, _dir: &Vector3<f64>) -> Option<f64> {
         None
     }
 }
@@ -77,19 +71,29 @@ impl Goal for ExtractedGoal {
         checker.outside_world(s, self.margin)
     }
 
-    /// A translation moves the part's world box by itself, so the shift
-    /// that clears the grown world box along an axis is a difference of
-    /// box faces (plus a nanometre-scale nudge past the strict inequality).
-    fn exit_shift(&self, checker: &Checker<'_>, p: &State, axis: usize, sign: f64) -> Option<f64> {
+    /// A translation moves the part's world box by itself, so the box
+    /// clears the grown world box once it has passed one of its faces: on
+    /// each axis the direction moves along, a difference of box faces over
+    /// the direction's component; the least of those (plus a
+    /// nanometre-scale nudge past the strict inequality).
+    fn exit_shift(&self, checker: &Checker<'_>, p: &State, dir: &Vector3<f64>) -> Option<f64> {
         let b = checker.part_box(p);
         let (lo, hi) = checker.world_box();
-        let gap = if sign > 0.0 {
-            hi[axis] + self.margin - b.mins[axis]
-        } else {
-            b.maxs[axis] - (lo[axis] - self.margin)
-        };
-        gap.is_finite()
-            .then(|| gap.max(0.0) * (1.0 + 1e-12) + 1e-12)
+        let mut best = f64::INFINITY;
+        for k in 0..3 {
+            let gap = if dir[k] > 0.0 {
+                (hi[k] + self.margin - b.mins[k]) / dir[k]
+            } else if dir[k] < 0.0 {
+                (b.maxs[k] - (lo[k] - self.margin)) / -dir[k]
+            } else if b.mins[k] > hi[k] + self.margin || b.maxs[k] < lo[k] - self.margin {
+                // Already clear on an axis the shift keeps.
+                0.0
+            } else {
+                continue;
+            };
+            best = best.min(gap.max(0.0));
+        }
+        best.is_finite().then_some(best * (1.0 + 1e-12) + 1e-12)
     }
 
     fn sample(
@@ -174,36 +178,53 @@ impl Goal for PoseGoal {
     }
 }
 
-/// `p` moved along each free axis direction (±x, ±y, ±z) by the smallest
-/// shift that satisfies `goal`, within the space's bounds: (shift, state).
+/// `p` moved along each of its straight directions by the smallest shift
+/// that satisfies `goal`, within the space's bounds: (shift, state). The
+/// directions are ±x, ±y, ±z of the world and of the part's own frame at
+/// `p` (a peg in a tilted hole leaves along its own axis, not a world
+/// axis), those that move only free position coordinates, each once.
 pub fn ways_out(checker: &mut Checker<'_>, goal: &dyn Goal, p: &State) -> Vec<(f64, State)> {
     let space = checker.space();
     let (lo, hi) = space.bounds();
-    let mut out = Vec::new();
-    for axis in 0..3 {
-        if !space.free_position()[axis] {
-            continue;
-        }
-        for sign in [1.0, -1.0] {
-            let room = if sign > 0.0 {
-                hi[axis] - p.centre[axis]
-            } else {
-                p.centre[axis] - lo[axis]
-            };
-            let mut dir = Vector3::zeros();
-            dir[axis] = sign;
-            if let Some(s) = shortest_shift(checker, goal, p, dir, room) {
-                out.push(s);
+    let free = space.free_position();
+    let mut dirs: Vec<Vector3<f64>> = Vec::with_capacity(12);
+    let axes = (0..3).map(|k| Vector3::ith(k, 1.0));
+    for axis in axes.clone().chain(axes.map(|a| p.rotation * a)) {
+        for dir in [axis, -axis] {
+            // Locked coordinates must not move (up to rounding of the turn).
+            let locked_move = (0..3).any(|k| !free[k] && dir[k].abs() > 1e-9);
+            if locked_move || dirs.iter().any(|d| d.dot(&dir) > 1.0 - 1e-9) {
+                continue;
             }
+            dirs.push(dir);
+        }
+    }
+    let mut out = Vec::new();
+    for dir in dirs {
+        // How far the centre can go along `dir` within the bounds.
+        let room = (0..3)
+            .filter_map(|k| {
+                if dir[k] > 1e-12 {
+                    Some((hi[k] - p.centre[k]) / dir[k])
+                } else if dir[k] < -1e-12 {
+                    Some((p.centre[k] - lo[k]) / -dir[k])
+                } else {
+                    None
+                }
+            })
+            .fold(f64::INFINITY, f64::min);
+        if let Some(s) = shortest_shift(checker, goal, p, dir, room) {
+            out.push(s);
         }
     }
     out
 }
 
 /// `p` moved by the smallest shift along `dir` (at most `room`) that
-/// satisfies the goal, found by bisection, or `None` when even `room` does
-/// not. (For the extracted goal the predicate only flips once along an
-/// axis; for other goals this finds some boundary point, still satisfied.)
+/// satisfies the goal, in closed form or by bisection, or `None` when even
+/// `room` does not. (For the extracted goal the predicate only flips once
+/// along a line; for other goals this finds some boundary point, still
+/// satisfied.)
 fn shortest_shift(
     checker: &mut Checker<'_>,
     goal: &dyn Goal,
@@ -215,11 +236,10 @@ fn shortest_shift(
         centre: p.centre + dir * s,
         ..*p
     };
-    if room <= 0.0 || !goal.is_satisfied(checker, &at(room)) {
+    if !(room > 0.0 && room.is_finite() && goal.is_satisfied(checker, &at(room))) {
         return None;
     }
-    let axis = dir.iamax();
-    if let Some(s) = goal.exit_shift(checker, p, axis, dir[axis])
+    if let Some(s) = goal.exit_shift(checker, p, &dir)
         && s <= room
         && goal.is_satisfied(checker, &at(s))
     {

@@ -1,22 +1,32 @@
 //! A part that lifts straight out of its hole is out at once, on every
-//! seed: the goal tree's first root is the start's shortest straight way
-//! out, and one CONNECT reaches it. (Before, a seed whose first goal samples
-//! missed it searched for seconds: mm-pin seed 45 took 53,000 iterations,
-//! seed 32 ran out of time.) Iterations, not times, are asserted.
+//! seed and with either planner: the start's shortest straight ways out
+//! (along the world's axes and the part's own) are tried first, and one
+//! CONNECT reaches the first free one. (Before, a seed whose first goal
+//! samples missed it searched for seconds: mm-pin seed 45 took 53,000
+//! iterations, seed 32 ran out of time; a 250 mm peg in a 200 mm deep hole,
+//! and a peg in a tilted hole, were not solved in 10 s.) Iterations and
+//! path shape, not times, are asserted.
 
 use assert_cmd::Command;
+use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
-fn iterations(problem: &str, seed: u64) -> (u64, bool) {
+/// Iterations, whether the path is verified, and its final centre travel
+/// and rotation.
+fn run(args: &[&str], seed: u64) -> (u64, bool, f64, f64) {
     let out = Command::cargo_bin("rrt-planner")
         .expect("binary")
-        .args(["--problem", problem, "--seed", &seed.to_string(), "--json"])
+        .args(args)
+        .args(["--seed", &seed.to_string(), "--json"])
         .output()
         .expect("runs");
-    assert!(out.status.success(), "{problem} seed {seed}: {:?}", out);
+    assert!(out.status.success(), "{args:?} seed {seed}: {:?}", out);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let q = &v["post"]["quality"];
     (
         v["iterations"].as_u64().expect("iterations"),
         v["verified"].as_bool() == Some(true),
+        q["centre_m"].as_f64().expect("centre"),
+        q["rotation_rad"].as_f64().expect("rotation"),
     )
 }
 
@@ -24,9 +34,135 @@ fn iterations(problem: &str, seed: u64) -> (u64, bool) {
 fn pegs_come_out_in_a_few_iterations_on_every_seed() {
     for problem in ["problems/blind-peg.toml", "problems/mm-pin.toml"] {
         for seed in 1..=60 {
-            let (n, verified) = iterations(problem, seed);
+            let (n, verified, _, _) = run(&["--problem", problem], seed);
             assert!(verified, "{problem} seed {seed}: path not verified");
             assert!(n <= 3, "{problem} seed {seed}: {n} iterations");
+        }
+    }
+}
+
+/// World box of boxes (centre, size) placed at `pose`, from their corners.
+fn world_box(
+    pose: &Isometry3<f64>,
+    boxes: &[([f64; 3], [f64; 3])],
+) -> (Vector3<f64>, Vector3<f64>) {
+    let mut lo = Vector3::repeat(f64::INFINITY);
+    let mut hi = Vector3::repeat(f64::NEG_INFINITY);
+    for (c, s) in boxes {
+        for k in 0..8 {
+            let sign = |bit: usize| if k & (1 << bit) == 0 { -0.5 } else { 0.5 };
+            let p = pose
+                * Point3::new(
+                    c[0] + sign(0) * s[0],
+                    c[1] + sign(1) * s[1],
+                    c[2] + sign(2) * s[2],
+                );
+            lo = lo.inf(&p.coords);
+            hi = hi.sup(&p.coords);
+        }
+    }
+    (lo, hi)
+}
+
+/// Shortest pull of the peg (boxes `peg` at `start`) along its own z axis
+/// after which its box clears the world's box grown by `margin`, by
+/// bisection on the boxes' overlap.
+fn straight_pull(
+    start: &Isometry3<f64>,
+    peg: &[([f64; 3], [f64; 3])],
+    world: (Vector3<f64>, Vector3<f64>),
+    margin: f64,
+) -> f64 {
+    let axis = start.rotation * Vector3::z();
+    let clear = |s: f64| {
+        let pose = Translation3::from(axis * s) * start;
+        let (lo, hi) = world_box(&pose, peg);
+        (0..3).any(|k| lo[k] > world.1[k] + margin || hi[k] < world.0[k] - margin)
+    };
+    let (mut a, mut b) = (0.0, 10.0);
+    assert!(clear(b));
+    for _ in 0..60 {
+        let m = 0.5 * (a + b);
+        if clear(m) { b = m } else { a = m }
+    }
+    b
+}
+
+const HOLE_40: [([f64; 3], [f64; 3]); 5] = [
+    ([0.0, 0.0, -0.07], [0.14, 0.14, 0.02]),
+    ([0.045, 0.0, -0.03], [0.05, 0.14, 0.06]),
+    ([-0.045, 0.0, -0.03], [0.05, 0.14, 0.06]),
+    ([0.0, 0.045, -0.03], [0.04, 0.05, 0.06]),
+    ([0.0, -0.045, -0.03], [0.04, 0.05, 0.06]),
+];
+const HOLE_200: [([f64; 3], [f64; 3]); 5] = [
+    ([0.0, 0.0, -0.21], [0.1, 0.1, 0.02]),
+    ([0.035, 0.0, -0.1], [0.03, 0.1, 0.2]),
+    ([-0.035, 0.0, -0.1], [0.03, 0.1, 0.2]),
+    ([0.0, 0.035, -0.1], [0.04, 0.03, 0.2]),
+    ([0.0, -0.035, -0.1], [0.04, 0.03, 0.2]),
+];
+
+/// A peg in a tilted hole leaves along its own axis, and one whose
+/// straight lift is longer than the way to a goal state beside the block
+/// still lifts: both planners, every seed, in one go and without turning.
+#[test]
+fn pegs_in_tilted_and_deep_holes_come_straight_out() {
+    let tilt = Isometry3::from_parts(
+        Translation3::new(0.3, 0.1, -0.2),
+        UnitQuaternion::from_euler_angles(0.4, -0.3, 0.2),
+    );
+    let cases = [
+        (
+            "tests/urdf/peg_square_36.urdf",
+            "tests/urdf/peg_square_hole_40_tilted.urdf",
+            "0.3,0.1,-0.2,0.4,-0.3,0.2",
+            straight_pull(
+                &tilt,
+                &[([0.0, 0.0, -0.008], [0.036, 0.036, 0.1])],
+                world_box(&tilt, &HOLE_40),
+                0.01,
+            ),
+        ),
+        (
+            "tests/urdf/peg_square_36_250.urdf",
+            "tests/urdf/peg_square_hole_40_200deep.urdf",
+            "0,0,0,0,0,0",
+            straight_pull(
+                &Isometry3::identity(),
+                &[([0.0, 0.0, -0.073], [0.036, 0.036, 0.25])],
+                world_box(&Isometry3::identity(), &HOLE_200),
+                0.01,
+            ),
+        ),
+    ];
+    for (robot, world, start, pull) in cases {
+        for planner in ["rrt-connect", "rrt"] {
+            for seed in 1..=10 {
+                let args = [
+                    "--robot",
+                    robot,
+                    "--world",
+                    world,
+                    "--start",
+                    start,
+                    "--goal-margin",
+                    "0.01",
+                    "--planner",
+                    planner,
+                    "--time-limit",
+                    "20",
+                ];
+                let label = format!("{world} {planner} seed {seed}");
+                let (n, verified, centre, rotation) = run(&args, seed);
+                assert!(verified, "{label}: path not verified");
+                assert!(n <= 3, "{label}: {n} iterations");
+                assert!(rotation < 0.05, "{label}: turned {rotation} rad");
+                assert!(
+                    centre <= pull * 1.05,
+                    "{label}: centre travelled {centre} m for a {pull} m pull"
+                );
+            }
         }
     }
 }

@@ -16,8 +16,9 @@ use nalgebra::Vector3;
 use rand::RngCore;
 use thiserror::Error;
 
+use crate::goal::ways_out;
 use crate::problem::Problem;
-use crate::space::State;
+use crate::space::{State, StateSpace};
 use crate::validity::{Checker, EdgeCheck, QueryCounts};
 use nn::NearestIndex;
 
@@ -200,9 +201,17 @@ pub struct Tree {
 }
 
 impl Tree {
+    /// An empty tree whose nearest-neighbour index is keyed for `space`.
+    pub fn new(space: &StateSpace) -> Self {
+        Tree {
+            index: NearestIndex::for_space(space),
+            ..Tree::default()
+        }
+    }
+
     /// A tree of one node, `root`, whose clearance is unknown.
-    pub fn with_root(root: State) -> Self {
-        let mut t = Tree::default();
+    pub fn with_root(space: &StateSpace, root: State) -> Self {
+        let mut t = Tree::new(space);
         t.add(root, None, f64::NAN);
         t
     }
@@ -315,4 +324,61 @@ pub(crate) fn extend(
         }
         EdgeCheck::Blocked => None,
     }
+}
+
+/// Extends `tree` towards `target` until it reaches it (returns the node
+/// that coincides with it), is blocked, or the budget runs out.
+pub(crate) fn connect(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    tree: &mut Tree,
+    target: &State,
+    range: f64,
+    budget: &Budget,
+) -> Option<usize> {
+    let (mut from, _) = tree.nearest(problem, target)?;
+    loop {
+        // Each step is bounded, but their number is not (a tiny range in a
+        // large space), so the deadline is checked here too.
+        if budget.expired() {
+            return None;
+        }
+        let (id, reached) = extend(problem, checker, tree, from, target, range)?;
+        if reached {
+            return Some(id);
+        }
+        // A prefix stops short of the step: blocked.
+        if problem.space.distance(&tree.states[from], &tree.states[id]) < range * (1.0 - 1e-9) {
+            return None;
+        }
+        from = id;
+    }
+}
+
+/// The start's straight ways out of a region goal ([`ways_out`]), shortest
+/// first, each grown from `tree` (the start's) by CONNECT: the branch to
+/// the first one reached, or else the valid ways out (as goal roots) that
+/// were not. Most directions are blocked within a step, so this costs a few
+/// queries when it fails; for a part that can simply be pulled out it is
+/// the whole search, whichever random states would come nearer.
+pub(crate) fn straight_out(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    tree: &mut Tree,
+    range: f64,
+    budget: &Budget,
+) -> Result<Vec<State>, Vec<State>> {
+    let mut ways = ways_out(checker, &*problem.goal, &problem.start);
+    ways.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut free = Vec::new();
+    for (_, g) in ways {
+        if !(problem.space.in_bounds(&g) && checker.is_valid(&g)) {
+            continue;
+        }
+        if let Some(id) = connect(problem, checker, tree, &g, range, budget) {
+            return Ok(tree.branch(id));
+        }
+        free.push(g);
+    }
+    Err(free)
 }

@@ -1,6 +1,11 @@
 //! Nearest neighbours under the SE(3) metric, through k-d trees on the
-//! part's centre. The metric is at least the centre distance, so pruning a
-//! subtree by its centre-space distance is exact.
+//! part's centre and, with full rotations, the absolute values of its
+//! quaternion's components. The metric |Δc| + r·θ is at least the centre
+//! distance plus a rotation bound in the absolute components (see
+//! [`rotation_weight`]), so pruning a subtree by the sum of its regions'
+//! distances in the two key spaces is exact. (Centre keys alone prune little where
+//! the rotation term dominates: random orientations put r·θ near r·π/2,
+//! beyond most trees' centre spread.)
 //!
 //! The trees are static and balanced, built by median splits on the axis
 //! of widest spread, and kept as a binary counter of sizes BUCKET·2^k
@@ -11,7 +16,7 @@
 //! sorted centres a tiny --range produces (each extension a little further
 //! along a line), and inserts and queries become linear: a quadratic hang.
 
-use crate::space::{State, StateSpace};
+use crate::space::{Rotations, State, StateSpace};
 
 /// Inserts are buffered and scanned linearly until this many.
 pub const BUCKET: usize = 32;
@@ -28,6 +33,9 @@ struct StaticTree {
 /// Index over the states of one search tree (node ids are their indices).
 #[derive(Debug, Clone, Default)]
 pub struct NearestIndex {
+    /// Scale of the rotation keys (see [`rotation_weight`]); 0 indexes the
+    /// centre only.
+    rot_weight: f64,
     /// Ids not yet in a tree (fewer than BUCKET).
     loose: Vec<u32>,
     /// Sizes strictly decreasing, each BUCKET times a power of two.
@@ -37,9 +45,22 @@ pub struct NearestIndex {
 }
 
 impl NearestIndex {
-    /// An empty index.
+    /// An empty index over the centre only (exact for any metric at least
+    /// the centre distance).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// An empty index keyed for `space`'s metric.
+    pub fn for_space(space: &StateSpace) -> Self {
+        NearestIndex {
+            rot_weight: rotation_weight(space),
+            ..Self::default()
+        }
+    }
+
+    fn axes(&self) -> usize {
+        if self.rot_weight > 0.0 { 7 } else { 3 }
     }
 
     /// Adds `states[id]` where `id == states.len() - 1` of the tree.
@@ -57,7 +78,11 @@ impl NearestIndex {
             }
         }
         self.built += ids.len() as u64;
-        self.trees.push(StaticTree::build(ids, states));
+        let keys = Keys {
+            weight: self.rot_weight,
+            axes: self.axes(),
+        };
+        self.trees.push(StaticTree::build(ids, states, keys));
     }
 
     /// Number of states indexed.
@@ -91,11 +116,24 @@ impl NearestIndex {
                 best = (id as usize, d);
             }
         }
+        let keys = Keys {
+            weight: self.rot_weight,
+            axes: self.axes(),
+        };
+        // Each subtree's region lies beyond the query by `off[a]` on axis
+        // a (incremental distance, Arya and Mount): the centre offsets'
+        // norm bounds the centre distance and the rotation offsets' norm
+        // the rotation term, so their sum bounds the metric.
+        let bound = |off: &[f64; 7]| {
+            let c = (off[0] * off[0] + off[1] * off[1] + off[2] * off[2]).sqrt();
+            let r = (off[3] * off[3] + off[4] * off[4] + off[5] * off[5] + off[6] * off[6]).sqrt();
+            c + r
+        };
         // The largest tree first: it most likely holds the nearest state.
-        let mut stack: Vec<(usize, usize, f64)> = Vec::with_capacity(64);
+        let mut stack: Vec<(usize, usize, f64, [f64; 7])> = Vec::with_capacity(64);
         for tree in &self.trees {
-            stack.push((0, tree.ids.len(), 0.0));
-            while let Some((lo, hi, lb)) = stack.pop() {
+            stack.push((0, tree.ids.len(), 0.0, [0.0; 7]));
+            while let Some((lo, hi, lb, off)) = stack.pop() {
                 if lo >= hi || lb >= best.1 {
                     continue;
                 }
@@ -106,51 +144,92 @@ impl NearestIndex {
                     best = (id, d);
                 }
                 let axis = tree.axes[mid] as usize;
-                let diff = q.centre[axis] - states[id].centre[axis];
+                let diff = keys.key(q, axis) - keys.key(&states[id], axis);
                 // Left holds coordinates <= the split, right >= it.
                 let (near, far) = if diff < 0.0 {
                     ((lo, mid), (mid + 1, hi))
                 } else {
                     ((mid + 1, hi), (lo, mid))
                 };
+                let mut far_off = off;
+                far_off[axis] = far_off[axis].max(diff.abs());
                 // Far first so near is explored first.
-                stack.push((far.0, far.1, lb.max(diff.abs())));
-                stack.push((near.0, near.1, lb));
+                stack.push((far.0, far.1, bound(&far_off), far_off));
+                stack.push((near.0, near.1, lb, off));
             }
         }
         ((best.0 != usize::MAX).then_some(best), visits)
     }
 }
 
+/// Weight of the rotation keys: with full rotations, the angle θ between
+/// unit quaternions p and q (either sign) is 2α for the angle α between
+/// them as 4-vectors, and α ≥ 2·sin(α/2), the shorter of the chords
+/// |p − q| and |p + q|; each component of either chord is at least the
+/// difference of the components' absolute values. So r·θ ≥ 2r·‖|p| − |q|‖
+/// (componentwise absolute values).
+/// (Shrunk by 1e-9 against rounding.) Euler-angle spaces wrap each angle,
+/// which no key difference bounds: they index the centre only.
+fn rotation_weight(space: &StateSpace) -> f64 {
+    match space.rotations() {
+        Rotations::Full => 2.0 * space.radius() * (1.0 - 1e-9),
+        Rotations::Euler { .. } => 0.0,
+    }
+}
+
+/// The coordinates a tree splits on.
+#[derive(Debug, Clone, Copy)]
+struct Keys {
+    weight: f64,
+    axes: usize,
+}
+
+impl Keys {
+    /// Axes 0-2: the centre; 3-6: the weighted absolute quaternion
+    /// components (i, j, k, w).
+    #[inline]
+    fn key(&self, s: &State, axis: usize) -> f64 {
+        if axis < 3 {
+            s.centre[axis]
+        } else {
+            self.weight * s.rotation.coords[axis - 3].abs()
+        }
+    }
+}
+
 impl StaticTree {
-    fn build(mut ids: Vec<u32>, states: &[State]) -> Self {
+    fn build(mut ids: Vec<u32>, states: &[State], keys: Keys) -> Self {
         let mut axes = vec![0; ids.len()];
-        split(&mut ids, &mut axes, states);
+        split(&mut ids, &mut axes, states, keys);
         StaticTree { ids, axes }
     }
 }
 
 /// Median split on the axis of widest spread, recursively (depth log2 n).
-fn split(ids: &mut [u32], axes: &mut [u8], states: &[State]) {
+fn split(ids: &mut [u32], axes: &mut [u8], states: &[State], keys: Keys) {
     if ids.len() <= 1 {
         return;
     }
-    let centre = |id: u32| states[id as usize].centre;
-    let mut lo = centre(ids[0]);
-    let mut hi = lo;
-    for &id in &ids[1..] {
-        let c = centre(id);
-        lo = lo.inf(&c);
-        hi = hi.sup(&c);
+    let key = |id: u32, axis: usize| keys.key(&states[id as usize], axis);
+    let mut lo = [f64::INFINITY; 7];
+    let mut hi = [f64::NEG_INFINITY; 7];
+    for &id in ids.iter() {
+        for a in 0..keys.axes {
+            let k = key(id, a);
+            lo[a] = lo[a].min(k);
+            hi[a] = hi[a].max(k);
+        }
     }
-    let axis = (hi - lo).imax();
+    let axis = (0..keys.axes)
+        .max_by(|&a, &b| (hi[a] - lo[a]).total_cmp(&(hi[b] - lo[b])))
+        .unwrap_or(0);
     let mid = ids.len() / 2;
-    ids.select_nth_unstable_by(mid, |&a, &b| centre(a)[axis].total_cmp(&centre(b)[axis]));
+    ids.select_nth_unstable_by(mid, |&a, &b| key(a, axis).total_cmp(&key(b, axis)));
     axes[mid] = axis as u8;
     let (left_ids, rest) = ids.split_at_mut(mid);
     let (left_axes, rest_axes) = axes.split_at_mut(mid);
-    split(left_ids, left_axes, states);
-    split(&mut rest[1..], &mut rest_axes[1..], states);
+    split(left_ids, left_axes, states, keys);
+    split(&mut rest[1..], &mut rest_axes[1..], states, keys);
 }
 
 /// The metric distance if it is below `bound`. The centre part is cheap
@@ -211,6 +290,49 @@ mod tests {
             assert_eq!(d, brute);
             assert_eq!(space.distance(&states[id], &q), d);
         }
+    }
+
+    /// Keyed by rotation too, the index still finds exactly the nearest
+    /// state, and where the rotation term dominates (a part large beside
+    /// the bounds) it measures far fewer of them than centre keys do.
+    #[test]
+    fn rotation_keys_are_exact_and_prune_more() {
+        let start = State {
+            centre: Vector3::zeros(),
+            rotation: UnitQuaternion::identity(),
+            angles: [0.0; 3],
+        };
+        let space = StateSpace::new(
+            Point3::origin(),
+            1.0,
+            (Vector3::repeat(-0.5), Vector3::repeat(0.5)),
+            [true; 3],
+            Rotations::Full,
+            start,
+        );
+        let mut rng = ChaCha8Rng::seed_from_u64(4);
+        let states: Vec<State> = (0..3000).map(|_| space.sample(&mut rng)).collect();
+        let (mut plain, mut keyed) = (NearestIndex::new(), NearestIndex::for_space(&space));
+        for n in 1..=states.len() {
+            plain.insert(&states[..n]);
+            keyed.insert(&states[..n]);
+        }
+        let (mut plain_visits, mut keyed_visits) = (0, 0);
+        for _ in 0..300 {
+            let q = space.sample(&mut rng);
+            let (found, visits) = keyed.nearest_counted(&space, &states, &q);
+            let brute = states
+                .iter()
+                .map(|s| space.distance(s, &q))
+                .fold(f64::INFINITY, f64::min);
+            assert_eq!(found.expect("not empty").1, brute);
+            keyed_visits += visits;
+            plain_visits += plain.nearest_counted(&space, &states, &q).1;
+        }
+        assert!(
+            keyed_visits * 2 < plain_visits,
+            "keyed {keyed_visits}, centre only {plain_visits}"
+        );
     }
 
     fn line_space() -> StateSpace {

@@ -4,7 +4,10 @@
 
 use rand::Rng;
 
-use super::{Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, extend, param};
+use super::{
+    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, extend, param,
+    straight_out,
+};
 
 /// Registration: `rrt`, settings `range` and `goal-bias`.
 pub const ENTRY: Entry = Entry {
@@ -65,19 +68,35 @@ impl Planner for Rrt {
         let range = super::effective_range(&problem.space, self.range, RANGE_FRACTION);
         let checker = &mut *ctx.checker;
         let rng = &mut *ctx.rng;
-        let mut tree = Tree::with_root(problem.start);
+        let mut tree = Tree::with_root(&problem.space, problem.start);
         let mut samples = Vec::new();
         let mut iterations = 0;
         let mut solution = None;
-        while !ctx.budget.exhausted(iterations) {
+        // Straight out first, as RRT-Connect does; then the free ways out
+        // are half the goal-biased targets.
+        let mut ways = Vec::new();
+        if problem.goal.is_region() {
+            match straight_out(problem, checker, &mut tree, range, &ctx.budget) {
+                Ok(path) => solution = Some(path),
+                Err(free) => ways = free,
+            }
+        }
+        while solution.is_none() && !ctx.budget.exhausted(iterations) {
             iterations += 1;
             if iterations % 256 == 0 {
                 (ctx.progress)(iterations, tree.len());
             }
             let target = if rng.random::<f64>() < self.goal_bias {
-                match problem.goal.sample(checker, rng, None, 1) {
-                    Some(g) => g,
-                    None => continue,
+                // Half the start's free ways out, half goal samples near a
+                // random node (so they come near what the tree reaches).
+                if !ways.is_empty() && rng.random::<bool>() {
+                    ways[rng.random_range(0..ways.len())]
+                } else {
+                    let near = tree.states[rng.random_range(0..tree.len())];
+                    match problem.goal.sample(checker, rng, Some(&near), 1) {
+                        Some(g) => g,
+                        None => continue,
+                    }
                 }
             } else {
                 problem.space.sample(rng)

@@ -6,12 +6,10 @@
 use rand::Rng;
 
 use super::{
-    Budget, Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, extend, param,
+    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, extend, param,
+    straight_out,
 };
-use crate::goal::ways_out;
-use crate::problem::Problem;
 use crate::space::State;
-use crate::validity::Checker;
 
 /// Registration: `rrt-connect`, setting `range`.
 pub const ENTRY: Entry = Entry {
@@ -73,7 +71,10 @@ impl Planner for RrtConnect {
         let checker = &mut *ctx.checker;
         let rng = &mut *ctx.rng;
         let budget = ctx.budget;
-        let mut trees = [Tree::with_root(problem.start), Tree::default()];
+        let mut trees = [
+            Tree::with_root(&problem.space, problem.start),
+            Tree::new(&problem.space),
+        ];
         let mut roots = 0;
         let mut samples = Vec::new();
         let mut iterations = 0;
@@ -94,17 +95,19 @@ impl Planner for RrtConnect {
                 let mut candidates: Vec<State> = (0..ROOT_CANDIDATES)
                     .filter_map(|_| problem.goal.sample(checker, rng, Some(&problem.start), 100))
                     .collect();
-                // The first root also considers the start's shortest straight
-                // ways out (a peg lifted out of its hole): the nearest goal
-                // state whenever it is free, and then one CONNECT is the
-                // whole search. A random sample finds it only by chance, and
-                // from anywhere else the goal tree must thread the hole's
-                // fit (30 um for mm-pin) to meet the start.
+                // The start's straight ways out are tried first (a peg
+                // lifted out of its hole: then that is the whole search),
+                // and the free ones join the candidate roots. A random
+                // sample finds them only by chance, and from anywhere else
+                // the goal tree must thread the hole's fit (30 um for
+                // mm-pin) to meet the start.
                 if roots == 0 && region {
-                    for (_, g) in ways_out(checker, &*problem.goal, &problem.start) {
-                        if problem.space.in_bounds(&g) && checker.is_valid(&g) {
-                            candidates.push(g);
+                    match straight_out(problem, checker, &mut trees[0], range, &budget) {
+                        Ok(path) => {
+                            solution = Some(path);
+                            break;
                         }
+                        Err(free) => candidates.extend(free),
                     }
                 }
                 let best = candidates
@@ -164,35 +167,6 @@ fn next_to_extend(a: usize, n0: usize, n1: usize) -> usize {
         0
     } else {
         1 - a
-    }
-}
-
-/// Extends `tree` towards `target` until it reaches it (returns the node
-/// that coincides with it), is blocked, or the budget runs out.
-fn connect(
-    problem: &Problem,
-    checker: &mut Checker<'_>,
-    tree: &mut Tree,
-    target: &State,
-    range: f64,
-    budget: &Budget,
-) -> Option<usize> {
-    let (mut from, _) = tree.nearest(problem, target)?;
-    loop {
-        // Each step is bounded, but their number is not (a tiny range in a
-        // large space), so the deadline is checked here too.
-        if budget.expired() {
-            return None;
-        }
-        let (id, reached) = extend(problem, checker, tree, from, target, range)?;
-        if reached {
-            return Some(id);
-        }
-        // A prefix stops short of the step: blocked.
-        if problem.space.distance(&tree.states[from], &tree.states[id]) < range * (1.0 - 1e-9) {
-            return None;
-        }
-        from = id;
     }
 }
 
