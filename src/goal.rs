@@ -3,7 +3,7 @@
 
 use std::fmt::Debug;
 
-use nalgebra::Vector3;
+use nalgebra::{UnitQuaternion, Vector3};
 use rand::{Rng, RngCore};
 
 use crate::space::State;
@@ -178,25 +178,36 @@ impl Goal for PoseGoal {
     }
 }
 
+/// Most distinct directions [`ways_out`] tries (each costs a few queries).
+const MAX_WAY_OUT_DIRECTIONS: usize = 48;
+
 /// `p` moved along each of its straight directions by the smallest shift
 /// that satisfies `goal`, within the space's bounds: (shift, state). The
-/// directions are ±x, ±y, ±z of the world and of the part's own frame at
-/// `p` (a peg in a tilted hole leaves along its own axis, not a world
-/// axis), those that move only free position coordinates, each once.
+/// directions are ±x, ±y, ±z of the world, then of the frames near the
+/// part ([`Checker::nearby_frames`]: the part's own, its shapes', the
+/// nearby obstacles'), for a peg in a tilted hole leaves along its own
+/// axis, not a world axis; only those that move free position
+/// coordinates, each once, at most [`MAX_WAY_OUT_DIRECTIONS`].
 pub fn ways_out(checker: &mut Checker<'_>, goal: &dyn Goal, p: &State) -> Vec<(f64, State)> {
     let space = checker.space();
     let (lo, hi) = space.bounds();
     let free = space.free_position();
     let mut dirs: Vec<Vector3<f64>> = Vec::with_capacity(12);
-    let axes = (0..3).map(|k| Vector3::ith(k, 1.0));
-    for axis in axes.clone().chain(axes.map(|a| p.rotation * a)) {
-        for dir in [axis, -axis] {
-            // Locked coordinates must not move (up to rounding of the turn).
-            let locked_move = (0..3).any(|k| !free[k] && dir[k].abs() > 1e-9);
-            if locked_move || dirs.iter().any(|d| d.dot(&dir) > 1.0 - 1e-9) {
-                continue;
+    let frames = std::iter::once(UnitQuaternion::identity()).chain(checker.nearby_frames(p));
+    'frames: for frame in frames {
+        for k in 0..3 {
+            let axis = frame * Vector3::ith(k, 1.0);
+            for dir in [axis, -axis] {
+                // Locked coordinates must not move (up to rounding).
+                let locked_move = (0..3).any(|k| !free[k] && dir[k].abs() > 1e-9);
+                if locked_move || dirs.iter().any(|d| d.dot(&dir) > 1.0 - 1e-9) {
+                    continue;
+                }
+                if dirs.len() == MAX_WAY_OUT_DIRECTIONS {
+                    break 'frames;
+                }
+                dirs.push(dir);
             }
-            dirs.push(dir);
         }
     }
     let mut out = Vec::new();

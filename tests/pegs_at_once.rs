@@ -1,7 +1,7 @@
 //! A part that lifts straight out of its hole is out at once, on every
 //! seed and with either planner: the start's shortest straight ways out
-//! (along the world's axes and the part's own) are tried first, and one
-//! CONNECT reaches the first free one. (Before, a seed whose first goal
+//! (along the world's axes and those of the frames near the part) are
+//! tried first, and one CONNECT reaches the first free one. (Before, a seed whose first goal
 //! samples missed it searched for seconds: mm-pin seed 45 took 53,000
 //! iterations, seed 32 ran out of time; a 250 mm peg in a 200 mm deep hole,
 //! and a peg in a tilted hole, were not solved in 10 s.) Iterations and
@@ -103,7 +103,8 @@ const HOLE_200: [([f64; 3], [f64; 3]); 5] = [
     ([0.0, -0.035, -0.1], [0.04, 0.03, 0.2]),
 ];
 
-/// A peg in a tilted hole leaves along its own axis, and one whose
+/// A peg in a tilted hole leaves along its own axis (whether its link
+/// frame or only its shape's frame follows the hole), and one whose
 /// straight lift is longer than the way to a goal state beside the block
 /// still lifts: both planners, every seed, in one go and without turning.
 #[test]
@@ -112,17 +113,26 @@ fn pegs_in_tilted_and_deep_holes_come_straight_out() {
         Translation3::new(0.3, 0.1, -0.2),
         UnitQuaternion::from_euler_angles(0.4, -0.3, 0.2),
     );
+    let tilted_pull = straight_pull(
+        &tilt,
+        &[([0.0, 0.0, -0.008], [0.036, 0.036, 0.1])],
+        world_box(&tilt, &HOLE_40),
+        0.01,
+    );
     let cases = [
         (
             "tests/urdf/peg_square_36.urdf",
             "tests/urdf/peg_square_hole_40_tilted.urdf",
             "0.3,0.1,-0.2,0.4,-0.3,0.2",
-            straight_pull(
-                &tilt,
-                &[([0.0, 0.0, -0.008], [0.036, 0.036, 0.1])],
-                world_box(&tilt, &HOLE_40),
-                0.01,
-            ),
+            tilted_pull,
+        ),
+        // The same peg and start, its frame left at the origin (a CAD
+        // export): the way out follows its box's axes.
+        (
+            "tests/urdf/peg_square_36_cad.urdf",
+            "tests/urdf/peg_square_hole_40_tilted.urdf",
+            "0,0,0,0,0,0",
+            tilted_pull,
         ),
         (
             "tests/urdf/peg_square_36_250.urdf",

@@ -311,6 +311,36 @@ impl<'a> Checker<'a> {
         self.part.world_aabb(&self.space.root_pose(s))
     }
 
+    /// Rotations of the frames near the part at `s` whose axes a straight
+    /// way out may follow: the root link's, each part shape's, and each
+    /// world shape's whose box comes within a tenth of the part's radius
+    /// of the part's box (the walls of the hole it stands in), in that
+    /// order. A CAD part's own frame need not follow its shape, nor a
+    /// block's frame its hole: their shapes' frames usually do.
+    pub fn nearby_frames(&self, s: &State) -> Vec<nalgebra::UnitQuaternion<f64>> {
+        let quat = |r: parry3d_f64::math::Rotation| {
+            nalgebra::UnitQuaternion::new_normalize(nalgebra::Quaternion::new(r.w, r.x, r.y, r.z))
+        };
+        let root = self.space.root_pose(s).rotation;
+        let mut out = vec![root];
+        out.extend(
+            self.part
+                .shapes()
+                .iter()
+                .map(|p| root * quat(p.pose.rotation)),
+        );
+        let b = self.part_box(s);
+        let grow = 0.1 * self.part.radius();
+        for w in self.world.shapes() {
+            let near = (0..3)
+                .all(|k| w.aabb.mins[k] <= b.maxs[k] + grow && w.aabb.maxs[k] >= b.mins[k] - grow);
+            if near {
+                out.push(quat(w.pose.rotation));
+            }
+        }
+        out
+    }
+
     /// The world's box (all obstacles).
     pub fn world_box(&self) -> (nalgebra::Point3<f64>, nalgebra::Point3<f64>) {
         self.world.bounds()
