@@ -178,20 +178,18 @@ impl Goal for PoseGoal {
     }
 }
 
-/// Most distinct directions [`ways_out`] tries (each costs a few queries).
-const MAX_WAY_OUT_DIRECTIONS: usize = 48;
+/// Most distinct directions [`straight_directions`] gives (each way out
+/// or escape costs a few queries).
+const MAX_STRAIGHT_DIRECTIONS: usize = 48;
 
-/// `p` moved along each of its straight directions by the smallest shift
-/// that satisfies `goal`, within the space's bounds: (shift, state). The
-/// directions are ±x, ±y, ±z of the world, then of the frames near the
-/// part ([`Checker::nearby_frames`]: the part's own, its shapes', the
-/// nearby obstacles'), for a peg in a tilted hole leaves along its own
-/// axis, not a world axis; only those that move free position
-/// coordinates, each once, at most [`MAX_WAY_OUT_DIRECTIONS`].
-pub fn ways_out(checker: &mut Checker<'_>, goal: &dyn Goal, p: &State) -> Vec<(f64, State)> {
-    let space = checker.space();
-    let (lo, hi) = space.bounds();
-    let free = space.free_position();
+/// The directions a part at `p` may leave a tight spot along: ±x, ±y, ±z
+/// of the world, then of the frames near the part
+/// ([`Checker::nearby_frames`]: the part's own, its shapes', the nearby
+/// obstacles'), for a peg in a tilted hole leaves along its own axis, not
+/// a world axis; only those that move free position coordinates, each
+/// once, at most [`MAX_STRAIGHT_DIRECTIONS`].
+pub fn straight_directions(checker: &Checker<'_>, p: &State) -> Vec<Vector3<f64>> {
+    let free = checker.space().free_position();
     let mut dirs: Vec<Vector3<f64>> = Vec::with_capacity(12);
     let frames = std::iter::once(UnitQuaternion::identity()).chain(checker.nearby_frames(p));
     'frames: for frame in frames {
@@ -203,13 +201,22 @@ pub fn ways_out(checker: &mut Checker<'_>, goal: &dyn Goal, p: &State) -> Vec<(f
                 if locked_move || dirs.iter().any(|d| d.dot(&dir) > 1.0 - 1e-9) {
                     continue;
                 }
-                if dirs.len() == MAX_WAY_OUT_DIRECTIONS {
+                if dirs.len() == MAX_STRAIGHT_DIRECTIONS {
                     break 'frames;
                 }
                 dirs.push(dir);
             }
         }
     }
+    dirs
+}
+
+/// `p` moved along each of its [`straight_directions`] by the smallest
+/// shift that satisfies `goal`, within the space's bounds: (shift, state).
+pub fn ways_out(checker: &mut Checker<'_>, goal: &dyn Goal, p: &State) -> Vec<(f64, State)> {
+    let space = checker.space();
+    let (lo, hi) = space.bounds();
+    let dirs = straight_directions(checker, p);
     let mut out = Vec::new();
     for dir in dirs {
         // How far the centre can go along `dir` within the bounds.

@@ -66,7 +66,9 @@ pub struct ProblemSpec {
     /// The goal, with tolerances already filled in.
     pub goal: GoalSpec,
     /// Centre bounds (min, max); `None`: the world's box grown by the part's
-    /// largest dimension on every side.
+    /// largest dimension on every side; when that leaves out the part's
+    /// centre at the start or a goal pose, the part's boxes there join the
+    /// world's box before it grows.
     pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
     /// Which coordinates may change; the others keep the start's values.
     pub dof: Dof,
@@ -199,14 +201,21 @@ impl Problem {
             None => {
                 let (plo, phi) = part.local_bounds();
                 let grow = (phi - plo).max();
-                // An empty world has no box: the part's boxes at the start
-                // and at a goal pose stand in for it.
+                // The part's boxes at the start and at a goal pose join the
+                // world's box when its grown box would not hold their
+                // centres (an empty world has no box at all): a part
+                // started above the obstacles, to be put into a hole, must
+                // not be out of bounds where nobody chose the bounds.
                 let (mut lo, mut hi) = world.bounds();
-                if world.is_empty() {
-                    let mut poses = vec![spec.start];
-                    if let GoalSpec::Pose { pose, .. } = &spec.goal {
-                        poses.push(*pose);
-                    }
+                let mut poses = vec![spec.start];
+                if let GoalSpec::Pose { pose, .. } = &spec.goal {
+                    poses.push(*pose);
+                }
+                let inside = |p: &nalgebra::Isometry3<f64>| {
+                    let c = p * part.centre();
+                    (0..3).all(|k| c[k] >= lo[k] - grow && c[k] <= hi[k] + grow)
+                };
+                if world.is_empty() || !poses.iter().all(inside) {
                     for p in poses {
                         let b = crate::math::aabb_from_parry(&part.world_aabb(&p));
                         lo = lo.inf(&b.0);

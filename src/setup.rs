@@ -166,7 +166,8 @@ pub struct Options {
     pub start: Isometry3<f64>,
     /// Where the part should end up.
     pub goal: GoalChoice,
-    /// Centre bounds; `None`: the world's box grown by the part's size.
+    /// Centre bounds; `None`: the world's box grown by the part's size (with
+    /// the part at the start and goal pose when they would fall outside).
     pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
     /// Which of the six pose coordinates may change; the others stay at the
     /// start's values.

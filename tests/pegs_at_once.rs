@@ -176,3 +176,34 @@ fn pegs_in_tilted_and_deep_holes_come_straight_out() {
         }
     }
 }
+
+/// A peg moved from one hole into another (2 mm to spare at both ends):
+/// both trees escape their holes along the holes' axis first, so the
+/// search meets in the open within a few iterations, and the path lifts,
+/// crosses and lowers without turning. (Before, no seed was solved in
+/// 10 s: nearly every random extension hit a wall at once, at both ends.)
+#[test]
+fn a_peg_moves_from_one_hole_into_another() {
+    // Up 58 mm until the bottom clears the walls, across 0.2 m, down.
+    let shortest = 0.058 + 0.2 + 0.058;
+    for seed in 1..=20 {
+        let args = [
+            "--robot",
+            "tests/urdf/peg_square_36.urdf",
+            "--world",
+            "tests/urdf/two_square_holes_40.urdf",
+            "--goal",
+            "0.2,0,0,0,0,0",
+            "--time-limit",
+            "20",
+        ];
+        let (n, verified, centre, rotation) = run(&args, seed);
+        assert!(verified, "seed {seed}: path not verified");
+        assert!(n <= 100, "seed {seed}: {n} iterations");
+        assert!(rotation < 0.05, "seed {seed}: turned {rotation} rad");
+        assert!(
+            centre <= shortest * 1.15,
+            "seed {seed}: centre travelled {centre} m, the shortest way is {shortest} m"
+        );
+    }
+}

@@ -256,7 +256,8 @@ pub struct SearchArgs {
     #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance, allow_negative_numbers = true)]
     pub goal_tolerance: Option<(f64, Option<f64>)>,
     /// Bounds of the part's centre XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX [default:
-    /// the world's box grown by the part's largest dimension].
+    /// the world's box grown by the part's largest dimension, with the part
+    /// at the start and a goal pose when they would fall outside].
     #[arg(long, value_name = "BOX", value_parser = parse_bounds, allow_hyphen_values = true)]
     pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
     /// Free degrees of freedom, any of x,y,z,roll,pitch,yaw; the others stay

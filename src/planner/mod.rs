@@ -7,6 +7,7 @@ pub mod nn;
 pub mod rrt;
 /// Bidirectional RRT-Connect, the default planner.
 pub mod rrt_connect;
+mod straight;
 
 use crate::geometry::show;
 use std::collections::BTreeMap;
@@ -16,11 +17,11 @@ use nalgebra::Vector3;
 use rand::RngCore;
 use thiserror::Error;
 
-use crate::goal::ways_out;
 use crate::problem::Problem;
 use crate::space::{State, StateSpace};
 use crate::validity::{Checker, EdgeCheck, QueryCounts};
 use nn::NearestIndex;
+pub(crate) use straight::{escape, straight_out};
 
 /// A planner: it sees only the problem (state space, start, goal), the
 /// checker (state validity, edge validation), a random stream and a budget.
@@ -336,7 +337,20 @@ pub(crate) fn connect(
     range: f64,
     budget: &Budget,
 ) -> Option<usize> {
-    let (mut from, _) = tree.nearest(problem, target)?;
+    let (from, _) = tree.nearest(problem, target)?;
+    connect_from(problem, checker, tree, from, target, range, budget)
+}
+
+/// [`connect`] from the node `from`.
+pub(crate) fn connect_from(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    tree: &mut Tree,
+    mut from: usize,
+    target: &State,
+    range: f64,
+    budget: &Budget,
+) -> Option<usize> {
     loop {
         // Each step is bounded, but their number is not (a tiny range in a
         // large space), so the deadline is checked here too.
@@ -353,32 +367,4 @@ pub(crate) fn connect(
         }
         from = id;
     }
-}
-
-/// The start's straight ways out of a region goal ([`ways_out`]), shortest
-/// first, each grown from `tree` (the start's) by CONNECT: the branch to
-/// the first one reached, or else the valid ways out (as goal roots) that
-/// were not. Most directions are blocked within a step, so this costs a few
-/// queries when it fails; for a part that can simply be pulled out it is
-/// the whole search, whichever random states would come nearer.
-pub(crate) fn straight_out(
-    problem: &Problem,
-    checker: &mut Checker<'_>,
-    tree: &mut Tree,
-    range: f64,
-    budget: &Budget,
-) -> Result<Vec<State>, Vec<State>> {
-    let mut ways = ways_out(checker, &*problem.goal, &problem.start);
-    ways.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut free = Vec::new();
-    for (_, g) in ways {
-        if !(problem.space.in_bounds(&g) && checker.is_valid(&g)) {
-            continue;
-        }
-        if let Some(id) = connect(problem, checker, tree, &g, range, budget) {
-            return Ok(tree.branch(id));
-        }
-        free.push(g);
-    }
-    Err(free)
 }

@@ -5,7 +5,7 @@
 use rand::Rng;
 
 use super::{
-    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, extend, param,
+    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, escape, extend, param,
     straight_out,
 };
 
@@ -80,6 +80,9 @@ impl Planner for Rrt {
                 Ok(path) => solution = Some(path),
                 Err(free) => ways = free,
             }
+        }
+        if solution.is_none() {
+            escape(problem, checker, &mut tree, 0, range, &ctx.budget);
         }
         while solution.is_none() && !ctx.budget.exhausted(iterations) {
             iterations += 1;

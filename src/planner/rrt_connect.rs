@@ -6,8 +6,8 @@
 use rand::Rng;
 
 use super::{
-    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, extend, param,
-    straight_out,
+    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, escape, extend,
+    param, straight_out,
 };
 use crate::space::State;
 
@@ -115,8 +115,14 @@ impl Planner for RrtConnect {
                     .map(|g| (problem.space.distance(&problem.start, &g), g))
                     .min_by(|a, b| a.0.total_cmp(&b.0));
                 if let Some((_, g)) = best {
-                    trees[1].add(g, None, f64::NAN);
+                    let id = trees[1].add(g, None, f64::NAN);
                     roots += 1;
+                    // A start or goal in a hole gets straight branches to
+                    // its mouth: the trees then meet in the open.
+                    if roots == 1 {
+                        escape(problem, checker, &mut trees[0], 0, range, &budget);
+                        escape(problem, checker, &mut trees[1], id, range, &budget);
+                    }
                 }
                 if roots == 0 {
                     continue;

@@ -1,0 +1,81 @@
+//! Straight moves tried before (or beside) random search: the start's
+//! shortest straight ways out of a region goal, and straight escapes from a
+//! root in a tight spot. Random extensions leave a hole with 2 mm to spare
+//! only by chance (nearly every one hits the wall at once); along the
+//! hole's axis a part slides out in a few certified steps.
+
+use super::{Budget, Tree, connect, connect_from};
+use crate::goal::{straight_directions, ways_out};
+use crate::problem::Problem;
+use crate::space::State;
+use crate::validity::Checker;
+
+/// A root whose clearance is below this fraction of the part's radius is
+/// in a tight spot and gets escape branches.
+const TIGHT_PER_RADIUS: f64 = 0.1;
+/// Escape branches reach at most this many times the part's largest
+/// dimension (its box's longest side at the root): a part is rarely
+/// sunk deeper than its own length, and past that the search does better.
+const ESCAPE_PER_SIZE: f64 = 2.0;
+
+/// The start's straight ways out of a region goal ([`ways_out`]), shortest
+/// first, each grown from `tree` (the start's) by CONNECT: the branch to
+/// the first one reached, or else the valid ways out (as goal roots) that
+/// were not. Most directions are blocked within a step, so this costs a few
+/// queries when it fails; for a part that can simply be pulled out it is
+/// the whole search, whichever random states would come nearer.
+pub(crate) fn straight_out(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    tree: &mut Tree,
+    range: f64,
+    budget: &Budget,
+) -> Result<Vec<State>, Vec<State>> {
+    let mut ways = ways_out(checker, &*problem.goal, &problem.start);
+    ways.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut free = Vec::new();
+    for (_, g) in ways {
+        if !(problem.space.in_bounds(&g) && checker.is_valid(&g)) {
+            continue;
+        }
+        if let Some(id) = connect(problem, checker, tree, &g, range, budget) {
+            return Ok(tree.branch(id));
+        }
+        free.push(g);
+    }
+    Err(free)
+}
+
+/// Straight escape branches from `tree`'s node `root` when it is in a
+/// tight spot: along each straight direction ([`straight_directions`]),
+/// certified steps towards a point [`ESCAPE_PER_SIZE`] part sizes away,
+/// each branch kept up to where it is blocked. A part in a hole then has a
+/// node at the hole's mouth in each tree it starts, which RRT-Connect's
+/// trees meet through; a part with room needs no such help, and pays only
+/// one distance query.
+pub(crate) fn escape(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    tree: &mut Tree,
+    root: usize,
+    range: f64,
+    budget: &Budget,
+) {
+    let s = tree.states[root];
+    let r = problem.space.radius();
+    let (d, capped) = checker.clearance_capped(&s, TIGHT_PER_RADIUS * r);
+    if capped || d >= TIGHT_PER_RADIUS * r {
+        return;
+    }
+    let b = checker.part_box(&s);
+    let size = (0..3).map(|k| b.maxs[k] - b.mins[k]).fold(0.0, f64::max);
+    for dir in straight_directions(checker, &s) {
+        // Kept within the bounds (the branch then ends at their face).
+        let (lo, hi) = problem.space.bounds();
+        let centre =
+            (s.centre + dir * (ESCAPE_PER_SIZE * size))
+                .zip_zip_map(&lo, &hi, |c, l, h| c.clamp(l, h));
+        let target = State { centre, ..s };
+        connect_from(problem, checker, tree, root, &target, range, budget);
+    }
+}
