@@ -178,32 +178,73 @@ fn pegs_in_tilted_and_deep_holes_come_straight_out() {
 }
 
 /// A peg moved from one hole into another (2 mm to spare at both ends):
-/// both trees escape their holes along the holes' axis first, so the
-/// search meets in the open within a few iterations, and the path lifts,
+/// the start and the goal escape their holes along the holes' axis first,
+/// so the search meets in the open within a few iterations, and the path lifts,
 /// crosses and lowers without turning. (Before, no seed was solved in
 /// 10 s: nearly every random extension hit a wall at once, at both ends.)
 #[test]
 fn a_peg_moves_from_one_hole_into_another() {
     // Up 58 mm until the bottom clears the walls, across 0.2 m, down.
     let shortest = 0.058 + 0.2 + 0.058;
-    for seed in 1..=20 {
-        let args = [
-            "--robot",
-            "tests/urdf/peg_square_36.urdf",
-            "--world",
-            "tests/urdf/two_square_holes_40.urdf",
-            "--goal",
-            "0.2,0,0,0,0,0",
-            "--time-limit",
-            "20",
-        ];
-        let (n, verified, centre, rotation) = run(&args, seed);
-        assert!(verified, "seed {seed}: path not verified");
-        assert!(n <= 100, "seed {seed}: {n} iterations");
-        assert!(rotation < 0.05, "seed {seed}: turned {rotation} rad");
-        assert!(
-            centre <= shortest * 1.15,
-            "seed {seed}: centre travelled {centre} m, the shortest way is {shortest} m"
-        );
+    // RRT grows one tree a step at a time: more iterations, still few.
+    for (planner, most) in [("rrt-connect", 100), ("rrt", 20_000)] {
+        for seed in 1..=20 {
+            let args = [
+                "--robot",
+                "tests/urdf/peg_square_36.urdf",
+                "--world",
+                "tests/urdf/two_square_holes_40.urdf",
+                "--goal",
+                "0.2,0,0,0,0,0",
+                "--planner",
+                planner,
+                "--time-limit",
+                "20",
+            ];
+            let label = format!("{planner} seed {seed}");
+            let (n, verified, centre, rotation) = run(&args, seed);
+            assert!(verified, "{label}: path not verified");
+            assert!(n <= most, "{label}: {n} iterations");
+            assert!(rotation < 0.05, "{label}: turned {rotation} rad");
+            assert!(
+                centre <= shortest * 1.15,
+                "{label}: centre travelled {centre} m, the shortest way is {shortest} m"
+            );
+        }
+    }
+}
+
+/// Insertion: a peg started above the block (beyond the world's box grown
+/// by the peg's size, so the default bounds must take the start in) goes
+/// straight down into the hole.
+#[test]
+fn a_peg_started_above_its_hole_goes_straight_in() {
+    for planner in ["rrt-connect", "rrt"] {
+        for seed in 1..=5 {
+            let args = [
+                "--robot",
+                "tests/urdf/peg_square_36.urdf",
+                "--world",
+                "tests/urdf/peg_square_hole_40.urdf",
+                "--start",
+                "0,0,0.15,0,0,0",
+                "--goal",
+                "0,0,0,0,0,0",
+                "--planner",
+                planner,
+                "--time-limit",
+                "20",
+            ];
+            let (_, verified, centre, rotation) = run(&args, seed);
+            assert!(verified, "{planner} seed {seed}: path not verified");
+            assert!(
+                rotation < 0.05,
+                "{planner} seed {seed}: turned {rotation} rad"
+            );
+            assert!(
+                centre <= 0.15 * 1.05,
+                "{planner} seed {seed}: centre travelled {centre} m for a 0.15 m drop"
+            );
+        }
     }
 }

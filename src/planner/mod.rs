@@ -368,3 +368,13 @@ pub(crate) fn connect_from(
         from = id;
     }
 }
+
+/// Start tree's branch to `s`, then the goal tree's branch from `g` back to
+/// its root (`s` and `g` are the same state; it appears once).
+pub(crate) fn join(start_tree: &Tree, s: usize, goal_tree: &Tree, g: usize) -> Vec<State> {
+    let mut path = start_tree.branch(s);
+    let mut back = goal_tree.branch(g);
+    back.reverse();
+    path.extend(back.into_iter().skip(1));
+    path
+}

@@ -5,8 +5,8 @@
 use rand::Rng;
 
 use super::{
-    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, escape, extend, param,
-    straight_out,
+    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, escape, extend, join,
+    param, straight_out,
 };
 
 /// Registration: `rrt`, settings `range` and `goal-bias`.
@@ -84,16 +84,31 @@ impl Planner for Rrt {
         if solution.is_none() {
             escape(problem, checker, &mut tree, 0, range, &ctx.budget);
         }
+        // A pose goal in a tight spot (a peg to be put into a hole) is hit
+        // by chance only: its straight escape branches, a second tree that
+        // never grows, are half the goal-biased targets, and reaching any
+        // of their nodes ends the search along the branch.
+        let mut approach = None;
+        if let Some(g) = problem.goal.target() {
+            let mut t = Tree::with_root(&problem.space, g);
+            escape(problem, checker, &mut t, 0, range, &ctx.budget);
+            approach = (t.len() > 1).then_some(t);
+        }
         while solution.is_none() && !ctx.budget.exhausted(iterations) {
             iterations += 1;
             if iterations % 256 == 0 {
                 (ctx.progress)(iterations, tree.len());
             }
+            let mut on_approach = None;
             let target = if rng.random::<f64>() < self.goal_bias {
                 // Half the start's free ways out, half goal samples near a
                 // random node (so they come near what the tree reaches).
                 if !ways.is_empty() && rng.random::<bool>() {
                     ways[rng.random_range(0..ways.len())]
+                } else if let Some(t) = approach.as_ref().filter(|_| rng.random::<bool>()) {
+                    let k = rng.random_range(0..t.len());
+                    on_approach = Some(k);
+                    t.states[k]
                 } else {
                     let near = tree.states[rng.random_range(0..tree.len())];
                     match problem.goal.sample(checker, rng, Some(&near), 1) {
@@ -110,9 +125,15 @@ impl Planner for Rrt {
             let Some((near, _)) = tree.nearest(problem, &target) else {
                 continue;
             };
-            if let Some((id, _)) = extend(problem, checker, &mut tree, near, &target, range)
-                && problem.is_goal(checker, &tree.states[id])
-            {
+            let Some((id, reached)) = extend(problem, checker, &mut tree, near, &target, range)
+            else {
+                continue;
+            };
+            if let (true, Some(k), Some(t)) = (reached, on_approach, &approach) {
+                solution = Some(join(&tree, id, t, k));
+                break;
+            }
+            if problem.is_goal(checker, &tree.states[id]) {
                 solution = Some(tree.branch(id));
                 break;
             }

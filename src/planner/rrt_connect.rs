@@ -7,7 +7,7 @@ use rand::Rng;
 
 use super::{
     Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, escape, extend,
-    param, straight_out,
+    join, param, straight_out,
 };
 use crate::space::State;
 
@@ -174,14 +174,4 @@ fn next_to_extend(a: usize, n0: usize, n1: usize) -> usize {
     } else {
         1 - a
     }
-}
-
-/// Start tree's branch to `s`, then the goal tree's branch from `g` back to
-/// its root (`s` and `g` are the same state; it appears once).
-fn join(start_tree: &Tree, s: usize, goal_tree: &Tree, g: usize) -> Vec<State> {
-    let mut path = start_tree.branch(s);
-    let mut back = goal_tree.branch(g);
-    back.reverse();
-    path.extend(back.into_iter().skip(1));
-    path
 }
