@@ -215,22 +215,10 @@ pub fn straight_directions(checker: &Checker<'_>, p: &State) -> Vec<Vector3<f64>
 /// shift that satisfies `goal`, within the space's bounds: (shift, state).
 pub fn ways_out(checker: &mut Checker<'_>, goal: &dyn Goal, p: &State) -> Vec<(f64, State)> {
     let space = checker.space();
-    let (lo, hi) = space.bounds();
     let dirs = straight_directions(checker, p);
     let mut out = Vec::new();
     for dir in dirs {
-        // How far the centre can go along `dir` within the bounds.
-        let room = (0..3)
-            .filter_map(|k| {
-                if dir[k] > 1e-12 {
-                    Some((hi[k] - p.centre[k]) / dir[k])
-                } else if dir[k] < -1e-12 {
-                    Some((p.centre[k] - lo[k]) / -dir[k])
-                } else {
-                    None
-                }
-            })
-            .fold(f64::INFINITY, f64::min);
+        let room = space.room_along(&p.centre, &dir);
         if let Some(s) = shortest_shift(checker, goal, p, dir, room) {
             out.push(s);
         }

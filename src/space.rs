@@ -167,6 +167,23 @@ impl StateSpace {
         &self.rotations
     }
 
+    /// How far a centre at `c` can move along the unit direction `dir`
+    /// and stay within the bounds (infinite for a zero direction).
+    pub fn room_along(&self, c: &Vector3<f64>, dir: &Vector3<f64>) -> f64 {
+        let (lo, hi) = self.bounds();
+        (0..3)
+            .filter_map(|k| {
+                if dir[k] > 1e-12 {
+                    Some((hi[k] - c[k]) / dir[k])
+                } else if dir[k] < -1e-12 {
+                    Some((c[k] - lo[k]) / -dir[k])
+                } else {
+                    None
+                }
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// Whether the state's centre is inside the bounds (boundary included).
     pub fn in_bounds(&self, s: &State) -> bool {
         (0..3).all(|i| s.centre[i] >= self.lower[i] && s.centre[i] <= self.upper[i])

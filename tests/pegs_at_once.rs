@@ -216,35 +216,50 @@ fn a_peg_moves_from_one_hole_into_another() {
 
 /// Insertion: a peg started above the block (beyond the world's box grown
 /// by the peg's size, so the default bounds must take the start in) goes
-/// straight down into the hole.
+/// straight down into the hole, upright or tilted.
 #[test]
 fn a_peg_started_above_its_hole_goes_straight_in() {
-    for planner in ["rrt-connect", "rrt"] {
-        for seed in 1..=5 {
-            let args = [
-                "--robot",
-                "tests/urdf/peg_square_36.urdf",
-                "--world",
-                "tests/urdf/peg_square_hole_40.urdf",
-                "--start",
-                "0,0,0.15,0,0,0",
-                "--goal",
-                "0,0,0,0,0,0",
-                "--planner",
-                planner,
-                "--time-limit",
-                "20",
-            ];
-            let (_, verified, centre, rotation) = run(&args, seed);
-            assert!(verified, "{planner} seed {seed}: path not verified");
-            assert!(
-                rotation < 0.05,
-                "{planner} seed {seed}: turned {rotation} rad"
-            );
-            assert!(
-                centre <= 0.15 * 1.05,
-                "{planner} seed {seed}: centre travelled {centre} m for a 0.15 m drop"
-            );
+    let tilt = UnitQuaternion::from_euler_angles(0.4, -0.3, 0.2);
+    let above = Vector3::new(0.3, 0.1, -0.2) + tilt * Vector3::new(0.0, 0.0, 0.15);
+    let tilted_start = format!("{},{},{},0.4,-0.3,0.2", above.x, above.y, above.z);
+    let cases = [
+        (
+            "tests/urdf/peg_square_hole_40.urdf",
+            "0,0,0.15,0,0,0".to_string(),
+            "0,0,0,0,0,0",
+        ),
+        (
+            "tests/urdf/peg_square_hole_40_tilted.urdf",
+            tilted_start,
+            "0.3,0.1,-0.2,0.4,-0.3,0.2",
+        ),
+    ];
+    for (world, start, goal) in &cases {
+        for planner in ["rrt-connect", "rrt"] {
+            for seed in 1..=5 {
+                let args = [
+                    "--robot",
+                    "tests/urdf/peg_square_36.urdf",
+                    "--world",
+                    world,
+                    "--start",
+                    start,
+                    "--goal",
+                    goal,
+                    "--planner",
+                    planner,
+                    "--time-limit",
+                    "20",
+                ];
+                let label = format!("{world} {planner} seed {seed}");
+                let (_, verified, centre, rotation) = run(&args, seed);
+                assert!(verified, "{label}: path not verified");
+                assert!(rotation < 0.05, "{label}: turned {rotation} rad");
+                assert!(
+                    centre <= 0.15 * 1.05,
+                    "{label}: centre travelled {centre} m for a 0.15 m drop"
+                );
+            }
         }
     }
 }

@@ -70,12 +70,16 @@ pub(crate) fn escape(
     let b = checker.part_box(&s);
     let size = (0..3).map(|k| b.maxs[k] - b.mins[k]).fold(0.0, f64::max);
     for dir in straight_directions(checker, &s) {
-        // Kept within the bounds (the branch then ends at their face).
-        let (lo, hi) = problem.space.bounds();
-        let centre =
-            (s.centre + dir * (ESCAPE_PER_SIZE * size))
-                .zip_zip_map(&lo, &hi, |c, l, h| c.clamp(l, h));
-        let target = State { centre, ..s };
+        // Shortened to stay within the bounds, along the same line.
+        let room = problem.space.room_along(&s.centre, &dir);
+        let length = (ESCAPE_PER_SIZE * size).min(room);
+        if length.is_nan() || length <= 0.0 {
+            continue;
+        }
+        let target = State {
+            centre: s.centre + dir * length,
+            ..s
+        };
         connect_from(problem, checker, tree, root, &target, range, budget);
     }
 }
