@@ -10,8 +10,9 @@ use crate::problem::Problem;
 use crate::space::State;
 use crate::validity::Checker;
 
-/// A root whose clearance is below this fraction of the part's radius is
-/// in a tight spot and gets escape branches.
+/// A root whose clearance is below this fraction of the part's radius,
+/// and which is blocked this far away along at least half its straight
+/// directions, is in a tight spot and gets escape branches.
 const TIGHT_PER_RADIUS: f64 = 0.1;
 /// Escape branches reach at most this many times the part's largest
 /// dimension (its box's longest side at the root): a part is rarely
@@ -52,7 +53,7 @@ pub(crate) fn straight_out(
 /// each branch kept up to where it is blocked. A part in a hole then has a
 /// node at the hole's mouth in each tree it starts, which RRT-Connect's
 /// trees meet through; a part with room needs no such help, and pays only
-/// one distance query.
+/// a distance query and a collision check per direction.
 pub(crate) fn escape(
     problem: &Problem,
     checker: &mut Checker<'_>,
@@ -67,9 +68,25 @@ pub(crate) fn escape(
     if capped || d >= TIGHT_PER_RADIUS * r {
         return;
     }
+    // Hemmed in, not merely near one surface (a piano on its casters): at
+    // least half the directions blocked a tight clearance's length away.
+    let dirs = straight_directions(checker, &s);
+    let blocked = dirs
+        .iter()
+        .filter(|dir| {
+            let probe = State {
+                centre: s.centre + *dir * (TIGHT_PER_RADIUS * r),
+                ..s
+            };
+            !checker.is_valid(&probe)
+        })
+        .count();
+    if 2 * blocked < dirs.len() {
+        return;
+    }
     let b = checker.part_box(&s);
     let size = (0..3).map(|k| b.maxs[k] - b.mins[k]).fold(0.0, f64::max);
-    for dir in straight_directions(checker, &s) {
+    for dir in dirs {
         // Shortened to stay within the bounds, along the same line.
         let room = problem.space.room_along(&s.centre, &dir);
         let length = (ESCAPE_PER_SIZE * size).min(room);
