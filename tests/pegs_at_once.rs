@@ -30,6 +30,21 @@ fn run(args: &[&str], seed: u64) -> (u64, bool, f64, f64) {
     )
 }
 
+/// Runs the planner on `args` with `seed` and asserts what a user relies
+/// on: a verified path, found in at most `most` iterations, that does not
+/// turn (under 0.05 rad) and moves the centre at most `longest` metres.
+fn assert_goes_straight(args: &[&str], seed: u64, most: u64, longest: f64) {
+    let label = format!("{args:?} seed {seed}");
+    let (n, verified, centre, rotation) = run(args, seed);
+    assert!(verified, "{label}: path not verified");
+    assert!(n <= most, "{label}: {n} iterations");
+    assert!(rotation < 0.05, "{label}: turned {rotation} rad");
+    assert!(
+        centre <= longest,
+        "{label}: centre travelled {centre} m, at most {longest} m expected"
+    );
+}
+
 #[test]
 fn pegs_come_out_in_a_few_iterations_on_every_seed() {
     for problem in ["problems/blind-peg.toml", "problems/mm-pin.toml"] {
@@ -163,15 +178,7 @@ fn pegs_in_tilted_and_deep_holes_come_straight_out() {
                     "--time-limit",
                     "20",
                 ];
-                let label = format!("{world} {planner} seed {seed}");
-                let (n, verified, centre, rotation) = run(&args, seed);
-                assert!(verified, "{label}: path not verified");
-                assert!(n <= 3, "{label}: {n} iterations");
-                assert!(rotation < 0.05, "{label}: turned {rotation} rad");
-                assert!(
-                    centre <= pull * 1.05,
-                    "{label}: centre travelled {centre} m for a {pull} m pull"
-                );
+                assert_goes_straight(&args, seed, 3, pull * 1.05);
             }
         }
     }
@@ -201,15 +208,7 @@ fn a_peg_moves_from_one_hole_into_another() {
                 "--time-limit",
                 "20",
             ];
-            let label = format!("{planner} seed {seed}");
-            let (n, verified, centre, rotation) = run(&args, seed);
-            assert!(verified, "{label}: path not verified");
-            assert!(n <= most, "{label}: {n} iterations");
-            assert!(rotation < 0.05, "{label}: turned {rotation} rad");
-            assert!(
-                centre <= shortest * 1.15,
-                "{label}: centre travelled {centre} m, the shortest way is {shortest} m"
-            );
+            assert_goes_straight(&args, seed, most, shortest * 1.15);
         }
     }
 }
@@ -251,14 +250,7 @@ fn a_peg_started_above_its_hole_goes_straight_in() {
                     "--time-limit",
                     "20",
                 ];
-                let label = format!("{world} {planner} seed {seed}");
-                let (_, verified, centre, rotation) = run(&args, seed);
-                assert!(verified, "{label}: path not verified");
-                assert!(rotation < 0.05, "{label}: turned {rotation} rad");
-                assert!(
-                    centre <= 0.15 * 1.05,
-                    "{label}: centre travelled {centre} m for a 0.15 m drop"
-                );
+                assert_goes_straight(&args, seed, u64::MAX, 0.15 * 1.05);
             }
         }
     }

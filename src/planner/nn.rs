@@ -258,21 +258,27 @@ mod tests {
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
-    #[test]
-    fn kd_tree_agrees_with_a_linear_scan() {
+    /// Full rotations, a part of radius `r`, centres in a cube of
+    /// half-side `half`.
+    fn cube_space(r: f64, half: f64) -> StateSpace {
         let start = State {
             centre: Vector3::zeros(),
             rotation: UnitQuaternion::identity(),
             angles: [0.0; 3],
         };
-        let space = StateSpace::new(
+        StateSpace::new(
             Point3::origin(),
-            0.3,
-            (Vector3::repeat(-1.0), Vector3::repeat(1.0)),
+            r,
+            (Vector3::repeat(-half), Vector3::repeat(half)),
             [true; 3],
             Rotations::Full,
             start,
-        );
+        )
+    }
+
+    #[test]
+    fn kd_tree_agrees_with_a_linear_scan() {
+        let space = cube_space(0.3, 1.0);
         let mut rng = ChaCha8Rng::seed_from_u64(9);
         let mut states = Vec::new();
         let mut index = NearestIndex::new();
@@ -297,19 +303,7 @@ mod tests {
     /// the bounds) it measures far fewer of them than centre keys do.
     #[test]
     fn rotation_keys_are_exact_and_prune_more() {
-        let start = State {
-            centre: Vector3::zeros(),
-            rotation: UnitQuaternion::identity(),
-            angles: [0.0; 3],
-        };
-        let space = StateSpace::new(
-            Point3::origin(),
-            1.0,
-            (Vector3::repeat(-0.5), Vector3::repeat(0.5)),
-            [true; 3],
-            Rotations::Full,
-            start,
-        );
+        let space = cube_space(1.0, 0.5);
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         let states: Vec<State> = (0..3000).map(|_| space.sample(&mut rng)).collect();
         let (mut plain, mut keyed) = (NearestIndex::new(), NearestIndex::for_space(&space));
@@ -336,19 +330,7 @@ mod tests {
     }
 
     fn line_space() -> StateSpace {
-        let start = State {
-            centre: Vector3::zeros(),
-            rotation: UnitQuaternion::identity(),
-            angles: [0.0; 3],
-        };
-        StateSpace::new(
-            Point3::origin(),
-            0.001,
-            (Vector3::repeat(-1.0), Vector3::repeat(1.0)),
-            [true; 3],
-            Rotations::Full,
-            start,
-        )
+        cube_space(0.001, 1.0)
     }
 
     fn at(x: f64, y: f64) -> State {
