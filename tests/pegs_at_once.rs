@@ -255,3 +255,97 @@ fn a_peg_started_above_its_hole_goes_straight_in() {
         }
     }
 }
+
+/// The 12 triangles of the box (centre, size) placed at `pose`.
+fn box_triangles(pose: &Isometry3<f64>, (c, s): &([f64; 3], [f64; 3])) -> Vec<[Point3<f64>; 3]> {
+    let corner = |k: usize| {
+        let sign = |bit: usize| if k & (1 << bit) == 0 { -0.5 } else { 0.5 };
+        pose * Point3::new(
+            c[0] + sign(0) * s[0],
+            c[1] + sign(1) * s[1],
+            c[2] + sign(2) * s[2],
+        )
+    };
+    // Corners by bits (x, y, z); two triangles per face.
+    const FACES: [[usize; 4]; 6] = [
+        [0, 2, 3, 1],
+        [4, 5, 7, 6],
+        [0, 1, 5, 4],
+        [2, 6, 7, 3],
+        [0, 4, 6, 2],
+        [1, 3, 7, 5],
+    ];
+    FACES
+        .iter()
+        .flat_map(|f| {
+            [
+                [corner(f[0]), corner(f[1]), corner(f[2])],
+                [corner(f[0]), corner(f[2]), corner(f[3])],
+            ]
+        })
+        .collect()
+}
+
+/// Writes a binary STL.
+fn write_stl(path: &std::path::Path, triangles: &[[Point3<f64>; 3]]) {
+    let mut out = vec![0u8; 80];
+    out.extend((triangles.len() as u32).to_le_bytes());
+    for t in triangles {
+        out.extend([0u8; 12]);
+        for p in t {
+            for c in [p.x, p.y, p.z] {
+                out.extend((c as f32).to_le_bytes());
+            }
+        }
+        out.extend([0u8; 2]);
+    }
+    std::fs::write(path, out).expect("writes the STL");
+}
+
+/// A CAD export: the peg and the block as meshes whose vertices are in the
+/// (tilted) assembly's frame, every URDF frame the identity. Nothing but
+/// the peg's surface says where it points: its principal axes do.
+#[test]
+fn a_cad_mesh_peg_leaves_its_tilted_mesh_hole_along_its_axis() {
+    let tilt = Isometry3::from_parts(
+        Translation3::new(0.3, 0.1, -0.2),
+        UnitQuaternion::from_euler_angles(0.4, -0.3, 0.2),
+    );
+    let peg_box = ([0.0, 0.0, -0.008], [0.036, 0.036, 0.1]);
+    let dir = std::env::temp_dir().join(format!("rrt-planner-cad-peg-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let hole: Vec<_> = HOLE_40
+        .iter()
+        .flat_map(|b| box_triangles(&tilt, b))
+        .collect();
+    write_stl(&dir.join("hole.stl"), &hole);
+    write_stl(&dir.join("peg.stl"), &box_triangles(&tilt, &peg_box));
+    for name in ["hole", "peg"] {
+        let urdf = format!(
+            "<?xml version=\"1.0\"?>\n<robot name=\"{name}\"><link name=\"base\"><collision>\
+             <geometry><mesh filename=\"{name}.stl\"/></geometry></collision></link></robot>\n"
+        );
+        std::fs::write(dir.join(format!("{name}.urdf")), urdf).expect("writes the URDF");
+    }
+    let pull = straight_pull(&tilt, &[peg_box], world_box(&tilt, &HOLE_40), 0.01);
+    let (robot, world) = (dir.join("peg.urdf"), dir.join("hole.urdf"));
+    for planner in ["rrt-connect", "rrt"] {
+        for seed in 1..=3 {
+            let args = [
+                "--robot",
+                robot.to_str().expect("utf-8 path"),
+                "--world",
+                world.to_str().expect("utf-8 path"),
+                "--goal-margin",
+                "0.01",
+                "--planner",
+                planner,
+                "--time-limit",
+                "20",
+            ];
+            // The mesh's f32 vertices shift the walls by rounding: 1e-6 m.
+            assert_goes_straight(&args, seed, 3, pull * 1.05 + 1e-6);
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

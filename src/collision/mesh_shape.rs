@@ -18,6 +18,9 @@ pub struct MeshShape {
     /// a sphere around the surface, for tighter boxes of rotated meshes.
     centre: Vector,
     radius: f64,
+    /// Principal axes of the surface, in the mesh's frame (see
+    /// [`principal_axes`]).
+    axes: nalgebra::UnitQuaternion<f64>,
 }
 
 impl MeshShape {
@@ -58,11 +61,22 @@ impl MeshShape {
             .iter()
             .map(|v| (*v - centre).length())
             .fold(0.0, f64::max);
+        let axes = principal_axes(m);
         Ok(MeshShape {
             mesh,
             centre,
             radius,
+            axes,
         })
+    }
+
+    /// Rotation from the mesh's frame to its surface's principal axes: a
+    /// CAD export often leaves a part's vertices in the assembly's frame,
+    /// so the mesh's own frame says nothing of where a peg points; the
+    /// axes of its surface's spread do (a peg's long axis, a symmetric
+    /// hole's axis).
+    pub fn principal_axes(&self) -> nalgebra::UnitQuaternion<f64> {
+        self.axes
     }
 
     /// Number of triangles.
@@ -100,5 +114,85 @@ impl MeshShape {
             .iter()
             .map(|v| (pose * *v - c).length())
             .fold(0.0, f64::max)
+    }
+}
+
+/// Eigenvectors of the second moment of the surface (uniform over its
+/// area) about its centroid, as a right-handed rotation; the identity when
+/// the surface has no area. A triangle with corners a, b, c and area A has
+/// moment A/12·(aaᵀ + bbᵀ + ccᵀ + ssᵀ), s = a + b + c, about the origin
+/// (here the first vertex, against cancellation far from the origin).
+fn principal_axes(m: &TriangleMesh) -> nalgebra::UnitQuaternion<f64> {
+    use nalgebra::{Matrix3, Rotation3, SymmetricEigen, UnitQuaternion, Vector3};
+    let origin = m.vertices.first().map_or(Vector3::zeros(), |v| v.coords);
+    let (mut total, mut first, mut second) = (0.0, Vector3::zeros(), Matrix3::zeros());
+    for t in &m.triangles {
+        let c = t.map(|i| m.vertices[i as usize].coords - origin);
+        let a = 0.5 * (c[1] - c[0]).cross(&(c[2] - c[0])).norm();
+        let s = c[0] + c[1] + c[2];
+        total += a;
+        first += s * (a / 3.0);
+        second += (c[0] * c[0].transpose()
+            + c[1] * c[1].transpose()
+            + c[2] * c[2].transpose()
+            + s * s.transpose())
+            * (a / 12.0);
+    }
+    if !(total > 0.0 && total.is_finite()) {
+        return UnitQuaternion::identity();
+    }
+    let mean = first / total;
+    let moment = second - mean * mean.transpose() * total;
+    let mut e = SymmetricEigen::new(moment).eigenvectors;
+    if e.determinant() < 0.0 {
+        e.set_column(2, &-e.column(2));
+    }
+    UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix(&e))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::{Point3, UnitQuaternion, Vector3};
+
+    /// A long box's surface, turned: one principal axis is its long side,
+    /// however the box is triangulated (both diagonals of each face here)
+    /// and wherever it sits.
+    #[test]
+    fn principal_axes_follow_a_turned_box() {
+        let turn = UnitQuaternion::from_euler_angles(0.4, -0.3, 0.2);
+        let at = Vector3::new(5.0, -3.0, 2.0);
+        let vertices: Vec<Point3<f64>> = (0..8)
+            .map(|k| {
+                let h = |bit: usize, size: f64| if k & (1 << bit) == 0 { -size } else { size };
+                Point3::from(turn * Vector3::new(h(0, 0.5), h(1, 0.7), h(2, 2.0)) + at)
+            })
+            .collect();
+        let mut triangles = Vec::new();
+        for f in [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ] {
+            triangles.push([f[0], f[1], f[2]]);
+            triangles.push([f[0], f[2], f[3]]);
+            // The other diagonal too: the moment must not depend on it.
+            triangles.push([f[0], f[1], f[3]]);
+            triangles.push([f[1], f[2], f[3]]);
+        }
+        let axes = principal_axes(&TriangleMesh {
+            vertices,
+            triangles,
+        });
+        for local in [Vector3::x(), Vector3::y(), Vector3::z()] {
+            let want = turn * local;
+            let best = (0..3)
+                .map(|k| (axes * Vector3::ith(k, 1.0)).dot(&want).abs())
+                .fold(0.0, f64::max);
+            assert!(best > 1.0 - 1e-9, "{local:?}: best alignment {best}");
+        }
     }
 }

@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 pub use motion::{CertifiedValidator, DiscreteValidator, MotionValidator, ValidityError};
 
-use crate::collision::{QueryScratch, RigidPart};
+use crate::collision::{QueryScratch, RigidPart, Shape};
 use crate::space::{Rotations, State, StateSpace};
 use crate::world::{EdgeMotion, World};
 use parry3d_f64::math::{Pose, Vector};
@@ -315,27 +315,34 @@ impl<'a> Checker<'a> {
     /// way out may follow: the root link's, each part shape's, and each
     /// world shape's whose box comes within a tenth of the part's radius
     /// of the part's box (the walls of the hole it stands in), in that
-    /// order. A CAD part's own frame need not follow its shape, nor a
-    /// block's frame its hole: their shapes' frames usually do.
+    /// order; a mesh adds its surface's principal axes. A CAD part's own
+    /// frame need not follow its shape, nor a block's frame its hole:
+    /// their shapes' frames, or a mesh's axes, usually do.
     pub fn nearby_frames(&self, s: &State) -> Vec<nalgebra::UnitQuaternion<f64>> {
         let quat = |r: parry3d_f64::math::Rotation| {
             nalgebra::UnitQuaternion::new_normalize(nalgebra::Quaternion::new(r.w, r.x, r.y, r.z))
         };
+        // A mesh adds its surface's principal axes to its frame's.
+        let frames = |shape: &Shape, r: parry3d_f64::math::Rotation| {
+            let r = quat(r);
+            let principal = match shape {
+                Shape::Mesh(m) => Some(r * m.principal_axes()),
+                Shape::Convex(_) => None,
+            };
+            std::iter::once(r).chain(principal)
+        };
         let root = self.space.root_pose(s).rotation;
         let mut out = vec![root];
-        out.extend(
-            self.part
-                .shapes()
-                .iter()
-                .map(|p| root * quat(p.pose.rotation)),
-        );
+        for p in self.part.shapes() {
+            out.extend(frames(&p.shape, p.pose.rotation).map(|r| root * r));
+        }
         let b = self.part_box(s);
         let grow = 0.1 * self.part.radius();
         for w in self.world.shapes() {
             let near = (0..3)
                 .all(|k| w.aabb.mins[k] <= b.maxs[k] + grow && w.aabb.maxs[k] >= b.mins[k] - grow);
             if near {
-                out.push(quat(w.pose.rotation));
+                out.extend(frames(&w.shape, w.pose.rotation));
             }
         }
         out
