@@ -198,6 +198,9 @@ pub fn straight_directions(checker: &Checker<'_>, p: &State) -> Vec<Vector3<f64>
             for dir in [axis, -axis] {
                 // Locked coordinates must not move (up to rounding).
                 let locked_move = (0..3).any(|k| !free[k] && dir[k].abs() > 1e-9);
+                if !dir.iter().all(|c| c.is_finite()) {
+                    continue;
+                }
                 if locked_move || dirs.iter().any(|d| d.dot(&dir) > 1.0 - 1e-9) {
                     continue;
                 }

@@ -143,6 +143,10 @@ fn principal_axes(m: &TriangleMesh) -> nalgebra::UnitQuaternion<f64> {
     }
     let mean = first / total;
     let moment = second - mean * mean.transpose() * total;
+    // Coordinates near f64's limits overflow the squares: no axes then.
+    if !moment.iter().all(|m| m.is_finite()) {
+        return UnitQuaternion::identity();
+    }
     let mut e = SymmetricEigen::new(moment).eigenvectors;
     if e.determinant() < 0.0 {
         e.set_column(2, &-e.column(2));
