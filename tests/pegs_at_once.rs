@@ -349,3 +349,31 @@ fn a_cad_mesh_peg_leaves_its_tilted_mesh_hole_along_its_axis() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A cube slid along a tunnel to the foot of a shaft, then lifted up it:
+/// no straight way out from the start, but one from a node the search
+/// reaches below the shaft (RRT-Connect tries random start-tree nodes'
+/// ways out now and then; before, no seed was solved in 10 s).
+#[test]
+fn a_cube_leaves_an_l_shaped_channel() {
+    let shortest = 0.18 + (0.178 + 0.01);
+    for planner in ["rrt-connect", "rrt"] {
+        for seed in 1..=10 {
+            let args = [
+                "--robot",
+                "tests/urdf/cube_36.urdf",
+                "--world",
+                "tests/urdf/l_channel.urdf",
+                "--start",
+                "0,0,-0.16,0,0,0",
+                "--goal-margin",
+                "0.01",
+                "--planner",
+                planner,
+                "--time-limit",
+                "20",
+            ];
+            assert_goes_straight(&args, seed, 50_000, shortest * 1.05);
+        }
+    }
+}

@@ -76,7 +76,7 @@ impl Planner for Rrt {
         // are half the goal-biased targets.
         let mut ways = Vec::new();
         if problem.goal.is_region() {
-            match straight_out(problem, checker, &mut tree, range, &ctx.budget) {
+            match straight_out(problem, checker, &mut tree, 0, range, &ctx.budget) {
                 Ok(path) => solution = Some(path),
                 Err(free) => ways = free,
             }

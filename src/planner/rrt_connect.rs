@@ -7,7 +7,7 @@ use rand::Rng;
 
 use super::{
     Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, escape, extend,
-    join, param, straight_out,
+    join, param, probe_out, straight_out,
 };
 use crate::space::State;
 
@@ -29,6 +29,9 @@ const MAX_GOAL_ROOTS: usize = 8;
 const ROOT_CANDIDATES: usize = 8;
 /// Chance per round of adding another goal root while below the maximum.
 const NEW_ROOT_CHANCE: f64 = 0.05;
+/// Chance per round (region goals) of trying a random start-tree node's
+/// straight ways out.
+const WAY_OUT_PROBE_CHANCE: f64 = 0.05;
 /// A tree with more than this many times the other's nodes stops taking
 /// turns until the other catches up. Why: when one end sits in a confined
 /// space (a part inside its case) and the other in the open, the open tree
@@ -102,7 +105,7 @@ impl Planner for RrtConnect {
                 // the goal tree must thread the hole's fit (30 um for
                 // mm-pin) to meet the start.
                 if roots == 0 && region {
-                    match straight_out(problem, checker, &mut trees[0], range, &budget) {
+                    match straight_out(problem, checker, &mut trees[0], 0, range, &budget) {
                         Ok(path) => {
                             solution = Some(path);
                             break;
@@ -126,6 +129,16 @@ impl Planner for RrtConnect {
                 }
                 if roots == 0 {
                     continue;
+                }
+            }
+            // Now and then a start-tree node's own straight ways out: a
+            // part slid along a tunnel to below its shaft leaves straight up
+            // it, which random extensions thread only by chance.
+            if region && trees[0].len() > 1 && rng.random::<f64>() < WAY_OUT_PROBE_CHANCE {
+                let n = rng.random_range(1..trees[0].len());
+                if let Some(path) = probe_out(problem, checker, &trees[0], n) {
+                    solution = Some(path);
+                    break;
                 }
             }
             let target = problem.space.sample(rng);

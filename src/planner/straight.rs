@@ -4,7 +4,7 @@
 //! only by chance (nearly every one hits the wall at once); along the
 //! hole's axis a part slides out in a few certified steps.
 
-use super::{Budget, Tree, connect, connect_from};
+use super::{Budget, Tree, connect_from};
 use crate::goal::{straight_directions, ways_out};
 use crate::problem::Problem;
 use crate::space::State;
@@ -19,32 +19,66 @@ const TIGHT_PER_RADIUS: f64 = 0.1;
 /// sunk deeper than its own length, and past that the search does better.
 const ESCAPE_PER_SIZE: f64 = 2.0;
 
-/// The start's straight ways out of a region goal ([`ways_out`]), shortest
-/// first, each grown from `tree` (the start's) by CONNECT: the branch to
-/// the first one reached, or else the valid ways out (as goal roots) that
-/// were not. Most directions are blocked within a step, so this costs a few
-/// queries when it fails; for a part that can simply be pulled out it is
-/// the whole search, whichever random states would come nearer.
+/// The straight ways out of a region goal ([`ways_out`]) from `tree`'s
+/// node `from`, shortest first, each grown from it by CONNECT: the branch
+/// to the first one reached, or else the valid ways out (as goal roots)
+/// that were not. Most directions are blocked within a step, so this costs
+/// a few queries when it fails; from the start of a part that can simply be
+/// pulled out it is the whole search, whichever random states would come
+/// nearer.
 pub(crate) fn straight_out(
     problem: &Problem,
     checker: &mut Checker<'_>,
     tree: &mut Tree,
+    from: usize,
     range: f64,
     budget: &Budget,
 ) -> Result<Vec<State>, Vec<State>> {
-    let mut ways = ways_out(checker, &*problem.goal, &problem.start);
+    let mut ways = ways_out(checker, &*problem.goal, &tree.states[from]);
     ways.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut free = Vec::new();
     for (_, g) in ways {
         if !(problem.space.in_bounds(&g) && checker.is_valid(&g)) {
             continue;
         }
-        if let Some(id) = connect(problem, checker, tree, &g, range, budget) {
+        if let Some(id) = connect_from(problem, checker, tree, from, &g, range, budget) {
             return Ok(tree.branch(id));
         }
         free.push(g);
     }
     Err(free)
+}
+
+/// Boolean checks along a probed way out before it is certified.
+const PROBE_CHECKS: usize = 8;
+
+/// A node's straight ways out, each tried as one edge: collision-free at
+/// [`PROBE_CHECKS`] evenly spaced states first (most ways from deep inside
+/// a case hit a wall, and a boolean check is the cheapest way to see it),
+/// then certified. The branch to `from` plus the first free way out, or
+/// `None`. Adds nothing to the tree: a failed probe leaves no trace.
+pub(crate) fn probe_out(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    tree: &Tree,
+    from: usize,
+) -> Option<Vec<State>> {
+    let a = tree.states[from];
+    let mut ways = ways_out(checker, &*problem.goal, &a);
+    ways.sort_by(|x, y| x.0.total_cmp(&y.0));
+    for (_, g) in ways {
+        let plausible = problem.space.in_bounds(&g)
+            && (0..=PROBE_CHECKS).all(|k| {
+                let t = 1.0 - k as f64 / PROBE_CHECKS as f64;
+                checker.is_valid(&problem.space.interpolate(&a, &g, t))
+            });
+        if plausible && checker.edge_is_free(&a, &g) {
+            let mut path = tree.branch(from);
+            path.push(g);
+            return Some(path);
+        }
+    }
+    None
 }
 
 /// Straight escape branches from `tree`'s node `root` when it is in a
