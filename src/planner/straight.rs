@@ -68,7 +68,8 @@ pub(crate) fn probe_out(
     ways.sort_by(|x, y| x.0.total_cmp(&y.0));
     for (_, g) in ways {
         let plausible = problem.space.in_bounds(&g)
-            && (0..=PROBE_CHECKS).all(|k| {
+            // From the far end back; the node itself (t = 0) is valid.
+            && (0..PROBE_CHECKS).all(|k| {
                 let t = 1.0 - k as f64 / PROBE_CHECKS as f64;
                 checker.is_valid(&problem.space.interpolate(&a, &g, t))
             });
