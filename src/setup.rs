@@ -194,6 +194,13 @@ pub struct Options {
     pub path_resolution: Option<f64>,
     /// Keep the random samples' centres (for pictures).
     pub record_samples: bool,
+    /// Independent searches per run, on as many threads as the machine
+    /// has; the one that solved in the fewest iterations wins (see
+    /// [`planner::race`]), so the path depends on the seed only.
+    pub searches: usize,
+    /// Most threads the searches run on; `None`: one per core. Never
+    /// changes the result, only how long it takes.
+    pub threads: Option<usize>,
 }
 
 impl Default for Options {
@@ -213,9 +220,15 @@ impl Default for Options {
             optimize: None,
             path_resolution: None,
             record_samples: false,
+            searches: DEFAULT_SEARCHES,
+            threads: None,
         }
     }
 }
+
+/// Default number of searches per run: one per core of the machines this
+/// is built on (two), fixed so that a seed gives the same path anywhere.
+pub const DEFAULT_SEARCHES: usize = 2;
 
 /// Default time limit of a run (seconds).
 pub const DEFAULT_TIME_LIMIT: f64 = 10.0;
@@ -273,6 +286,12 @@ pub enum SetupError {
         /// The shortest accepted for this problem.
         min: f64,
     },
+    /// The number of searches is 0 or above [`planner::race::MAX_SEARCHES`].
+    #[error("the number of searches {0} must be between 1 and {max}", max = planner::race::MAX_SEARCHES)]
+    Searches(usize),
+    /// Zero threads were asked for.
+    #[error("the number of threads must be at least 1")]
+    Threads,
     /// The clearance target (metres) is not positive and finite.
     #[error("the clearance target {} m must be positive and finite", show(*.0))]
     Clearance(f64),
@@ -329,6 +348,8 @@ pub struct Solution {
     pub min_clearance: Option<f64>,
     /// Queries after the search (shortcuts, certification, clearance).
     pub post_queries: QueryCounts,
+    /// The run's searches (the outcome is the winner's).
+    pub searches: Searches,
     /// Wall-clock seconds of the search.
     pub planning_seconds: f64,
     /// Wall-clock seconds after the search: shortcutting, certification,
@@ -371,6 +392,12 @@ impl<'m> Setup<'m> {
             && !(c.is_finite() && c > 0.0)
         {
             return Err(SetupError::Clearance(c));
+        }
+        if !(1..=planner::race::MAX_SEARCHES).contains(&options.searches) {
+            return Err(SetupError::Searches(options.searches));
+        }
+        if options.threads == Some(0) {
+            return Err(SetupError::Threads);
         }
         let goal = match options.goal {
             GoalChoice::Extracted { margin } => GoalSpec::Extracted {
@@ -512,27 +539,13 @@ impl<'m> Setup<'m> {
     ) -> Result<Solution, SetupError> {
         let started = Instant::now();
         let deadline = started + self.time_limit;
-        let mut rng = ChaCha8Rng::seed_from_u64(seed);
-        let mut checker = self.checker();
-        let mut planner = self.planner();
-        let mut ctx = Context {
-            problem: &self.problem,
-            checker: &mut checker,
-            rng: &mut rng,
-            budget: Budget {
-                deadline,
-                max_iterations: self.options.max_iterations.unwrap_or(u64::MAX),
-            },
-            record_samples: self.options.record_samples,
-            progress,
-        };
-        let outcome = planner::run(&mut *planner, &mut ctx);
+        let (outcome, mut checker, mut rng, searches) = self.search(seed, deadline, progress);
         let planning_seconds = started.elapsed().as_secs_f64();
         let post_started = Instant::now();
         let before = checker.counts;
         let mut solution = Solution {
             seed,
-            planner: planner.name(),
+            planner: self.planner().name(),
             outcome,
             simplified: None,
             processed: None,
@@ -540,6 +553,7 @@ impl<'m> Setup<'m> {
             dense: Vec::new(),
             min_clearance: None,
             post_queries: QueryCounts::default(),
+            searches,
             planning_seconds,
             post_seconds: 0.0,
             total_seconds: 0.0,
@@ -585,4 +599,148 @@ impl<'m> Setup<'m> {
         solution.total_seconds = started.elapsed().as_secs_f64();
         Ok(solution)
     }
+
+    /// Search `index` of a run with `seed`: its own random stream (search
+    /// 0's is the seed's first, so one search is the plain single search).
+    fn one_search(
+        &self,
+        seed: u64,
+        index: usize,
+        deadline: Instant,
+        race: Option<&Arc<planner::race::Race>>,
+        progress: Progress<'_>,
+    ) -> Searched<'_> {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        if index > 0 {
+            rng.set_stream(index as u64);
+        }
+        let mut checker = self.checker();
+        let mut planner = self.planner();
+        let mut budget = Budget::new(deadline, self.options.max_iterations.unwrap_or(u64::MAX));
+        budget.race = race.map(|r| (r.clone(), index));
+        let mut ctx = Context {
+            problem: &self.problem,
+            checker: &mut checker,
+            rng: &mut rng,
+            budget,
+            record_samples: self.options.record_samples,
+            progress,
+        };
+        let outcome = planner::run(&mut *planner, &mut ctx);
+        if let Some(r) = race
+            && outcome.path.is_some()
+        {
+            r.solved(index, outcome.stats.iterations);
+        }
+        (outcome, checker, rng)
+    }
+
+    /// The run's searches, on up to as many threads as there are searches
+    /// and cores; returns the winner (search 0 when none solved) with its
+    /// checker and random stream, and (searches, winner's index). The
+    /// winner's statistics count every search's queries: that is the work
+    /// the run did.
+    fn search(
+        &self,
+        seed: u64,
+        deadline: Instant,
+        progress: Progress<'_>,
+    ) -> (Outcome, Checker<'_>, ChaCha8Rng, Searches) {
+        let n = self.options.searches;
+        if n == 1 {
+            let (o, c, r) = self.one_search(seed, 0, deadline, None, progress);
+            let queries = o.stats.queries;
+            return (
+                o,
+                c,
+                r,
+                Searches {
+                    n,
+                    winner: 0,
+                    queries,
+                },
+            );
+        }
+        let race = Arc::new(planner::race::Race::new());
+        let threads = self
+            .options
+            .threads
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |c| c.get()))
+            .clamp(1, n);
+        // Searches are taken in index order by whichever thread is free;
+        // the rule of the race makes the order irrelevant to the result.
+        let next = std::sync::atomic::AtomicUsize::new(1);
+        let take = || {
+            let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            (i < n).then_some(i)
+        };
+        let mut results: Vec<Option<Searched<'_>>> = (0..n).map(|_| None).collect();
+        std::thread::scope(|s| {
+            let workers: Vec<_> = (1..threads)
+                .map(|_| {
+                    s.spawn(|| {
+                        let mut mine = Vec::new();
+                        while let Some(i) = take() {
+                            let r = self.one_search(seed, i, deadline, Some(&race), &mut |_, _| {});
+                            mine.push((i, r));
+                        }
+                        mine
+                    })
+                })
+                .collect();
+            results[0] = Some(self.one_search(seed, 0, deadline, Some(&race), progress));
+            while let Some(i) = take() {
+                results[i] = Some(self.one_search(seed, i, deadline, Some(&race), &mut |_, _| {}));
+            }
+            for w in workers {
+                // A search that panicked is a bug; pass the panic on.
+                for (i, r) in w.join().unwrap_or_else(|e| std::panic::resume_unwind(e)) {
+                    results[i] = Some(r);
+                }
+            }
+        });
+        let mut results: Vec<Searched<'_>> = results.into_iter().flatten().collect();
+        let solved: Vec<Option<u64>> = results
+            .iter()
+            .map(|(o, _, _)| o.path.as_ref().map(|_| o.stats.iterations))
+            .collect();
+        let total = results
+            .iter()
+            .fold(QueryCounts::default(), |mut t, (o, _, _)| {
+                t.collision += o.stats.queries.collision;
+                t.distance += o.stats.queries.distance;
+                t
+            });
+        let w = planner::race::winner(&solved).unwrap_or(0);
+        let (outcome, checker, rng) = results.swap_remove(w);
+        (
+            outcome,
+            checker,
+            rng,
+            Searches {
+                n,
+                winner: w,
+                queries: total,
+            },
+        )
+    }
 }
+
+/// The independent searches of a run (see [`planner::race`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Searches {
+    /// How many ran.
+    pub n: usize,
+    /// The index of the one whose outcome the solution holds (0 when none
+    /// solved).
+    pub winner: usize,
+    /// Queries of all of them. Unlike the winner's own (in its statistics),
+    /// this depends on timing: a losing search stops wherever it is when it
+    /// learns it has lost.
+    pub queries: QueryCounts,
+}
+
+/// One search's outcome, with the checker and random stream it ended with.
+type Searched<'a> = (Outcome, Checker<'a>, ChaCha8Rng);
+/// A progress callback (iterations, nodes).
+type Progress<'p> = &'p mut dyn FnMut(u64, usize);

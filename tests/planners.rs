@@ -154,6 +154,54 @@ fn every_planner_is_deterministic_for_a_seed() {
     }
 }
 
+/// Several searches per run: the path is the same on one thread or many
+/// (so on any machine), and it is the fewest-iterations search's, so never
+/// one that took more iterations than a lone search with the same seed.
+#[test]
+fn every_planner_races_searches_to_the_same_path_on_any_number_of_threads() {
+    let m = models("urdf/mainshaft.urdf", "urdf/case.urdf");
+    for entry in registry() {
+        let with = |searches, threads| {
+            let opts = Options {
+                planner: entry.name.into(),
+                max_iterations: Some(500_000),
+                searches,
+                threads,
+                ..Options::default()
+            };
+            Setup::new(&m, opts).expect("consistent")
+        };
+        let mut winners = Vec::new();
+        for seed in [5, 6, 7] {
+            let alone = solve(&with(1, None), seed);
+            let one = solve(&with(3, Some(1)), seed);
+            let many = solve(&with(3, Some(3)), seed);
+            let label = format!("{} seed {seed}", entry.name);
+            check_solution(&m, &with(3, Some(3)), &many, &label);
+            assert_eq!(one.outcome.path, many.outcome.path, "{label}: threads");
+            assert_eq!(one.dense, many.dense, "{label}: threads");
+            assert_eq!(one.searches.winner, many.searches.winner, "{label}");
+            assert!(
+                many.stats().iterations <= alone.stats().iterations,
+                "{label}: {} iterations raced, {} alone",
+                many.stats().iterations,
+                alone.stats().iterations
+            );
+            if many.searches.winner == 0 {
+                assert_eq!(many.outcome.path, alone.outcome.path, "{label}");
+            }
+            winners.push(many.searches.winner);
+        }
+        // Not every seed's winner is the first search (else the race would
+        // not be tested).
+        assert!(
+            winners.iter().any(|&w| w > 0),
+            "{}: {winners:?}",
+            entry.name
+        );
+    }
+}
+
 #[test]
 fn every_planner_keeps_locked_axes_locked() {
     let m = room();

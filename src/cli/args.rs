@@ -277,9 +277,18 @@ pub struct SearchArgs {
     /// [default: 10]
     #[arg(long, value_name = "SECONDS", value_parser = parse_positive, allow_negative_numbers = true)]
     pub time_limit: Option<f64>,
-    /// Iteration limit of one plan.
+    /// Iteration limit of one plan (of each search).
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub max_iterations: Option<u64>,
+    /// Independent searches per run, on as many threads as the machine
+    /// has (1 to 64); the one that solves in the fewest iterations wins,
+    /// so the same seed gives the same path on any machine [default: 2].
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub searches: Option<usize>,
+    /// Most threads the searches run on (the result is the same for any
+    /// number) [default: one per core].
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
+    pub threads: Option<usize>,
     /// Edge validation [default: certified].
     #[arg(long, value_enum)]
     pub edges: Option<EdgesArg>,

@@ -34,6 +34,12 @@ struct Report {
     start_clearance_m: f64,
     planner: String,
     seed: u64,
+    /// Independent searches run.
+    searches: usize,
+    /// The search whose path this is (0 when none solved).
+    winning_search: usize,
+    /// Queries of all searches (`planning_queries` are the winner's).
+    all_searches_queries: QueryCounts,
     edges: String,
     solved: bool,
     planning_time_s: f64,
@@ -244,6 +250,9 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         start_clearance_m: setup.start_clearance(),
         planner: solution.planner.to_string(),
         seed,
+        searches: solution.searches.n,
+        winning_search: solution.searches.winner,
+        all_searches_queries: solution.searches.queries,
         edges: setup.edges(),
         solved: solution.solved(),
         planning_time_s: solution.planning_seconds,
@@ -405,15 +414,29 @@ fn print_report(r: &Report, json: bool) {
         "planner     {}, seed {}, edges {}\n",
         r.planner, r.seed, r.edges
     );
+    let by = if r.searches > 1 && r.solved {
+        format!(" (search {} of {})", r.winning_search + 1, r.searches)
+    } else {
+        String::new()
+    };
     s += &format!(
-        "result      {} in {:.1} ms, {} iterations, tree sizes {:?}\n",
+        "result      {} in {:.1} ms{by}, {} iterations, tree sizes {:?}\n",
         if r.solved { "solved" } else { "NOT solved" },
         r.planning_time_s * 1e3,
         r.iterations,
         r.tree_sizes
     );
+    let all = if r.searches > 1 {
+        format!(
+            ", {} in all {} searches",
+            r.all_searches_queries.total(),
+            r.searches
+        )
+    } else {
+        String::new()
+    };
     s += &format!(
-        "queries     {} collision, {} distance (planning); {} and {} after\n",
+        "queries     {} collision, {} distance (planning{all}); {} and {} after\n",
         r.planning_queries.collision,
         r.planning_queries.distance,
         r.post_queries.collision,

@@ -180,6 +180,12 @@ pub fn options(
     if s.max_iterations.is_some() {
         o.max_iterations = s.max_iterations;
     }
+    if let Some(n) = s.searches {
+        o.searches = n;
+    }
+    if s.threads.is_some() {
+        o.threads = s.threads;
+    }
     if s.no_simplify {
         o.shortcuts = 0;
     } else if let Some(n) = s.shortcuts {
@@ -240,6 +246,8 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
         SetupError::PathResolution(_) => "--path-resolution",
         SetupError::Optimize(_) => "--optimize",
         SetupError::Clearance(_) => "--clearance",
+        SetupError::Searches(_) => "--searches",
+        SetupError::Threads => "--threads",
         SetupError::RangeTooShort { .. } => "--range",
     })
 }

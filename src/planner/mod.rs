@@ -3,6 +3,8 @@
 
 /// Nearest-neighbour index of a search tree.
 pub mod nn;
+/// Several searches of one run on several threads, one deterministic winner.
+pub mod race;
 /// The classic single-tree RRT with goal bias.
 pub mod rrt;
 /// Bidirectional RRT-Connect, the default planner.
@@ -51,20 +53,38 @@ pub struct Context<'a, 'c> {
     pub progress: Progress<'a>,
 }
 
-/// When a search must stop: a deadline and an iteration cap.
-#[derive(Debug, Clone, Copy)]
+/// When a search must stop: a deadline, an iteration cap, and (one of
+/// several searches of a run) another search that has already won.
+#[derive(Debug, Clone)]
 pub struct Budget {
     /// Wall-clock instant after which the search stops.
     pub deadline: Instant,
     /// Most iterations (`u64::MAX`: no cap).
     pub max_iterations: u64,
+    /// The race this search runs in, and its index there (`None`: alone).
+    pub race: Option<(std::sync::Arc<race::Race>, usize)>,
 }
 
 impl Budget {
+    /// A lone search's budget.
+    pub fn new(deadline: Instant, max_iterations: u64) -> Self {
+        Budget {
+            deadline,
+            max_iterations,
+            race: None,
+        }
+    }
+
     /// Whether a search that has made `iterations` iterations must stop: the
-    /// cap is reached or the deadline passed.
+    /// cap is reached, the deadline passed, or it can no longer win its
+    /// race.
     pub fn exhausted(&self, iterations: u64) -> bool {
-        iterations >= self.max_iterations || Instant::now() >= self.deadline
+        iterations >= self.max_iterations
+            || Instant::now() >= self.deadline
+            || self
+                .race
+                .as_ref()
+                .is_some_and(|(r, i)| r.lost(*i, iterations))
     }
 
     /// Past the deadline (for inner loops that count no iterations).

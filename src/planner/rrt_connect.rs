@@ -73,7 +73,7 @@ impl Planner for RrtConnect {
         let range = super::effective_range(&problem.space, self.range, RANGE_FRACTION);
         let checker = &mut *ctx.checker;
         let rng = &mut *ctx.rng;
-        let budget = ctx.budget;
+        let budget = ctx.budget.clone();
         let mut trees = [
             Tree::with_root(&problem.space, problem.start),
             Tree::new(&problem.space),
