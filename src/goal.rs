@@ -39,11 +39,18 @@ pub trait Goal: Debug + Send + Sync {
     /// A short description for reports, e.g. `extracted (margin 0.01 m)`.
     fn describe(&self) -> String;
 
-    /// The shift of `p` along the unit direction `dir` past which the goal
-    /// holds, when the goal knows it in closed form; `None` (the default):
-    /// found by bisection. [`ways_out`] checks the answer, so it may be a
-    /// shade short.
-    fn exit_shift(&self, _checker: &Checker<'_>, _p: &State, _dir: &Vector3<f64>) -> Option<f64> {
+    /// For each unit direction `dirs[i]`, the least shift of `p` along it,
+    /// at most `rooms[i]`, past which the goal holds (`None`: not within
+    /// the room), when the goal knows them in closed form; `None` (the
+    /// default): [`ways_out`] bisects its predicate instead. Answers must be
+    /// checked: the goal holds at each shift given.
+    fn exit_shifts(
+        &self,
+        _checker: &Checker<'_>,
+        _p: &State,
+        _dirs: &[Vector3<f64>],
+        _rooms: &[f64],
+    ) -> Option<Vec<Option<f64>>> {
         None
     }
 }
@@ -75,25 +82,43 @@ impl Goal for ExtractedGoal {
     /// clears the grown world box once it has passed one of its faces: on
     /// each axis the direction moves along, a difference of box faces over
     /// the direction's component; the least of those (plus a
-    /// nanometre-scale nudge past the strict inequality).
-    fn exit_shift(&self, checker: &Checker<'_>, p: &State, dir: &Vector3<f64>) -> Option<f64> {
+    /// nanometre-scale nudge past the strict inequality). One box for all
+    /// directions: along each the predicate flips once, and the shifted
+    /// box is checked, not recomputed from the shapes.
+    fn exit_shifts(
+        &self,
+        checker: &Checker<'_>,
+        p: &State,
+        dirs: &[Vector3<f64>],
+        rooms: &[f64],
+    ) -> Option<Vec<Option<f64>>> {
         let b = checker.part_box(p);
         let (lo, hi) = checker.world_box();
-        let mut best = f64::INFINITY;
-        for k in 0..3 {
-            let gap = if dir[k] > 0.0 {
-                (hi[k] + self.margin - b.mins[k]) / dir[k]
-            } else if dir[k] < 0.0 {
-                (b.maxs[k] - (lo[k] - self.margin)) / -dir[k]
-            } else if b.mins[k] > hi[k] + self.margin || b.maxs[k] < lo[k] - self.margin {
-                // Already clear on an axis the shift keeps.
-                0.0
-            } else {
-                continue;
-            };
-            best = best.min(gap.max(0.0));
-        }
-        best.is_finite().then_some(best * (1.0 + 1e-12) + 1e-12)
+        let lo = lo.coords.add_scalar(-self.margin);
+        let hi = hi.coords.add_scalar(self.margin);
+        let mins = Vector3::new(b.mins.x, b.mins.y, b.mins.z);
+        let maxs = Vector3::new(b.maxs.x, b.maxs.y, b.maxs.z);
+        let clear =
+            |v: Vector3<f64>| (0..3).any(|k| mins[k] + v[k] > hi[k] || maxs[k] + v[k] < lo[k]);
+        let shift = |dir: &Vector3<f64>, room: f64| {
+            let mut best = f64::INFINITY;
+            for k in 0..3 {
+                let gap = if dir[k] > 0.0 {
+                    (hi[k] - mins[k]) / dir[k]
+                } else if dir[k] < 0.0 {
+                    (maxs[k] - lo[k]) / -dir[k]
+                } else if mins[k] > hi[k] || maxs[k] < lo[k] {
+                    // Already clear on an axis the shift keeps.
+                    0.0
+                } else {
+                    continue;
+                };
+                best = best.min(gap.max(0.0));
+            }
+            let s = best * (1.0 + 1e-12) + 1e-12;
+            (s.is_finite() && s <= room && clear(dir * s)).then_some(s)
+        };
+        Some(dirs.iter().zip(rooms).map(|(d, &r)| shift(d, r)).collect())
     }
 
     fn sample(
@@ -219,21 +244,31 @@ pub fn straight_directions(checker: &Checker<'_>, p: &State) -> Vec<Vector3<f64>
 pub fn ways_out(checker: &mut Checker<'_>, goal: &dyn Goal, p: &State) -> Vec<(f64, State)> {
     let space = checker.space();
     let dirs = straight_directions(checker, p);
-    let mut out = Vec::new();
-    for dir in dirs {
-        let room = space.room_along(&p.centre, &dir);
-        if let Some(s) = shortest_shift(checker, goal, p, dir, room) {
-            out.push(s);
-        }
+    let rooms: Vec<f64> = dirs
+        .iter()
+        .map(|d| space.room_along(&p.centre, d))
+        .collect();
+    let at = |dir: &Vector3<f64>, s: f64| State {
+        centre: p.centre + dir * s,
+        ..*p
+    };
+    if let Some(shifts) = goal.exit_shifts(checker, p, &dirs, &rooms) {
+        return dirs
+            .iter()
+            .zip(shifts)
+            .filter_map(|(d, s)| s.map(|s| (s, at(d, s))))
+            .collect();
     }
-    out
+    dirs.iter()
+        .zip(&rooms)
+        .filter_map(|(&dir, &room)| shortest_shift(checker, goal, p, dir, room))
+        .collect()
 }
 
 /// `p` moved by the smallest shift along `dir` (at most `room`) that
-/// satisfies the goal, in closed form or by bisection, or `None` when even
-/// `room` does not. (For the extracted goal the predicate only flips once
-/// along a line; for other goals this finds some boundary point, still
-/// satisfied.)
+/// satisfies the goal, by bisection, or `None` when even `room` does not.
+/// (A goal whose predicate flips more than once along a line gets some
+/// boundary point, still satisfied.)
 fn shortest_shift(
     checker: &mut Checker<'_>,
     goal: &dyn Goal,
@@ -247,12 +282,6 @@ fn shortest_shift(
     };
     if !(room > 0.0 && room.is_finite() && goal.is_satisfied(checker, &at(room))) {
         return None;
-    }
-    if let Some(s) = goal.exit_shift(checker, p, &dir)
-        && s <= room
-        && goal.is_satisfied(checker, &at(s))
-    {
-        return Some((s, at(s)));
     }
     let (mut lo, mut hi) = (0.0, room);
     // 24 halvings: ~1e-7 of the room, far below any goal tolerance.
