@@ -575,29 +575,58 @@ impl<'m> Setup<'m> {
                 raw.clone()
             };
             let mut certifier = checker.with_other_validator(self.certifier.clone());
-            solution.verified = path::validate(&mut certifier, &simplified);
-            if solution.verified {
-                let dense = path::resample(
-                    &self.problem.space,
-                    &simplified,
-                    self.path_resolution,
-                    MAX_PATH_ROWS,
-                )?;
-                solution.min_clearance = Some(path::min_clearance_spaced(
-                    &mut certifier,
-                    &dense,
-                    self.path_resolution,
-                ));
-                solution.dense = dense;
+            let mut clearer = checker.with_other_validator(self.certifier.clone());
+            let resampled = path::resample(
+                &self.problem.space,
+                &simplified,
+                self.path_resolution,
+                MAX_PATH_ROWS,
+            );
+            // The clearance report does not depend on the proof, so with a
+            // second thread the two run side by side (the report is dropped
+            // when the proof fails).
+            let mut clearance = |dense: &Vec<State>| {
+                path::min_clearance_spaced(&mut clearer, dense, self.path_resolution)
+            };
+            let (verified, min_clearance) = match &resampled {
+                Ok(dense) if self.threads() > 1 => std::thread::scope(|s| {
+                    let report = s.spawn(move || clearance(dense));
+                    let verified = path::validate(&mut certifier, &simplified);
+                    // A panic in the report is a bug; pass it on.
+                    let report = report
+                        .join()
+                        .unwrap_or_else(|e| std::panic::resume_unwind(e));
+                    (verified, Some(report))
+                }),
+                Ok(dense) => {
+                    let verified = path::validate(&mut certifier, &simplified);
+                    (verified, verified.then(|| clearance(dense)))
+                }
+                Err(_) => (path::validate(&mut certifier, &simplified), None),
+            };
+            solution.verified = verified;
+            if verified {
+                solution.dense = resampled?;
+                solution.min_clearance = min_clearance;
             }
             solution.post_queries = checker.counts.since(&before);
-            solution.post_queries.collision += certifier.counts.collision;
-            solution.post_queries.distance += certifier.counts.distance;
+            for c in [&certifier.counts, &clearer.counts] {
+                solution.post_queries.collision += c.collision;
+                solution.post_queries.distance += c.distance;
+            }
             solution.simplified = Some(simplified);
         }
         solution.post_seconds = post_started.elapsed().as_secs_f64();
         solution.total_seconds = started.elapsed().as_secs_f64();
         Ok(solution)
+    }
+
+    /// Threads a run may use: the option, else one per core.
+    fn threads(&self) -> usize {
+        self.options
+            .threads
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |c| c.get()))
+            .max(1)
     }
 
     /// Search `index` of a run with `seed`: its own random stream (search
@@ -662,11 +691,7 @@ impl<'m> Setup<'m> {
             );
         }
         let race = Arc::new(planner::race::Race::new());
-        let threads = self
-            .options
-            .threads
-            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |c| c.get()))
-            .clamp(1, n);
+        let threads = self.threads().min(n);
         // Searches are taken in index order by whichever thread is free;
         // the rule of the race makes the order irrelevant to the result.
         let next = std::sync::atomic::AtomicUsize::new(1);
