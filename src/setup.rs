@@ -195,7 +195,7 @@ pub struct Options {
     /// Keep the random samples' centres (for pictures).
     pub record_samples: bool,
     /// Independent searches per run, on as many threads as the machine
-    /// has; the one that solved in the fewest iterations wins (see
+    /// has; the one that solved with the fewest queries wins (see
     /// [`planner::race`]), so the path depends on the seed only.
     pub searches: usize,
     /// Most threads the searches run on; `None`: one per core. Never
@@ -659,7 +659,7 @@ impl<'m> Setup<'m> {
         if let Some(r) = race
             && outcome.path.is_some()
         {
-            r.solved(index, outcome.stats.iterations);
+            r.solved(index, outcome.stats.queries.total());
         }
         (outcome, checker, rng)
     }
@@ -727,7 +727,7 @@ impl<'m> Setup<'m> {
         let mut results: Vec<Searched<'_>> = results.into_iter().flatten().collect();
         let solved: Vec<Option<u64>> = results
             .iter()
-            .map(|(o, _, _)| o.path.as_ref().map(|_| o.stats.iterations))
+            .map(|(o, _, _)| o.path.as_ref().map(|_| o.stats.queries.total()))
             .collect();
         let total = results
             .iter()

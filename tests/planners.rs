@@ -155,8 +155,9 @@ fn every_planner_is_deterministic_for_a_seed() {
 }
 
 /// Several searches per run: the path is the same on one thread or many
-/// (so on any machine), and it is the fewest-iterations search's, so never
-/// one that took more iterations than a lone search with the same seed.
+/// (so on any machine), and it is the search's that solved with the fewest
+/// queries, so never one that took more than a lone search with the same
+/// seed.
 #[test]
 fn every_planner_races_searches_to_the_same_path_on_any_number_of_threads() {
     let m = models("urdf/mainshaft.urdf", "urdf/case.urdf");
@@ -182,10 +183,10 @@ fn every_planner_races_searches_to_the_same_path_on_any_number_of_threads() {
             assert_eq!(one.dense, many.dense, "{label}: threads");
             assert_eq!(one.searches.winner, many.searches.winner, "{label}");
             assert!(
-                many.stats().iterations <= alone.stats().iterations,
-                "{label}: {} iterations raced, {} alone",
-                many.stats().iterations,
-                alone.stats().iterations
+                many.stats().queries.total() <= alone.stats().queries.total(),
+                "{label}: {} queries raced, {} alone",
+                many.stats().queries.total(),
+                alone.stats().queries.total()
             );
             if many.searches.winner == 0 {
                 assert_eq!(many.outcome.path, alone.outcome.path, "{label}");

@@ -281,7 +281,7 @@ pub struct SearchArgs {
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub max_iterations: Option<u64>,
     /// Independent searches per run, on as many threads as the machine
-    /// has (1 to 64); the one that solves in the fewest iterations wins,
+    /// has (1 to 64); the one that solves with the fewest queries wins,
     /// so the same seed gives the same path on any machine [default: 2].
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub searches: Option<usize>,

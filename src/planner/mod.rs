@@ -75,16 +75,13 @@ impl Budget {
         }
     }
 
-    /// Whether a search that has made `iterations` iterations must stop: the
-    /// cap is reached, the deadline passed, or it can no longer win its
-    /// race.
-    pub fn exhausted(&self, iterations: u64) -> bool {
+    /// Whether a search that has made `iterations` iterations and
+    /// `queries` collision and distance queries must stop: the cap is
+    /// reached, the deadline passed, or it can no longer win its race.
+    pub fn exhausted(&self, iterations: u64, queries: u64) -> bool {
         iterations >= self.max_iterations
             || Instant::now() >= self.deadline
-            || self
-                .race
-                .as_ref()
-                .is_some_and(|(r, i)| r.lost(*i, iterations))
+            || self.race.as_ref().is_some_and(|(r, i)| r.lost(*i, queries))
     }
 
     /// Past the deadline (for inner loops that count no iterations).

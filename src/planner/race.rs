@@ -1,24 +1,26 @@
 //! Several independent searches of one run, on as many threads as the
 //! machine offers, with a result that depends on the seed only.
 //!
-//! Why this rule: a search's iteration count to a solution has a long
-//! tail, so the least of two independent counts is far below either's
-//! median, and a second core is otherwise idle. Taking whichever search
-//! finishes first in wall-clock time would make the path depend on the
-//! machine's load; instead the winner is the search that solved in the
-//! fewest iterations (ties: the lower index). Each search's course depends
-//! on its own random stream only, and a search stops once it can no longer
-//! win (another solved in fewer iterations), so the winner and its path are
-//! the same on one core or many, in any schedule. Only a deadline or a
-//! time limit, which stops searches wherever they are, can change that, as
-//! it does for a single search.
+//! Why this rule: the work a search needs to solve has a long tail, so the
+//! least of two independent searches' is far below either's median, and a
+//! second core is otherwise idle. Taking whichever search finishes first
+//! in wall-clock time would make the path depend on the machine's load;
+//! instead the winner is the search that solved with the fewest queries
+//! (collision and distance; ties: the lower index), the work measure that
+//! follows time most closely (iterations differ in cost: a long CONNECT is
+//! one). Each search's course depends on its own random stream only, and a
+//! search stops once it can no longer win (another solved with fewer
+//! queries than it has made), so the winner and its path are the same on
+//! one core or many, in any schedule. Only a deadline or a time limit,
+//! which stops searches wherever they are, can change that, as it does for
+//! a single search.
 
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// Most searches of one run.
 pub const MAX_SEARCHES: usize = 64;
 
-/// What the searches of one run share: the best (iterations, index) of a
+/// What the searches of one run share: the best (queries, index) of a
 /// solved search so far, packed into one integer ordered the same way.
 #[derive(Debug)]
 pub struct Race {
@@ -33,8 +35,8 @@ impl Default for Race {
     }
 }
 
-fn key(index: usize, iterations: u64) -> u64 {
-    iterations
+fn key(index: usize, queries: u64) -> u64 {
+    queries
         .saturating_mul(MAX_SEARCHES as u64)
         .saturating_add(index as u64)
 }
@@ -45,23 +47,22 @@ impl Race {
         Race::default()
     }
 
-    /// Search `index` solved after `iterations` iterations.
-    pub fn solved(&self, index: usize, iterations: u64) {
-        self.best
-            .fetch_min(key(index, iterations), Ordering::Relaxed);
+    /// Search `index` solved, having made `queries` queries in all.
+    pub fn solved(&self, index: usize, queries: u64) {
+        self.best.fetch_min(key(index, queries), Ordering::Relaxed);
     }
 
-    /// Whether search `index` has lost even if it solves in its next
-    /// iteration, having made `done` iterations: another search solved in
-    /// fewer (or as many, with a lower index).
-    pub fn lost(&self, index: usize, done: u64) -> bool {
-        self.best.load(Ordering::Relaxed) < key(index, done.saturating_add(1))
+    /// Whether search `index`, having made `queries` queries, has lost
+    /// however it goes on: another search solved with fewer (or as many,
+    /// with a lower index). Its count never falls, so neither can its key.
+    pub fn lost(&self, index: usize, queries: u64) -> bool {
+        self.best.load(Ordering::Relaxed) < key(index, queries)
     }
 }
 
-/// Of the searches' results (by index, each `Some(iterations)` when it
-/// solved), the winner's index: fewest iterations, then lowest index;
-/// `None` when none solved.
+/// Of the searches' results (by index, each `Some(queries)` when it
+/// solved), the winner's index: fewest queries, then lowest index; `None`
+/// when none solved.
 pub fn winner(solved: &[Option<u64>]) -> Option<usize> {
     solved
         .iter()
@@ -76,19 +77,20 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_search_loses_only_to_fewer_iterations_or_a_lower_index_at_a_tie() {
+    fn a_search_loses_only_to_fewer_queries_or_a_lower_index_at_a_tie() {
         let race = Race::new();
         assert!(!race.lost(0, 1_000_000));
         race.solved(2, 10);
-        // Search 0 could still solve in its 10th iteration and win the tie;
+        // Search 0 could still solve at its 10th query and win the tie;
         // search 3 could not.
-        assert!(!race.lost(0, 9));
-        assert!(race.lost(0, 10));
-        assert!(!race.lost(3, 8));
-        assert!(race.lost(3, 9));
+        assert!(!race.lost(0, 10));
+        assert!(race.lost(0, 11));
+        assert!(!race.lost(3, 9));
+        assert!(race.lost(3, 10));
         // A later, worse solution changes nothing.
         race.solved(1, 12);
-        assert!(race.lost(0, 10));
+        assert!(!race.lost(0, 10));
+        assert!(race.lost(0, 11));
         assert_eq!(winner(&[None, Some(12), Some(10), None]), Some(2));
         assert_eq!(winner(&[Some(10), Some(12), Some(10)]), Some(0));
         assert_eq!(winner(&[None, None]), None);

@@ -94,7 +94,7 @@ impl Planner for Rrt {
             escape(problem, checker, &mut t, 0, range, &ctx.budget);
             approach = (t.len() > 1).then_some(t);
         }
-        while solution.is_none() && !ctx.budget.exhausted(iterations) {
+        while solution.is_none() && !ctx.budget.exhausted(iterations, checker.counts.total()) {
             iterations += 1;
             if iterations % 256 == 0 {
                 (ctx.progress)(iterations, tree.len());

@@ -85,7 +85,7 @@ impl Planner for RrtConnect {
         let region = problem.goal.is_region();
         // Tree 0 grows from the start; `a` is the tree that extends this round.
         let mut a = 0;
-        while !budget.exhausted(iterations) {
+        while !budget.exhausted(iterations, checker.counts.total()) {
             iterations += 1;
             if iterations % 256 == 0 {
                 (ctx.progress)(iterations, trees[0].len() + trees[1].len());
