@@ -585,8 +585,8 @@ impl<'m> Setup<'m> {
             // The clearance report does not depend on the proof, so with a
             // second thread the two run side by side (the report is dropped
             // when the proof fails).
-            let mut clearance = |dense: &Vec<State>| {
-                path::min_clearance_spaced(&mut clearer, dense, self.path_resolution)
+            let mut clearance = |_: &Vec<State>| {
+                path::min_clearance_along(&mut clearer, &simplified, self.path_resolution)
             };
             let (verified, min_clearance) = match &resampled {
                 Ok(dense) if self.threads() > 1 => std::thread::scope(|s| {

@@ -377,3 +377,33 @@ fn a_cube_leaves_an_l_shaped_channel() {
         }
     }
 }
+
+/// The clearance report of a peg lifted along the walls of its hole is the
+/// walls' gap (the pin of problems/mm-pin is 30 um narrower than its hole
+/// on each side), found in a few queries: sliding along a wall does not
+/// count against the gap to it, so the report proves whole edges at once
+/// instead of querying each of the path's 261 rows (and GJK's answers
+/// near the hole's rim, which fall to 17 um, no longer set it).
+#[test]
+fn a_lifted_peg_reports_its_walls_gap_in_a_few_queries() {
+    for seed in 1..=5 {
+        let out = Command::cargo_bin("rrt-planner")
+            .expect("binary")
+            .args(["--problem", "problems/mm-pin.toml", "--json"])
+            .args(["--seed", &seed.to_string()])
+            .output()
+            .expect("runs");
+        assert!(out.status.success(), "seed {seed}: {out:?}");
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+        let clearance = v["min_clearance_m"].as_f64().expect("clearance");
+        assert!(
+            (0.99 * 30e-6..=30e-6 * (1.0 + 1e-6)).contains(&clearance),
+            "seed {seed}: clearance {clearance} m"
+        );
+        let post = v["post_queries"]["distance"].as_u64().expect("queries");
+        assert!(
+            post <= 60,
+            "seed {seed}: {post} distance queries after the search"
+        );
+    }
+}

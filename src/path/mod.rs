@@ -171,6 +171,72 @@ pub fn min_clearance_spaced(checker: &mut Checker<'_>, states: &[State], spacing
     best
 }
 
+/// [`min_clearance_spaced`] of the states [`resample`] makes of `path`
+/// at `spacing` (the same states, without building them), with a second
+/// way to skip: from a state whose clearance is near the smallest so far,
+/// the per-shape and per-plane motion bound of certified edges
+/// ([`Checker::step_capped`]) proves how far along its edge every shape
+/// keeps at least (a hair below) that smallest clearance, and the states
+/// up to there are skipped. Sliding along a wall does not count against
+/// the gap to it, so a peg lifted along the walls of its hole costs a
+/// query or two per edge, not one per state (a constant clearance is where
+/// the displacement rule of [`min_clearance_spaced`] skips nothing). The
+/// answer is a lower bound on every one of those states' clearance.
+pub fn min_clearance_along(checker: &mut Checker<'_>, path: &[State], spacing: f64) -> f64 {
+    let space = checker.space();
+    // The smallest clearance queried, and the least floor a skip proved.
+    let (mut best, mut proved) = (f64::INFINITY, f64::INFINITY);
+    let Some(last) = path.len().checked_sub(1) else {
+        return best;
+    };
+    if last == 0 {
+        return checker.clearance(&path[0], f64::INFINITY);
+    }
+    for (e, w) in path.windows(2).enumerate() {
+        let n = (space.distance(&w[0], &w[1]) / spacing).ceil().max(1.0) as usize;
+        // Each edge's states k/n for k < n; the path's last state closes it.
+        let end = if e + 1 == last { n } else { n - 1 };
+        let (mut moving, mut paying) = (false, true);
+        let mut k = 0;
+        while k <= end {
+            let t = k as f64 / n as f64;
+            let s = space.interpolate(&w[0], &w[1], t);
+            let cap = best + MAX_SKIP as f64 * spacing;
+            let (d, capped) = checker.clearance_capped(&s, cap);
+            if !capped {
+                best = best.min(d);
+            }
+            let mut skip = if best.is_finite() && spacing > 0.0 {
+                (((d - best) / spacing).floor().max(0.0) as usize).min(MAX_SKIP)
+            } else {
+                0
+            };
+            // Only near the smallest so far (elsewhere the displacement
+            // rule skips as far), and on an edge where it has not yet
+            // failed to skip further.
+            if skip == 0 && paying && best.is_finite() && best > 0.0 && k < end {
+                if !moving {
+                    checker.set_motion(&w[0], &w[1]);
+                    moving = true;
+                }
+                // A hair below the smallest so far: at exactly it the gap
+                // to spend would be zero, and rounding decides.
+                let floor = best * (1.0 - 1e-6);
+                let (dt, _) = checker.step_capped(&s, floor, 1.0 - t);
+                let more = ((dt * n as f64).floor() as usize).min(end - k);
+                if more > skip {
+                    proved = proved.min(floor);
+                    skip = more;
+                } else {
+                    paying = false;
+                }
+            }
+            k += 1 + skip;
+        }
+    }
+    best.min(proved)
+}
+
 /// `s` with its quaternion re-normalised. Slerp and quaternion products
 /// let the norm drift by rounding, and the drift compounds over generations
 /// of derived states; nalgebra's slerp treats a dot product >= 1 as "same
