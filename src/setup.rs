@@ -585,24 +585,22 @@ impl<'m> Setup<'m> {
             // The clearance report does not depend on the proof, so with a
             // second thread the two run side by side (the report is dropped
             // when the proof fails).
-            let mut clearance = |_: &Vec<State>| {
-                path::min_clearance_along(&mut clearer, &simplified, self.path_resolution)
-            };
-            let (verified, min_clearance) = match &resampled {
-                Ok(dense) if self.threads() > 1 => std::thread::scope(|s| {
-                    let report = s.spawn(move || clearance(dense));
+            let clearance =
+                || path::min_clearance_along(&mut clearer, &simplified, self.path_resolution);
+            // A path too long to resample is refused below, report or not.
+            let (verified, min_clearance) = if resampled.is_ok() && self.threads() > 1 {
+                std::thread::scope(|s| {
+                    let report = s.spawn(clearance);
                     let verified = path::validate(&mut certifier, &simplified);
                     // A panic in the report is a bug; pass it on.
                     let report = report
                         .join()
                         .unwrap_or_else(|e| std::panic::resume_unwind(e));
                     (verified, Some(report))
-                }),
-                Ok(dense) => {
-                    let verified = path::validate(&mut certifier, &simplified);
-                    (verified, verified.then(|| clearance(dense)))
-                }
-                Err(_) => (path::validate(&mut certifier, &simplified), None),
+                })
+            } else {
+                let verified = path::validate(&mut certifier, &simplified);
+                (verified, (verified && resampled.is_ok()).then(clearance))
             };
             solution.verified = verified;
             if verified {
