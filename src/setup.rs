@@ -621,9 +621,14 @@ impl<'m> Setup<'m> {
 
     /// Threads a run may use: the option, else one per core.
     fn threads(&self) -> usize {
+        // Asked once per process: the answer reads the scheduler's affinity
+        // and cgroup files, which costs about as much as a small plan.
+        static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
         self.options
             .threads
-            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |c| c.get()))
+            .unwrap_or_else(|| {
+                *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |c| c.get()))
+            })
             .max(1)
     }
 
