@@ -217,7 +217,17 @@ pub fn straight_directions(checker: &Checker<'_>, p: &State) -> Vec<Vector3<f64>
     let free = checker.space().free_position();
     let mut dirs: Vec<Vector3<f64>> = Vec::with_capacity(12);
     let frames = std::iter::once(UnitQuaternion::identity()).chain(checker.nearby_frames(p));
+    // Many shapes share a frame (a case's walls, a shaft's gears): each
+    // distinct one is expanded once.
+    let mut seen: Vec<UnitQuaternion<f64>> = Vec::new();
     'frames: for frame in frames {
+        if seen
+            .iter()
+            .any(|q| q.coords.dot(&frame.coords).abs() > 1.0 - 1e-12)
+        {
+            continue;
+        }
+        seen.push(frame);
         for k in 0..3 {
             let axis = frame * Vector3::ith(k, 1.0);
             for dir in [axis, -axis] {
