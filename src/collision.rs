@@ -64,6 +64,9 @@ pub struct QueryScratch {
     pairs: Vec<u128>,
     /// Per (robot shape, world shape) pair, row-major.
     warm: Vec<WarmStart>,
+    /// Per pair, the separating axis of its last boolean test (zero: none);
+    /// apart from `warm` so that booleans never change distance answers.
+    hit_axes: Vec<Vector>,
     simplex: Option<VoronoiSimplex>,
     near: NearLists,
 }
@@ -101,6 +104,24 @@ pub fn intersects(
             trimesh::mesh_convex_intersects(m, pb, c, pa, simplex)
         }
         (Shape::Mesh(a), Shape::Mesh(b)) => trimesh::mesh_mesh_intersects(a, pa, b, pb, simplex),
+    }
+}
+
+/// [`intersects`] with the pair's separating axis from its last test
+/// (primitive pairs only; see [`convex::intersects_warm`]).
+pub(crate) fn intersects_warm(
+    a: &Shape,
+    pa: &Pose,
+    b: &Shape,
+    pb: &Pose,
+    simplex: &mut VoronoiSimplex,
+    axis: &mut Vector,
+) -> bool {
+    match (a, b) {
+        (Shape::Convex(a), Shape::Convex(b)) => {
+            convex::intersects_warm(a, pa, b, pb, simplex, axis)
+        }
+        _ => intersects(a, pa, b, pb, simplex),
     }
 }
 
@@ -196,6 +217,7 @@ pub(crate) struct NearParts<'a> {
     pub aabbs: &'a [Aabb],
     pub pairs: &'a mut Vec<u128>,
     pub warm: &'a mut Vec<WarmStart>,
+    pub hit_axes: &'a mut Vec<Vector>,
     pub simplex: &'a mut VoronoiSimplex,
     pub near: &'a mut NearLists,
 }
@@ -206,6 +228,7 @@ impl QueryScratch {
             aabbs: &self.aabbs,
             pairs: &mut self.pairs,
             warm: &mut self.warm,
+            hit_axes: &mut self.hit_axes,
             simplex: self.simplex.get_or_insert_with(VoronoiSimplex::new),
             near: &mut self.near,
         }

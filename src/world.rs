@@ -9,12 +9,12 @@ use std::path::Path;
 
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
-use parry3d_f64::math::Pose;
+use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::collision::{
     MeshSource, NearParts, QueryScratch, RigidPart, ScratchParts, Shape, WarmStart, aabb_distance,
-    distance_split, intersects, next_model_id,
+    distance_split, intersects, intersects_warm, next_model_id,
 };
 use crate::error::{LoadError, ModelError};
 use crate::geometry::within_limit;
@@ -209,11 +209,17 @@ impl World {
         let grow = NEAR_GROW_REL * part.radius();
         let NearParts {
             aabbs,
+            hit_axes,
             simplex,
             near,
             ..
         } = scratch.near_parts();
         near.keep_for(self.id, part.id(), aabbs.len());
+        let n_world = self.shapes.len();
+        if hit_axes.len() != aabbs.len() * n_world {
+            hit_axes.clear();
+            hit_axes.resize(aabbs.len() * n_world, Vector::ZERO);
+        }
         let shapes = part.shapes();
         (0..shapes.len()).any(|i| {
             let a = &aabbs[i];
@@ -224,7 +230,8 @@ impl World {
                 let w = &self.shapes[j as usize];
                 w.aabb.intersects(a) && {
                     let p = pose.get_or_insert_with(|| part.shape_pose(&b, i));
-                    intersects(&shapes[i].shape, p, &w.shape, &w.pose, simplex)
+                    let axis = &mut hit_axes[i * n_world + j as usize];
+                    intersects_warm(&shapes[i].shape, p, &w.shape, &w.pose, simplex, axis)
                 }
             })
         })
@@ -281,6 +288,7 @@ impl World {
             warm,
             simplex,
             near,
+            ..
         } = scratch.near_parts();
         near.keep_for(self.id, part.id(), aabbs.len());
         pairs.clear();

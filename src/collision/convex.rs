@@ -131,6 +131,45 @@ impl Convex {
     }
 }
 
+/// [`intersects`] with the pair's separating axis from its last test
+/// (zero: none), kept up to date. Why: between the nearby poses of a
+/// search or an edge's checks, the axis that separated a pair last time
+/// usually still does, and two support points prove it without GJK.
+#[inline]
+pub fn intersects_warm(
+    a: &Convex,
+    pa: &Pose,
+    b: &Convex,
+    pb: &Pose,
+    simplex: &mut VoronoiSimplex,
+    axis: &mut Vector,
+) -> bool {
+    let pos12 = pa.inv_mul(pb);
+    if let Some(hit) = super::round::intersects(a, b, &pos12) {
+        return hit;
+    }
+    with_pair!(a, b, |g1, g2| {
+        // A positive gap along any axis proves the shapes apart.
+        if *axis != Vector::ZERO && axis_bracket(&pos12, g1, g2, *axis).0 > 0.0 {
+            return false;
+        }
+        let dir = if *axis != Vector::ZERO {
+            *axis
+        } else {
+            initial_dir(&pos12)
+        };
+        let (hit, sep) = intersection_test_support_map_support_map_with_params(
+            &pos12,
+            g1,
+            g2,
+            simplex,
+            Some(dir),
+        );
+        *axis = if hit { Vector::ZERO } else { sep };
+        hit
+    })
+}
+
 /// Do two placed primitives overlap (touching counts)?
 #[inline]
 pub fn intersects(
