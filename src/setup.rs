@@ -575,7 +575,6 @@ impl<'m> Setup<'m> {
                 raw.clone()
             };
             let mut certifier = checker.with_other_validator(self.certifier.clone());
-            let mut clearer = checker.with_other_validator(self.certifier.clone());
             let resampled = path::resample(
                 &self.problem.space,
                 &simplified,
@@ -584,31 +583,37 @@ impl<'m> Setup<'m> {
             );
             // The clearance report does not depend on the proof, so with a
             // second thread the two run side by side (the report is dropped
-            // when the proof fails).
-            let clearance =
-                || path::min_clearance_along(&mut clearer, &simplified, self.path_resolution);
-            // A path too long to resample is refused below, report or not.
-            let (verified, min_clearance) = if resampled.is_ok() && self.threads() > 1 {
-                std::thread::scope(|s| {
-                    let report = s.spawn(clearance);
-                    let verified = path::validate(&mut certifier, &simplified);
-                    // A panic in the report is a bug; pass it on.
-                    let report = report
-                        .join()
-                        .unwrap_or_else(|e| std::panic::resume_unwind(e));
-                    (verified, Some(report))
-                })
-            } else {
-                let verified = path::validate(&mut certifier, &simplified);
-                (verified, (verified && resampled.is_ok()).then(clearance))
+            // when the proof fails). It gets its own checker, and hands back
+            // its query counts.
+            let clearance = |mut c: Checker<'_>| {
+                let m = path::min_clearance_along(&mut c, &simplified, self.path_resolution);
+                (m, c.counts)
             };
+            let clearer = || checker.with_other_validator(self.certifier.clone());
+            // A path too long to resample is refused below, report or not.
+            let beside = resampled.is_ok() && self.threads() > 1;
+            let (verified, report) = std::thread::scope(|s| {
+                let c = clearer();
+                // No thread to be had (a process limit) only means waiting.
+                let thread = beside
+                    .then(|| std::thread::Builder::new().spawn_scoped(s, move || clearance(c)))
+                    .and_then(Result::ok);
+                let verified = path::validate(&mut certifier, &simplified);
+                let report = match thread {
+                    // A panic in the report is a bug; pass it on.
+                    Some(t) => Some(t.join().unwrap_or_else(|e| std::panic::resume_unwind(e))),
+                    None => (verified && resampled.is_ok()).then(|| clearance(clearer())),
+                };
+                (verified, report)
+            });
             solution.verified = verified;
             if verified {
                 solution.dense = resampled?;
-                solution.min_clearance = min_clearance;
+                solution.min_clearance = report.map(|(m, _)| m);
             }
             solution.post_queries = checker.counts.since(&before);
-            for c in [&certifier.counts, &clearer.counts] {
+            let reported = report.map(|(_, q)| q).unwrap_or_default();
+            for c in [&certifier.counts, &reported] {
                 solution.post_queries.collision += c.collision;
                 solution.post_queries.distance += c.distance;
             }
@@ -704,16 +709,21 @@ impl<'m> Setup<'m> {
         };
         let mut results: Vec<Option<Searched<'_>>> = (0..n).map(|_| None).collect();
         std::thread::scope(|s| {
+            // A thread that cannot be had (a process limit) leaves its
+            // searches to the others.
             let workers: Vec<_> = (1..threads)
-                .map(|_| {
-                    s.spawn(|| {
-                        let mut mine = Vec::new();
-                        while let Some(i) = take() {
-                            let r = self.one_search(seed, i, deadline, Some(&race), &mut |_, _| {});
-                            mine.push((i, r));
-                        }
-                        mine
-                    })
+                .filter_map(|_| {
+                    std::thread::Builder::new()
+                        .spawn_scoped(s, || {
+                            let mut mine = Vec::new();
+                            while let Some(i) = take() {
+                                let r =
+                                    self.one_search(seed, i, deadline, Some(&race), &mut |_, _| {});
+                                mine.push((i, r));
+                            }
+                            mine
+                        })
+                        .ok()
                 })
                 .collect();
             results[0] = Some(self.one_search(seed, 0, deadline, Some(&race), progress));
