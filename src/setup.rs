@@ -644,7 +644,7 @@ impl<'m> Setup<'m> {
         seed: u64,
         index: usize,
         deadline: Instant,
-        race: Option<&Arc<planner::race::Race>>,
+        race: &Arc<planner::race::Race>,
         progress: Progress<'_>,
     ) -> Searched<'_> {
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
@@ -654,7 +654,7 @@ impl<'m> Setup<'m> {
         let mut checker = self.checker();
         let mut planner = self.planner();
         let mut budget = Budget::new(deadline, self.options.max_iterations.unwrap_or(u64::MAX));
-        budget.race = race.map(|r| (r.clone(), index));
+        budget.race = Some((race.clone(), index));
         let mut ctx = Context {
             problem: &self.problem,
             checker: &mut checker,
@@ -664,19 +664,16 @@ impl<'m> Setup<'m> {
             progress,
         };
         let outcome = planner::run(&mut *planner, &mut ctx);
-        if let Some(r) = race
-            && outcome.path.is_some()
-        {
-            r.solved(index, outcome.stats.queries.total());
+        if outcome.path.is_some() {
+            race.solved(index, outcome.stats.queries.total());
         }
         (outcome, checker, rng)
     }
 
     /// The run's searches, on up to as many threads as there are searches
     /// and cores; returns the winner (search 0 when none solved) with its
-    /// checker and random stream, and (searches, winner's index). The
-    /// winner's statistics count every search's queries: that is the work
-    /// the run did.
+    /// checker and random stream, and what the searches did (one search is
+    /// a race nobody else runs in).
     fn search(
         &self,
         seed: u64,
@@ -684,20 +681,6 @@ impl<'m> Setup<'m> {
         progress: Progress<'_>,
     ) -> (Outcome, Checker<'_>, ChaCha8Rng, Searches) {
         let n = self.options.searches;
-        if n == 1 {
-            let (o, c, r) = self.one_search(seed, 0, deadline, None, progress);
-            let queries = o.stats.queries;
-            return (
-                o,
-                c,
-                r,
-                Searches {
-                    n,
-                    winner: 0,
-                    queries,
-                },
-            );
-        }
         let race = Arc::new(planner::race::Race::new());
         let threads = self.threads().min(n);
         // Searches are taken in index order by whichever thread is free;
@@ -717,8 +700,7 @@ impl<'m> Setup<'m> {
                         .spawn_scoped(s, || {
                             let mut mine = Vec::new();
                             while let Some(i) = take() {
-                                let r =
-                                    self.one_search(seed, i, deadline, Some(&race), &mut |_, _| {});
+                                let r = self.one_search(seed, i, deadline, &race, &mut |_, _| {});
                                 mine.push((i, r));
                             }
                             mine
@@ -726,9 +708,9 @@ impl<'m> Setup<'m> {
                         .ok()
                 })
                 .collect();
-            results[0] = Some(self.one_search(seed, 0, deadline, Some(&race), progress));
+            results[0] = Some(self.one_search(seed, 0, deadline, &race, progress));
             while let Some(i) = take() {
-                results[i] = Some(self.one_search(seed, i, deadline, Some(&race), &mut |_, _| {}));
+                results[i] = Some(self.one_search(seed, i, deadline, &race, &mut |_, _| {}));
             }
             for w in workers {
                 // A search that panicked is a bug; pass the panic on.
