@@ -10,9 +10,8 @@
 use assert_cmd::Command;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
-/// Iterations, whether the path is verified, and its final centre travel
-/// and rotation.
-fn run(args: &[&str], seed: u64) -> (u64, bool, f64, f64) {
+/// The `--json` report of a successful plan of `args` with `seed`.
+fn plan_json(args: &[&str], seed: u64) -> serde_json::Value {
     let out = Command::cargo_bin("rrt-planner")
         .expect("binary")
         .args(args)
@@ -20,7 +19,13 @@ fn run(args: &[&str], seed: u64) -> (u64, bool, f64, f64) {
         .output()
         .expect("runs");
     assert!(out.status.success(), "{args:?} seed {seed}: {:?}", out);
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    serde_json::from_slice(&out.stdout).expect("json")
+}
+
+/// Iterations, whether the path is verified, and its final centre travel
+/// and rotation.
+fn run(args: &[&str], seed: u64) -> (u64, bool, f64, f64) {
+    let v = plan_json(args, seed);
     let q = &v["post"]["quality"];
     (
         v["iterations"].as_u64().expect("iterations"),
@@ -387,14 +392,7 @@ fn a_cube_leaves_an_l_shaped_channel() {
 #[test]
 fn a_lifted_peg_reports_its_walls_gap_in_a_few_queries() {
     for seed in 1..=5 {
-        let out = Command::cargo_bin("rrt-planner")
-            .expect("binary")
-            .args(["--problem", "problems/mm-pin.toml", "--json"])
-            .args(["--seed", &seed.to_string()])
-            .output()
-            .expect("runs");
-        assert!(out.status.success(), "seed {seed}: {out:?}");
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+        let v = plan_json(&["--problem", "problems/mm-pin.toml"], seed);
         let clearance = v["min_clearance_m"].as_f64().expect("clearance");
         assert!(
             (0.99 * 30e-6..=30e-6 * (1.0 + 1e-6)).contains(&clearance),
