@@ -4,6 +4,7 @@
 //! SM-465); triangle meshes are walked through their own BVH down to
 //! per-triangle GJK. Every distance is a proven lower bound.
 
+mod boxed;
 mod convex;
 mod mesh_shape;
 mod near;

@@ -6,7 +6,7 @@
 use parry3d_f64::math::{Pose, Rotation, Vector};
 use parry3d_f64::query;
 use parry3d_f64::query::gjk::VoronoiSimplex;
-use parry3d_f64::shape::{Ball, Capsule, Cylinder, Shape as ParryShape};
+use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, Shape as ParryShape};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use rrt_planner::collision::{Convex, GJK_EPS_REL, Shape, WarmStart, distance_capped, intersects};
@@ -63,14 +63,46 @@ fn set_gap(a: &Convex, pa: &Pose, b: &Convex, pb: &Pose, gap: f64) -> Option<Pos
     ))
 }
 
+/// A box, or a round shape; boxes as long and thin as walls and as flat
+/// as plates too.
+fn random_box_or_round(rng: &mut ChaCha8Rng) -> Convex {
+    if rng.random_bool(0.5) {
+        return random_round(rng);
+    }
+    let mut half = || 10f64.powf(rng.random_range(-2.7..-0.5));
+    Convex::Cuboid(Cuboid::new(Vector::new(half(), half(), half())))
+}
+
 #[test]
 fn round_pairs_match_parry_on_random_poses() {
-    let mut rng = ChaCha8Rng::seed_from_u64(11);
+    check_pairs(11, 60_000, |rng| (random_round(rng), random_round(rng)));
+}
+
+/// The closed forms for a box against a box or a round shape (a shaft
+/// beside a wall, a rim against an edge), as the round pairs.
+#[test]
+fn box_pairs_match_parry_on_random_poses() {
+    check_pairs(12, 60_000, |rng| {
+        let a = random_box_or_round(rng);
+        let b = random_box_or_round(rng);
+        // At least one box, on either side.
+        match (a, b) {
+            (Convex::Cuboid(_), _) | (_, Convex::Cuboid(_)) => (a, b),
+            _ => (a, Convex::Cuboid(Cuboid::new(Vector::new(0.2, 0.01, 0.05)))),
+        }
+    });
+}
+
+/// Random pairs from `pick` at random relative poses, many set a given gap
+/// apart: every answer of ours is a lower bound certified by its axis and
+/// agrees with parry's distance and intersection tests.
+fn check_pairs(seed: u64, pairs: usize, pick: impl Fn(&mut ChaCha8Rng) -> (Convex, Convex)) {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let mut simplex = VoronoiSimplex::new();
     let (mut checked, mut touching) = (0, 0);
     let mut parry_zero_across_gap = 0;
-    for k in 0..60_000 {
-        let (a, b) = (random_round(&mut rng), random_round(&mut rng));
+    for k in 0..pairs {
+        let (a, b) = pick(&mut rng);
         let pa = random_pose(&mut rng);
         let mut pb = pa * random_pose(&mut rng);
         if let (1, Convex::Cylinder(c1), Convex::Cylinder(c2)) = (k % 4, a, b) {
@@ -163,7 +195,7 @@ fn round_pairs_match_parry_on_random_poses() {
         checked += 1;
     }
     assert!(
-        checked > 45_000 && touching < checked / 10,
+        checked > pairs * 3 / 4 && touching < checked / 10,
         "{checked} {touching}"
     );
     eprintln!(

@@ -202,13 +202,28 @@ pub fn distance_capped(
     warm: &mut WarmStart,
 ) -> f64 {
     let pos12 = pa.inv_mul(pb);
-    let known = super::round::distance_capped(a, b, &pos12, cap, warm);
+    // With a box, the cached axis (two support points) is cheaper than the
+    // closed form and answers most queries along an edge; round pairs go
+    // to their closed form first (it settles near-parallel sides, where a
+    // cached axis would hand them to GJK).
+    let boxed = matches!(a, Convex::Cuboid(_)) || matches!(b, Convex::Cuboid(_));
+    let known = if boxed {
+        if let Some(d) = with_pair!(a, b, |g1, g2| warm_axis_distance(&pos12, g1, g2, cap, warm)) {
+            return d;
+        }
+        super::boxed::distance_capped(a, b, &pos12, cap, warm)
+    } else {
+        super::round::distance_capped(a, b, &pos12, cap, warm)
+    };
     if let Known::Answer(d) = known {
         return d;
     }
-    let d = with_pair!(a, b, |g1, g2| support_maps_distance(
-        &pos12, g1, g2, cap, simplex, warm
-    ));
+    // (A box pair's cached axis was tried above.)
+    let d = with_pair!(a, b, |g1, g2| if boxed {
+        gjk_distance(&pos12, g1, g2, cap, simplex, warm)
+    } else {
+        support_maps_distance(&pos12, g1, g2, cap, simplex, warm)
+    });
     // GJK stalls on near-parallel cylinders, and may call a gap of microns
     // contact; the larger of two proven bounds stands.
     match known {
@@ -234,6 +249,16 @@ pub(crate) fn axis_bracket<G1: SupportMap, G2: SupportMap>(
 ) -> (f64, f64) {
     let (s1, s2) = (g1.local_support_point(n), g2.support_point(pos12, -n));
     (n.dot(s2) - n.dot(s1), (s2 - s1).length())
+}
+
+/// The support points of `a` along `n` and of `b` (at `pos12`) along
+/// `-n`, in `a`'s frame: [`axis_bracket`]'s gap is `n·s2 − n·s1`.
+#[inline]
+pub(crate) fn convex_supports(a: &Convex, b: &Convex, pos12: &Pose, n: Vector) -> (Vector, Vector) {
+    with_pair!(a, b, |g1, g2| (
+        g1.local_support_point(n),
+        g2.support_point(pos12, -n)
+    ))
 }
 
 /// [`axis_bracket`] for two primitives, `b` at `pos12` from `a`.
@@ -266,27 +291,57 @@ pub(crate) fn support_maps_distance<G1: SupportMap, G2: SupportMap>(
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
 ) -> f64 {
+    warm_axis_distance(pos12, g1, g2, cap, warm)
+        .unwrap_or_else(|| gjk_distance(pos12, g1, g2, cap, simplex, warm))
+}
+
+/// The answer along the axis that separated this pair at its previous
+/// query, when that axis still brackets the distance well enough; `None`
+/// when GJK (or a closed form) must look.
+#[inline]
+fn warm_axis_distance<G1: SupportMap, G2: SupportMap>(
+    pos12: &Pose,
+    g1: &G1,
+    g2: &G2,
+    cap: f64,
+    warm: &mut WarmStart,
+) -> Option<f64> {
     let WarmStart { axis, last, .. } = warm;
-    let probe = |n: Vector| axis_bracket(pos12, g1, g2, n);
     // The axis that separated this pair at the previous query usually still
     // brackets the distance tightly after the small moves along an edge;
     // then GJK is not needed at all.
-    if *axis != Vector::ZERO {
-        let (lower, upper) = probe(*axis);
-        if lower >= cap {
-            return cap;
-        }
-        // Accepted when the bracket is tight, or, away from contact, when
-        // the bound has not dropped since this pair's last answer. Both are
-        // proven bounds; a loose one only shortens steps, which near contact
-        // could stall an edge, hence GJK there.
-        let slack = 1.0 - WARM_AXIS_SLACK;
-        if lower > 0.0 && (lower >= upper * slack || (lower >= WARM_FAR && lower >= *last * slack))
-        {
-            *last = lower;
-            return lower;
-        }
+    if *axis == Vector::ZERO {
+        return None;
     }
+    let (lower, upper) = axis_bracket(pos12, g1, g2, *axis);
+    if lower >= cap {
+        return Some(cap);
+    }
+    // Accepted when the bracket is tight, or, away from contact, when
+    // the bound has not dropped since this pair's last answer. Both are
+    // proven bounds; a loose one only shortens steps, which near contact
+    // could stall an edge, hence GJK there.
+    let slack = 1.0 - WARM_AXIS_SLACK;
+    if lower > 0.0 && (lower >= upper * slack || (lower >= WARM_FAR && lower >= *last * slack)) {
+        *last = lower;
+        return Some(lower);
+    }
+    None
+}
+
+/// GJK's answer for the pair, started from the cached axis, with the
+/// separating-axis bound that certifies it.
+#[inline]
+fn gjk_distance<G1: SupportMap, G2: SupportMap>(
+    pos12: &Pose,
+    g1: &G1,
+    g2: &G2,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> f64 {
+    let WarmStart { axis, last, .. } = warm;
+    let probe = |n: Vector| axis_bracket(pos12, g1, g2, n);
     let start = if *axis != Vector::ZERO {
         *axis
     } else {

@@ -17,12 +17,12 @@ use super::{Convex, WarmStart};
 /// at most this fraction below the exact distance (a shorter step, never a
 /// lost proof). Tilted cylinders keep a second-order gap (radius · tilt²)
 /// between the bounds; this accepts it for sub-milliradian tilts.
-const TIGHT: f64 = 1e-4;
+pub(super) const TIGHT: f64 = 1e-4;
 
 /// Rounding allowance, relative to the coordinates involved (a few dozen
 /// operations, each within an ulp): gaps within it of zero are left to GJK,
 /// and it pads the capsule-overlap proof.
-const PAD_ULPS: f64 = 32.0 * f64::EPSILON;
+pub(super) const PAD_ULPS: f64 = 32.0 * f64::EPSILON;
 
 /// Proven gaps below this fraction of the coordinates involved are left to
 /// GJK by the boolean test. Parry's GJK intersection test stalls near
@@ -40,15 +40,15 @@ const PROJECTIONS: usize = 2;
 /// A round primitive in shape 1's frame: segment `a`–`b`, radius, and
 /// whether its ends are flat (a cylinder) rather than round.
 #[derive(Clone, Copy)]
-struct Round {
-    a: Vector,
-    b: Vector,
+pub(super) struct Round {
+    pub(super) a: Vector,
+    pub(super) b: Vector,
     r: f64,
     flat: bool,
 }
 
 impl Round {
-    fn of(c: &Convex) -> Option<Round> {
+    pub(super) fn of(c: &Convex) -> Option<Round> {
         Some(match c {
             Convex::Cylinder(s) => Round {
                 a: -Vector::Y * s.half_height,
@@ -72,7 +72,7 @@ impl Round {
         })
     }
 
-    fn placed(self, pose: &Pose) -> Round {
+    pub(super) fn placed(self, pose: &Pose) -> Round {
         Round {
             a: *pose * self.a,
             b: *pose * self.b,
@@ -81,7 +81,7 @@ impl Round {
     }
 
     /// The point of the (solid) shape nearest to `x`.
-    fn nearest(&self, x: Vector) -> Vector {
+    pub(super) fn nearest(&self, x: Vector) -> Vector {
         let u = self.b - self.a;
         let uu = u.length_squared();
         let t = if uu > 0.0 {
@@ -107,7 +107,11 @@ impl Round {
         }
     }
 
-    fn scale(&self) -> f64 {
+    pub(super) fn centre(&self) -> Vector {
+        (self.a + self.b) * 0.5
+    }
+
+    pub(super) fn scale(&self) -> f64 {
         self.a.abs().max_element() + self.b.abs().max_element() + self.r
     }
 }
@@ -276,7 +280,22 @@ pub(crate) fn distance_capped(
         warm.axis = n;
         return Known::Answer(cap);
     }
-    if lower <= p.pad {
+    verdict(lower, upper, n, p.pad, warm)
+}
+
+/// What a proven lower bound (the support-point gap along unit `axis`)
+/// and the distance `upper` of two points of the shapes say, below the
+/// cap: an answer when they meet within [`TIGHT`] (`warm` set), a bound
+/// for GJK to improve on, or nothing when the gap is within rounding
+/// (`pad`) of contact.
+pub(super) fn verdict(
+    lower: f64,
+    upper: f64,
+    axis: Vector,
+    pad: f64,
+    warm: &mut WarmStart,
+) -> Known {
+    if lower <= pad {
         return Known::Nothing;
     }
     // Both are points of the shapes up to rounding, so an upper bound
@@ -284,9 +303,9 @@ pub(crate) fn distance_capped(
     // certified by the axis, along which the gap is the larger).
     let lower = lower.min(upper);
     if lower < upper * (1.0 - TIGHT) {
-        return Known::Bound(lower, n);
+        return Known::Bound(lower, axis);
     }
-    warm.axis = n;
+    warm.axis = axis;
     warm.last = lower;
     Known::Answer(lower)
 }
