@@ -88,7 +88,22 @@ fn grid_urdf(n: usize) -> String {
 /// Target `urdf_text`: the input, as UTF-8 (lossily), is a URDF file.
 pub fn urdf_text(data: &[u8]) {
     let text = String::from_utf8_lossy(data);
+    readers_agree(&text);
     exercise(&text, &Isometry3::identity());
+}
+
+/// Panics when the direct URDF reader takes a file and makes of it other
+/// than what urdf-rs makes (or takes a file urdf-rs rejects).
+pub fn readers_agree(text: &str) {
+    if let Some((direct, slow)) = crate::robot::both_readers(text) {
+        match slow {
+            Ok(slow) => assert_eq!(
+                direct, slow,
+                "the direct URDF reader disagrees with urdf-rs"
+            ),
+            Err(e) => panic!("the direct URDF reader took a file urdf-rs rejects: {e}"),
+        }
+    }
 }
 
 /// Target `urdf_numbers`: the first byte picks one of [`SEEDS`]; the

@@ -6,6 +6,8 @@
 //! then a missing directory or `check_urdf` is a failure), else found
 //! through python3; without either, the test says it skipped.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -14,7 +16,7 @@ use rrt_planner::geometry::Geometry;
 use rrt_planner::mesh::{MeshLibrary, MeshResolver};
 use rrt_planner::robot::RigidBodyTree;
 
-const ENV: &str = "EXAMPLE_ROBOT_DATA_DIR";
+use support::EXAMPLE_ROBOT_DATA_ENV as ENV;
 
 /// Files check_urdf accepts that cannot load, and the error each must give.
 /// Each entry must still fail that way, so the list cannot go stale.
@@ -32,23 +34,6 @@ const KNOWN: [(&str, &str); 2] = [
         "TrunkYaw.mesh': not found",
     ),
 ];
-
-/// `.../share/example-robot-data`, which holds `robots/`.
-fn data_dir() -> Option<PathBuf> {
-    if let Some(dir) = std::env::var_os(ENV) {
-        return Some(PathBuf::from(dir));
-    }
-    let out = Command::new("python3")
-        .args([
-            "-c",
-            "import sysconfig; print(sysconfig.get_paths()['purelib'])",
-        ])
-        .output()
-        .ok()?;
-    let site = String::from_utf8(out.stdout).ok()?;
-    let dir = Path::new(site.trim()).join("cmeel.prefix/share/example-robot-data");
-    dir.join("robots").is_dir().then_some(dir)
-}
 
 fn urdfs(dir: &Path, out: &mut Vec<PathBuf>) {
     let Ok(entries) = std::fs::read_dir(dir) else {
@@ -92,7 +77,7 @@ fn load_everything(file: &Path, library: &MeshLibrary) -> Result<(usize, usize),
 #[test]
 fn every_urdf_check_urdf_accepts_loads_with_its_meshes() {
     let required = std::env::var_os(ENV).is_some();
-    let Some(dir) = data_dir() else {
+    let Some(dir) = support::example_robot_data() else {
         println!(
             "skipped: example-robot-data not installed (pip install example-robot-data, or set {ENV})"
         );

@@ -12,8 +12,9 @@
 //! absent, the problem is reported as skipped. With the variable set (CI
 //! sets it), a problem that cannot load is a failure.
 
+mod support;
+
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use nalgebra::Isometry3;
 use rrt_planner::collision::QueryScratch;
@@ -25,7 +26,7 @@ use rrt_planner::problem_file::ProblemFile;
 use rrt_planner::setup::{GoalChoice, Models, Options, Setup};
 use rrt_planner::space::State;
 
-const ENV: &str = "EXAMPLE_ROBOT_DATA_DIR";
+use support::EXAMPLE_ROBOT_DATA_ENV as ENV;
 
 /// Seeds every problem must be solved on.
 const SEEDS: [u64; 2] = [1, 2];
@@ -34,23 +35,6 @@ const SEEDS: [u64; 2] = [1, 2];
 /// piano, 1.5 um for the 1 mm pin (whose gap is 30 um), so the check is
 /// equally fine at every scale.
 const DENSE_STEP_PER_RADIUS: f64 = 5e-4;
-
-/// `.../share/example-robot-data`, from the variable or through python3.
-fn example_robot_data() -> Option<PathBuf> {
-    if let Some(dir) = std::env::var_os(ENV) {
-        return Some(PathBuf::from(dir));
-    }
-    let out = Command::new("python3")
-        .args([
-            "-c",
-            "import sysconfig; print(sysconfig.get_paths()['purelib'])",
-        ])
-        .output()
-        .ok()?;
-    let site = String::from_utf8(out.stdout).ok()?;
-    let dir = Path::new(site.trim()).join("cmeel.prefix/share/example-robot-data");
-    dir.join("robots").is_dir().then_some(dir)
-}
 
 fn problem_files(dir: &str) -> Vec<PathBuf> {
     let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -72,7 +56,7 @@ fn read(path: &Path) -> Result<ProblemFile, String> {
     if !text.contains(&var) || std::env::var_os(ENV).is_some() {
         return Ok(ProblemFile::read(path).unwrap_or_else(|e| panic!("{e}")));
     }
-    let Some(dir) = example_robot_data() else {
+    let Some(dir) = support::example_robot_data() else {
         return Err(format!(
             "example-robot-data not installed (pip install example-robot-data, or set {ENV})"
         ));

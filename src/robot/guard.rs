@@ -30,6 +30,9 @@ pub(super) struct Element {
     line: usize,
     /// The whole element in the text, start tag to end tag.
     pub(super) range: Range<usize>,
+    /// Whether the element holds text of its own (not only elements,
+    /// comments and whitespace).
+    pub(super) has_text: bool,
 }
 
 /// A scanned file: its elements in document order, and what inside the
@@ -38,6 +41,11 @@ pub(super) struct Element {
 pub(super) struct Scan {
     pub(super) elements: Vec<Element>,
     pub(super) trivia: Vec<Range<usize>>,
+    /// Whether the file holds anything but elements, comments, whitespace,
+    /// text inside elements and an XML declaration: text outside the root,
+    /// CDATA, other processing instructions, a DOCTYPE. Such files are
+    /// left to urdf-rs (see `reader`).
+    pub(super) other_content: bool,
 }
 
 /// A problem found in the text, before it is given the file's path.
@@ -119,9 +127,17 @@ fn scan(text: &str) -> Result<Scan, Issue> {
     };
     let unterminated =
         |line: usize, what: &str| issue(line, what, "is not terminated before the end of the file");
+    let mut other_content = false;
     while let Some(k) = text[i..].find('<') {
-        if !open.is_empty() && k > 0 && bytes[i..i + k].iter().all(|&b| is_xml_space(b)) {
+        let blank = bytes[i..i + k].iter().all(|&b| is_xml_space(b));
+        if !open.is_empty() && k > 0 && blank {
             trivia.push(i..i + k);
+        }
+        if !blank {
+            match open.last() {
+                Some(&e) => out[e].has_text = true,
+                None => other_content = true,
+            }
         }
         i += k;
         line_at(i, &mut line);
@@ -133,11 +149,18 @@ fn scan(text: &str) -> Result<Scan, Issue> {
                 trivia.push(start..i);
             }
         } else if rest.starts_with("<![CDATA[") {
+            other_content = true;
             i = skip_past(text, i + 9, "]]>").ok_or_else(|| unterminated(line, "CDATA section"))?;
         } else if rest.starts_with("<?") {
+            // Parsers part ways on processing instructions: only a plain
+            // XML declaration before the root is left to the direct reader.
+            let body = &rest[..rest.find("?>").unwrap_or(rest.len())];
+            let declaration = body.starts_with("<?xml ") && !body[1..].contains('<');
+            other_content |= !open.is_empty() || !declaration;
             i = skip_past(text, i + 2, "?>")
                 .ok_or_else(|| unterminated(line, "processing instruction"))?;
         } else if rest.starts_with("<!") {
+            other_content = true;
             // A DOCTYPE, possibly with an internal subset in brackets.
             let close = rest.find('>').map(|k| i + k);
             let bracket = rest.find('[').map(|k| i + k);
@@ -210,9 +233,13 @@ fn scan(text: &str) -> Result<Scan, Issue> {
     if out.is_empty() {
         return Err(issue(line, "<robot>", "the file has no XML elements"));
     }
+    // After the root: whitespace only, for the direct reader.
+    let after = text.get(out[0].range.end..).unwrap_or("");
+    other_content |= !after.bytes().all(is_xml_space);
     Ok(Scan {
         elements: out,
         trivia,
+        other_content,
     })
 }
 
@@ -251,6 +278,7 @@ fn start_tag(text: &str, i: usize, line: usize) -> Result<(Element, usize, bool)
                 parent: None,
                 line,
                 range: i..j + 2,
+                has_text: false,
             };
             return Ok((element, j + 2, true));
         }
@@ -298,6 +326,7 @@ fn start_tag(text: &str, i: usize, line: usize) -> Result<(Element, usize, bool)
         parent: None,
         line,
         range: i..j + 1,
+        has_text: false,
     };
     Ok((element, j + 1, false))
 }
@@ -315,6 +344,11 @@ fn check_namespace(attr: &str, value: &str) -> Result<(), String> {
 }
 
 impl Element {
+    /// Every attribute as written: name and value (entities not decoded).
+    pub(super) fn attrs(&self) -> impl Iterator<Item = (&str, &str)> {
+        self.attrs.iter().map(|(a, v)| (a.as_str(), v.as_str()))
+    }
+
     /// The value of attribute `name`, as written (entities not decoded).
     pub(super) fn attr(&self, name: &str) -> Option<&str> {
         self.attrs

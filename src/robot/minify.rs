@@ -12,9 +12,23 @@ use super::guard::Scan;
 use super::sanitize::without;
 use crate::error::UrdfError;
 
-/// The scanned `text` through urdf-rs, without the elements marked in
-/// `cut` (and everything inside them).
+/// The robot of the scanned `text` without the elements marked in `cut`
+/// (and everything inside them): read directly when the file is plain
+/// (`reader`), else through urdf-rs.
 pub(super) fn parse(
+    text: &str,
+    scan: &Scan,
+    cut: &[bool],
+    path: &Path,
+) -> Result<urdf_rs::Robot, UrdfError> {
+    match super::reader::read(text, scan, cut) {
+        Some(robot) => Ok(robot),
+        None => parse_urdf_rs(text, scan, cut, path),
+    }
+}
+
+/// [`parse`] through urdf-rs alone.
+pub(super) fn parse_urdf_rs(
     text: &str,
     scan: &Scan,
     cut: &[bool],

@@ -8,9 +8,28 @@
 mod guard;
 mod load;
 mod minify;
+mod reader;
 mod sanitize;
 
 pub use guard::MAX_DEPTH;
+
+/// For `fuzzing` and tests: the robots the direct reader and urdf-rs make
+/// of the same URDF text, as `Debug` text (urdf-rs's types have no
+/// equality), when the guard passes the file and the direct reader takes
+/// it; urdf-rs's side is its error message when it rejects the file.
+#[doc(hidden)]
+pub fn both_readers(text: &str) -> Option<(String, Result<String, String>)> {
+    let path = Path::new("input.urdf");
+    let scan = guard::scan_xml(text, path).ok()?;
+    let sanitize::Cuts { cut, .. } = sanitize::cuts(&scan.elements, path).ok()?;
+    guard::validate_scan(&scan.elements, &cut, path).ok()?;
+    let direct = reader::read(text, &scan, &cut)?;
+    let slow = minify::parse_urdf_rs(text, &scan, &cut, path);
+    Some((
+        format!("{direct:?}"),
+        slow.map(|r| format!("{r:?}")).map_err(|e| e.to_string()),
+    ))
+}
 
 use std::path::{Path, PathBuf};
 

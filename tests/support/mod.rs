@@ -1,6 +1,7 @@
-//! Helpers shared by the mesh tests: seeded random poses, a closed-form
-//! triangle-triangle distance (independent of GJK), and a minimal binary
-//! STL reader for the generated SM-465 meshes.
+//! Helpers shared by the tests: seeded random poses, a closed-form
+//! triangle-triangle distance (independent of GJK), a minimal binary
+//! STL reader for the generated SM-465 meshes, and where example-robot-data
+//! is installed.
 #![allow(dead_code)]
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
@@ -195,4 +196,26 @@ pub fn read_binary_stl(bytes: &[u8]) -> Result<TriangleMesh, String> {
         m.triangles.push([b, b + 1, b + 2]);
     }
     Ok(m)
+}
+
+/// The variable .ci/run sets to example-robot-data's directory (the one
+/// holding `robots/`).
+pub const EXAMPLE_ROBOT_DATA_ENV: &str = "EXAMPLE_ROBOT_DATA_DIR";
+
+/// `.../share/example-robot-data`, from [`EXAMPLE_ROBOT_DATA_ENV`] or, when
+/// it is unset, from python3's site-packages (pip's cmeel layout).
+pub fn example_robot_data() -> Option<std::path::PathBuf> {
+    if let Some(dir) = std::env::var_os(EXAMPLE_ROBOT_DATA_ENV) {
+        return Some(dir.into());
+    }
+    let out = std::process::Command::new("python3")
+        .args([
+            "-c",
+            "import sysconfig; print(sysconfig.get_paths()['purelib'])",
+        ])
+        .output()
+        .ok()?;
+    let site = String::from_utf8(out.stdout).ok()?;
+    let dir = std::path::Path::new(site.trim()).join("cmeel.prefix/share/example-robot-data");
+    dir.join("robots").is_dir().then_some(dir)
 }
