@@ -180,13 +180,26 @@ impl World {
 
     /// Pushes every world shape whose box is within `reach` of `aabb`.
     fn fill_near(&self, aabb: &Aabb, reach: f64, out: &mut Vec<u32>) {
-        let near = |j: usize| aabb_distance(aabb, &self.shapes[j].aabb) <= reach;
+        // Squared, without a root per shape: this runs for a third of all
+        // distance queries' shapes (the part moves on, or asks further).
+        // (Padded a few ulps, so a shape the rooted test would keep is
+        // never dropped by the square's rounding.)
+        let reach2 = (reach * (1.0 + 8.0 * f64::EPSILON)).powi(2);
+        let near = |j: usize| {
+            let b = &self.shapes[j].aabb;
+            let gap = (aabb.mins - b.maxs)
+                .max(b.mins - aabb.maxs)
+                .max(Vector::ZERO);
+            gap.length_squared() <= reach2
+        };
         match &self.broad {
-            BroadPhase::Flat => out.extend(
-                (0..self.shapes.len())
-                    .filter(|&j| near(j))
-                    .map(|j| j as u32),
-            ),
+            BroadPhase::Flat => {
+                for j in 0..self.shapes.len() {
+                    if near(j) {
+                        out.push(j as u32);
+                    }
+                }
+            }
             BroadPhase::Bvh(bvh) => out.extend(
                 bvh.intersect_aabb(&aabb.loosened(reach))
                     .filter(|&j| near(j as usize)),

@@ -55,20 +55,27 @@ pub enum PathFileError {
 }
 
 /// Writes `x,y,z,qx,qy,qz,qw` rows: the world pose of the robot's root link.
+/// Each number is the shortest decimal that reads back as the same f64
+/// (ryu's; small values in exponent form, e.g. `2.5e-5`), rows built in one
+/// buffer: `fmt` on `dyn Write` cost as much as loading the models.
 pub fn write_csv(out: &mut dyn Write, space: &StateSpace, states: &[State]) -> std::io::Result<()> {
-    writeln!(out, "{HEADER}")?;
+    let mut text = String::with_capacity(HEADER.len() + 1 + states.len() * 7 * 22);
+    text.push_str(HEADER);
+    text.push('\n');
+    let mut number = ryu::Buffer::new();
     for s in states {
         let pose = space.root_pose(s);
         let t = pose.translation.vector;
         let q = pose.rotation.quaternion().coords;
-        // Rust's float Display is the shortest string that round-trips.
-        writeln!(
-            out,
-            "{},{},{},{},{},{},{}",
-            t.x, t.y, t.z, q.x, q.y, q.z, q.w
-        )?;
+        for (k, v) in [t.x, t.y, t.z, q.x, q.y, q.z, q.w].into_iter().enumerate() {
+            if k > 0 {
+                text.push(',');
+            }
+            text.push_str(number.format(v));
+        }
+        text.push('\n');
     }
-    Ok(())
+    out.write_all(text.as_bytes())
 }
 
 /// Reads a path file written by [`write_csv`] (or by hand, in the same
