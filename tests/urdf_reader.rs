@@ -94,3 +94,96 @@ fn the_direct_reader_reads_example_robot_data_as_urdf_rs_does() {
         urdfs.len()
     );
 }
+
+/// A two-link robot with one mark to vary: `NAME` in the first link's
+/// name, `ORIGIN` as the joint origin's attributes, `EXTRA` inside the
+/// first link, `PROLOG` before the root.
+const TEMPLATE: &str = r#"PROLOG<robot name="r" VERSION>
+  <link name="NAME">
+    EXTRA
+    <collision><origin xyz="0 0 0.1"/><geometry><box size="0.1 0.2 0.3"/></geometry></collision>
+  </link>
+  <link name="tip">
+    <collision><geometry><cylinder radius="0.05" length="0.4"/></geometry></collision>
+  </link>
+  <joint name="j" type="revolute">
+    <parent link="NAME"/><child link="tip"/>
+    <origin ORIGIN/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/>
+  </joint>
+</robot>
+"#;
+
+fn variant(name: &str, origin: &str, extra: &str, prolog: &str, version: &str) -> String {
+    TEMPLATE
+        .replace("NAME", name)
+        .replace("ORIGIN", origin)
+        .replace("EXTRA", extra)
+        .replace("PROLOG", prolog)
+        .replace("VERSION", version)
+}
+
+/// What planning sees of a tree: body names and each collision's geometry
+/// and pose.
+fn summary(text: &str) -> String {
+    let tree = rrt_planner::robot::RigidBodyTree::from_urdf_str(text, "variant.urdf")
+        .unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = tree.bodies().iter().map(|b| b.name.as_str()).collect();
+    format!("{names:?} {:?}", tree.collisions())
+}
+
+#[test]
+fn files_the_direct_reader_leaves_to_urdf_rs_still_load_the_same_robot() {
+    const ORIGIN: &str = r#"xyz="0 0 0.2" rpy="0 0 0.5""#;
+    let plain = variant("base", ORIGIN, "", "", "");
+    assert!(both_readers(&plain).is_some(), "read directly");
+    let expected = summary(&plain);
+    // (link name, inside the link, before the root, root attributes)
+    let unusual = [
+        // An entity reference in a name.
+        ("b&#97;se", "", "", ""),
+        ("base", "", "<!DOCTYPE robot>\n", ""),
+        // A processing instruction other than the XML declaration.
+        ("base", "", "<?xml-stylesheet href=\"r.css\"?>\n", ""),
+        // Text inside a link, which urdf-rs drops.
+        ("base", "a note", "", ""),
+        // A namespaced element inside a link (xacro leftovers).
+        (
+            "base",
+            "<xacro:property name=\"p\" value=\"1\"/>",
+            "",
+            r#"xmlns:xacro="http://www.ros.org/wiki/xacro""#,
+        ),
+    ]
+    .map(|(name, extra, prolog, root)| variant(name, ORIGIN, extra, prolog, root));
+    for text in &unusual {
+        assert!(both_readers(text).is_none(), "taken directly:\n{text}");
+        assert_eq!(summary(text), expected, "{text}");
+    }
+    // URDF 1.1's quaternion origin: urdf-rs turns it into roll-pitch-yaw.
+    let half = (0.25f64).sin();
+    let quat = variant(
+        "base",
+        &format!(
+            r#"xyz="0 0 0.2" quat_xyzw="0 0 {half} {}""#,
+            (0.25f64).cos()
+        ),
+        "",
+        "",
+        r#"version="1.1""#,
+    );
+    assert!(both_readers(&quat).is_none());
+    let tree = rrt_planner::robot::RigidBodyTree::from_urdf_str(&quat, "q.urdf").expect("loads");
+    let direct = rrt_planner::robot::RigidBodyTree::from_urdf_str(&plain, "p.urdf").expect("loads");
+    let (a, b) = (&tree.bodies()[1], &direct.bodies()[1]);
+    let (ja, jb) = (
+        a.joint.as_ref().expect("joint"),
+        b.joint.as_ref().expect("joint"),
+    );
+    assert!(
+        ja.origin.rotation.angle_to(&jb.origin.rotation) < 1e-12,
+        "{:?} vs {:?}",
+        ja.origin,
+        jb.origin
+    );
+}
