@@ -1,6 +1,7 @@
-//! The text urdf-rs is given. Its parse is most of the time a run spends
-//! loading: it reads the XML twice, through two parsers, and allocates per
-//! token, so it is spared the comments and the whitespace between tags
+//! Where the robot of a URDF comes from: the direct reader (`reader`) for
+//! plain files, else urdf-rs, and the text urdf-rs is then given. Its parse
+//! reads the XML twice, through two parsers, and allocates per token, so
+//! it is spared the comments and the whitespace between tags
 //! (a quarter of a commented, indented file's parse). Nothing it checks is
 //! removed; if it fails, the file is parsed again as written, so its error
 //! messages (which may give positions) read as they always did.
