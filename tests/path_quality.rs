@@ -235,9 +235,10 @@ fn median(mut v: Vec<f64>) -> f64 {
 /// turns the mainshaft 0.6 rad).
 const ROTATION_EXTRACTED: f64 = 0.7;
 /// Reaching the level reference pose means turning back as well. The
-/// target is 0.9 rad; with balanced trees and deflating (before and after
-/// corner cutting) the CLI's pipeline reaches a median of 0.93 over 100
-/// seeds, so this bound guards what is reached, not the target.
+/// target is 0.9 rad (the bench's median over 20 seeds); the CLI's
+/// pipeline reaches 0.87 there and 0.90 over 100 seeds, but these five
+/// seeds' median (of this library pipeline's own raw paths) is 0.93, so
+/// this bound guards what is reached, not the target.
 const ROTATION_POSE: f64 = 1.0;
 
 /// Seeds of the SM-465 quality tests.

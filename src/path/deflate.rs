@@ -5,10 +5,19 @@
 //! needs, and a smaller one fits once the centre gives way a little (a part
 //! tilted less to clear a wall must sit a little higher or further back).
 //! So each try turns the waypoint part of the way towards the rotation its
-//! neighbours imply, and half the tries also move its centre by up to what
-//! that turn moved the part's far points; a try is kept when the path
-//! gets shorter in the metric and both new edges are `Free`. The ends
-//! never move.
+//! neighbours imply, first in place, then with its centre moved in random
+//! directions by up to what that turn moved the part's far points (a move
+//! that collides is tried reversed); a try is kept when the path gets
+//! shorter in the metric and both new edges are `Free`. The ends never
+//! move.
+//!
+//! Effort: twelve moves per share (with their reversals), three passes.
+//! Measured on the SM-465's reference pose (rrt-connect, 100 seeds): eight
+//! moves and six passes left a median of 0.913 rad (20 seeds: 0.948),
+//! twelve moves 0.898, reversing collided moves as well 0.889 (0.861);
+//! three passes instead of six 0.898 (0.870) for 2 % fewer instructions
+//! per run. The extracted goal and the other problems of `problems/` do
+//! not change beyond seed noise.
 
 use std::time::Instant;
 
@@ -22,9 +31,9 @@ use crate::validity::Checker;
 /// Shares of the excess turn removed, tried in this order per waypoint.
 const SHARES: [f64; 3] = [1.0, 0.5, 0.25];
 /// Centre moves tried per share (besides keeping the centre).
-const MOVES: usize = 8;
+const MOVES: usize = 12;
 /// Passes over the path at most.
-const PASSES: usize = 6;
+const PASSES: usize = 3;
 /// A waypoint is worth trying when it turns the part this much (radians)
 /// beyond the shortest turn between its neighbours.
 const MIN_EXCESS: f64 = 1e-3;
@@ -85,20 +94,31 @@ fn improve<R: Rng>(
         ));
         let reach = space.radius() * space.angle_between(&v, &turned);
         for m in 0..=MOVES {
-            let cand = if m == 0 {
-                turned
+            let (cand, mirror) = if m == 0 {
+                (turned, None)
             } else {
-                shifted(space, &turned, reach * rng.random::<f64>(), rng)
+                let c = shifted(space, &turned, reach * rng.random::<f64>(), rng);
+                let back = turned.centre * 2.0 - c.centre;
+                (c, Some(State { centre: back, ..c }))
             };
-            if !space.in_bounds(&cand) {
-                continue;
-            }
-            let new = space.distance(&p, &cand) + space.distance(&cand, &n);
-            if new >= old * (1.0 - 1e-9) || !checker.is_valid(&cand) {
-                continue;
-            }
-            if first_blocked(checker, &[p, cand, n], 0).is_none() {
-                return Some(cand);
+            // A move into an obstacle is often one away from it reversed
+            // (a wall on one side): the mirrored move is tried then, for
+            // the price of a collision query.
+            for cand in std::iter::once(cand).chain(mirror) {
+                if !space.in_bounds(&cand) {
+                    continue;
+                }
+                let new = space.distance(&p, &cand) + space.distance(&cand, &n);
+                if new >= old * (1.0 - 1e-9) {
+                    continue;
+                }
+                if !checker.is_valid(&cand) {
+                    continue;
+                }
+                if first_blocked(checker, &[p, cand, n], 0).is_none() {
+                    return Some(cand);
+                }
+                break;
             }
         }
     }
