@@ -185,7 +185,22 @@ pub struct WarmStart {
     /// Nearest triangles found last time: the mesh's in `[0]` for a mesh and
     /// a primitive, one per mesh for two meshes; `u32::MAX` when unknown.
     pub tri: [u32; 2],
+    /// Gaps from this far (metres) count as far from contact: there a
+    /// cached axis's bound is used, without GJK, whenever it has not
+    /// dropped since the pair's last answer (near contact only when it is
+    /// tight). An acceptance rule, never a matter of safety (every answer
+    /// is a proven bound), but one that must follow the problem's scale:
+    /// the world sets it on each query from the part's size
+    /// ([`WARM_FAR_PER_RADIUS`]); infinity (the default) accepts tight
+    /// bounds only.
+    pub far: f64,
 }
+
+/// [`WarmStart::far`] as a fraction of the part's radius: 1 mm for the
+/// SM-465 mainshaft, ten clearance floors at the default floor. A bound
+/// that is 2 % loose there shortens a certified step by about 2 %; nearer
+/// contact, where a step is the gap less the floor, it could stall an edge.
+pub const WARM_FAR_PER_RADIUS: f64 = 2.6e-3;
 
 impl Default for WarmStart {
     fn default() -> Self {
@@ -193,6 +208,7 @@ impl Default for WarmStart {
             axis: Vector::ZERO,
             last: f64::INFINITY,
             tri: [u32::MAX; 2],
+            far: f64::INFINITY,
         }
     }
 }

@@ -81,8 +81,9 @@ impl Goal for ExtractedGoal {
     /// A translation moves the part's world box by itself, so the box
     /// clears the grown world box once it has passed one of its faces: on
     /// each axis the direction moves along, a difference of box faces over
-    /// the direction's component; the least of those (plus a
-    /// nanometre-scale nudge past the strict inequality). One box for all
+    /// the direction's component; the least of those (plus a nudge past
+    /// the strict inequality, a trillionth of the part's box: scaled with
+    /// it, so that a problem scaled as a whole moves the same way). One box for all
     /// directions: along each the predicate flips once, and the shifted
     /// box is checked, not recomputed from the shapes.
     fn exit_shifts(
@@ -115,7 +116,7 @@ impl Goal for ExtractedGoal {
                 };
                 best = best.min(gap.max(0.0));
             }
-            let s = best * (1.0 + 1e-12) + 1e-12;
+            let s = best * (1.0 + 1e-12) + (maxs - mins).norm() * 1e-12;
             (s.is_finite() && s <= room && clear(dir * s)).then_some(s)
         };
         Some(dirs.iter().zip(rooms).map(|(d, &r)| shift(d, r)).collect())

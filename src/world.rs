@@ -13,8 +13,8 @@ use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::collision::{
-    MeshSource, NearParts, QueryScratch, RigidPart, ScratchParts, Shape, WarmStart, aabb_distance,
-    distance_split, intersects, intersects_warm, next_model_id,
+    MeshSource, NearParts, QueryScratch, RigidPart, ScratchParts, Shape, WARM_FAR_PER_RADIUS,
+    WarmStart, aabb_distance, distance_split, intersects, intersects_warm, next_model_id,
 };
 use crate::error::{LoadError, ModelError};
 use crate::geometry::within_limit;
@@ -294,6 +294,7 @@ impl World {
         } else {
             reach
         };
+        let far = WARM_FAR_PER_RADIUS * part.radius();
         let grow = NEAR_GROW_REL * part.radius();
         let NearParts {
             aabbs,
@@ -332,6 +333,8 @@ impl World {
         let mut eval = |k: u128, best: f64, simplex: &mut _| {
             let (i, j) = (((k >> 32) as u32) as usize, (k as u32) as usize);
             let w = &self.shapes[j];
+            let cache = &mut warm[i * n_world + j];
+            cache.far = far;
             distance_split(
                 &shapes[i].shape,
                 &part.shape_pose(&b, i),
@@ -339,7 +342,7 @@ impl World {
                 &w.pose,
                 best,
                 simplex,
-                &mut warm[i * n_world + j],
+                cache,
             )
         };
         // The nearest box first: its distance usually rules out most other

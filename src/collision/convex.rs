@@ -306,7 +306,9 @@ fn warm_axis_distance<G1: SupportMap, G2: SupportMap>(
     cap: f64,
     warm: &mut WarmStart,
 ) -> Option<f64> {
-    let WarmStart { axis, last, .. } = warm;
+    let WarmStart {
+        axis, last, far, ..
+    } = warm;
     // The axis that separated this pair at the previous query usually still
     // brackets the distance tightly after the small moves along an edge;
     // then GJK is not needed at all.
@@ -322,7 +324,7 @@ fn warm_axis_distance<G1: SupportMap, G2: SupportMap>(
     // proven bounds; a loose one only shortens steps, which near contact
     // could stall an edge, hence GJK there.
     let slack = 1.0 - WARM_AXIS_SLACK;
-    if lower > 0.0 && (lower >= upper * slack || (lower >= WARM_FAR && lower >= *last * slack)) {
+    if lower > 0.0 && (lower >= upper * slack || (lower >= *far && lower >= *last * slack)) {
         *last = lower;
         return Some(lower);
     }
@@ -380,10 +382,6 @@ fn gjk_distance<G1: SupportMap, G2: SupportMap>(
 /// Relative padding of [`Convex::aabb_rotated`]: a few rotations and
 /// products, each within an ulp or so.
 const AABB_PAD_ULPS: f64 = 16.0 * f64::EPSILON;
-
-/// Below this gap (metres) a cached axis is used only when its bracket is
-/// tight.
-const WARM_FAR: f64 = 1e-3;
 
 /// How far below the upper bound a cached axis's lower bound may be and
 /// still be used without GJK (a relative loss of step length, never of

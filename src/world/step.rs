@@ -28,7 +28,8 @@ use parry3d_f64::math::Vector;
 
 use super::{BroadPhase, World, representable};
 use crate::collision::{
-    QueryScratch, RigidPart, ScratchParts, Shape, WarmStart, aabb_distance, distance_split,
+    QueryScratch, RigidPart, ScratchParts, Shape, WARM_FAR_PER_RADIUS, WarmStart, aabb_distance,
+    distance_split,
 };
 
 /// The motion of one edge per unit of its parameter, as step bounds need
@@ -97,6 +98,7 @@ impl World {
             return 0.0;
         }
         let reach = self.place_within_reach(part, base, scratch);
+        let far = WARM_FAR_PER_RADIUS * part.radius();
         let ScratchParts {
             poses,
             aabbs,
@@ -174,6 +176,7 @@ impl World {
             let w = &self.shapes[j];
             let limit = (margin + best * rates[i]).min(reach);
             let cache = &mut warm[i * n_world + j];
+            cache.far = far;
             let (seen, skipped) = distance_split(
                 &shapes[i].shape,
                 &poses[i],
