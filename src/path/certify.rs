@@ -9,10 +9,12 @@ use crate::goal::Goal;
 use crate::space::State;
 use crate::validity::{Checker, EdgeCheck};
 
-/// Row 0 is the start when its centre is within this distance of the
-/// start's (metres; path files store shortest round-trip decimals, so a
-/// written path matches to rounding) ...
-pub const START_TOLERANCE_M: f64 = 1e-6;
+/// Row 0 is the start when its centre is within this fraction of the
+/// part's radius of the start's (1 um for the SM-465 mainshaft, 8 nm for a
+/// 1 mm pin: path files store shortest round-trip decimals, so a written
+/// path matches to rounding, and a fixed distance would be loose on a small
+/// part and strict on a large one) ...
+pub const START_TOLERANCE_PER_RADIUS: f64 = 2.6e-6;
 /// ... and its rotation within this angle (radians).
 pub const START_TOLERANCE_RAD: f64 = 1e-6;
 
@@ -68,6 +70,8 @@ impl Certificate {
 
 /// Most states a failed motion is scanned at for its first collision.
 const SCAN_LIMIT: f64 = 200_000.0;
+/// Spacing of that scan, as a fraction of the part's radius.
+const SCAN_STEP_PER_RADIUS: f64 = 2.6e-5;
 
 /// Certifies `states` as one path. Stops at the first motion that cannot be
 /// certified and reports which links touch there.
@@ -87,7 +91,7 @@ pub fn certify(
         collision: None,
         starts_at_start: start.map(|s| {
             states.first().is_some_and(|r| {
-                (r.centre - s.centre).norm() <= START_TOLERANCE_M
+                (r.centre - s.centre).norm() <= START_TOLERANCE_PER_RADIUS * space.radius()
                     && r.rotation.angle_to(&s.rotation) <= START_TOLERANCE_RAD
             })
         }),
@@ -131,8 +135,10 @@ fn first_collision(checker: &mut Checker<'_>, row: usize, a: &State, b: &State) 
         _ => 0.0,
     };
     let length = space.distance(a, b);
-    // States a hundredth of a millimetre apart (or fewer on long motions).
-    let n = ((1.0 - from) * length / 1e-5).ceil().clamp(1.0, SCAN_LIMIT) as usize;
+    // States 2.6e-5 of the part's radius apart (a hundredth of a millimetre
+    // on the SM-465; fewer on long motions).
+    let step = SCAN_STEP_PER_RADIUS * space.radius();
+    let n = ((1.0 - from) * length / step).ceil().clamp(1.0, SCAN_LIMIT) as usize;
     for k in 0..=n {
         let t = from + (1.0 - from) * k as f64 / n as f64;
         let s = space.interpolate(a, b, t);

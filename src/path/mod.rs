@@ -20,7 +20,9 @@ mod shortcut;
 mod smooth;
 
 pub use better_goal::improve_goal;
-pub use certify::{Certificate, Collision, START_TOLERANCE_M, START_TOLERANCE_RAD, certify};
+pub use certify::{
+    Certificate, Collision, START_TOLERANCE_PER_RADIUS, START_TOLERANCE_RAD, certify,
+};
 pub use clearance::{ClearanceReport, edge_keeps, push_clearance};
 pub use csv::{PathFileError, read_csv, write_csv};
 pub use deflate::deflate;
