@@ -11,13 +11,15 @@
 //! shorter in the metric and both new edges are `Free`. The ends never
 //! move.
 //!
-//! Effort: twelve moves per share (with their reversals), three passes.
-//! Measured on the SM-465's reference pose (rrt-connect, 100 seeds): eight
-//! moves and six passes left a median of 0.913 rad (20 seeds: 0.948),
-//! twelve moves 0.898, reversing collided moves as well 0.889 (0.861);
-//! three passes instead of six 0.898 (0.870) for 2 % fewer instructions
-//! per run. The extracted goal and the other problems of `problems/` do
-//! not change beyond seed noise.
+//! Effort: four shares of the turn, twelve moves per share (with their
+//! reversals), three passes. Measured on the SM-465's reference pose
+//! (rrt-connect, 100 seeds): three shares, eight moves and six passes
+//! left a median of 0.913 rad (20 seeds: 0.948), twelve moves 0.898,
+//! reversing collided moves as well 0.889 (0.861); three passes instead
+//! of six 0.898 (0.870) for 2 % fewer instructions per run; a fourth share
+//! (3/4) 0.905 -> 0.892 (0.911 -> 0.873) at the same instructions, +5 % on
+//! clutter-room (whose rotation it leaves as it was). The extracted goal
+//! and the other problems of `problems/` do not change beyond seed noise.
 
 use std::time::Instant;
 
@@ -29,7 +31,7 @@ use crate::space::{State, StateSpace, uniform_rotation};
 use crate::validity::Checker;
 
 /// Shares of the excess turn removed, tried in this order per waypoint.
-const SHARES: [f64; 3] = [1.0, 0.5, 0.25];
+const SHARES: [f64; 4] = [1.0, 0.75, 0.5, 0.25];
 /// Centre moves tried per share (besides keeping the centre).
 const MOVES: usize = 12;
 /// Passes over the path at most.
