@@ -82,8 +82,8 @@ impl Goal for ExtractedGoal {
     /// clears the grown world box once it has passed one of its faces: on
     /// each axis the direction moves along, a difference of box faces over
     /// the direction's component; the least of those (plus a nudge past
-    /// the strict inequality, a trillionth of the part's box: scaled with
-    /// it, so that a problem scaled as a whole moves the same way). One box for all
+    /// the strict inequality, a trillionth of the part's box, so that a
+    /// problem scaled as a whole moves the same way). One box for all
     /// directions: along each the predicate flips once, and the shifted
     /// box is checked, not recomputed from the shapes.
     fn exit_shifts(

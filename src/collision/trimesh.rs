@@ -86,7 +86,7 @@ pub fn mesh_convex_distance(
                 axis,
                 last: d,
                 tri: [t, NO_TRIANGLE],
-                far: warm.far,
+                ..*warm
             };
         }
         (best, pruned.get())
@@ -172,7 +172,7 @@ fn mesh_mesh_nested(
             axis,
             last: d,
             tri: [i, j],
-            far: warm.far,
+            ..*warm
         };
     }
     (best, pruned.get())
@@ -237,7 +237,7 @@ pub fn mesh_mesh_distance(
                 axis: w.axis,
                 last: d,
                 tri: [i, j],
-                far: warm.far,
+                ..*warm
             };
             if d <= 0.0 {
                 return (0.0, f64::INFINITY);

@@ -103,18 +103,14 @@ fn improve<R: Rng>(
                 let back = turned.centre * 2.0 - c.centre;
                 (c, Some(State { centre: back, ..c }))
             };
-            // A move into an obstacle is often one away from it reversed
-            // (a wall on one side): the mirrored move is tried then, for
-            // the price of a collision query.
+            // A move that is out of bounds, longer, or into an obstacle is
+            // often fine reversed (a wall is usually on one side): the
+            // mirrored move is tried then. One whose edges are blocked is
+            // not (the edges, not the state, were the trouble).
             for cand in std::iter::once(cand).chain(mirror) {
-                if !space.in_bounds(&cand) {
-                    continue;
-                }
                 let new = space.distance(&p, &cand) + space.distance(&cand, &n);
-                if new >= old * (1.0 - 1e-9) {
-                    continue;
-                }
-                if !checker.is_valid(&cand) {
+                if !space.in_bounds(&cand) || new >= old * (1.0 - 1e-9) || !checker.is_valid(&cand)
+                {
                     continue;
                 }
                 if first_blocked(checker, &[p, cand, n], 0).is_none() {
