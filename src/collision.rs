@@ -6,6 +6,7 @@
 
 mod boxed;
 mod convex;
+mod facet;
 mod mesh_shape;
 mod near;
 mod part;

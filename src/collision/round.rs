@@ -119,7 +119,12 @@ impl Round {
 /// Closest points of segments p1–q1 and p2–q2. Near-parallel segments make
 /// the solve cancel, so they may be off; they are always points of the
 /// segments (parameters clamped), which is all the overlap proof uses.
-fn closest_on_segments(p1: Vector, q1: Vector, p2: Vector, q2: Vector) -> (Vector, Vector) {
+pub(super) fn closest_on_segments(
+    p1: Vector,
+    q1: Vector,
+    p2: Vector,
+    q2: Vector,
+) -> (Vector, Vector) {
     let (d1, d2, r) = (q1 - p1, q2 - p2, p1 - p2);
     let (a, e, f) = (d1.length_squared(), d2.length_squared(), d2.dot(r));
     let (s, t) = if a <= 0.0 && e <= 0.0 {

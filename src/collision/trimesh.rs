@@ -11,6 +11,7 @@ use parry3d_f64::query::gjk::VoronoiSimplex;
 use parry3d_f64::shape::SupportMap;
 
 use super::convex::{Convex, support_maps_distance, support_maps_intersect, with_one};
+use super::facet::{self, Bracket, Placed};
 use super::{MeshShape, WarmStart, aabb_distance};
 
 /// No triangle is "unknown" in a warm start.
@@ -27,10 +28,11 @@ pub fn mesh_convex_intersects(
     // Everything in the mesh's frame: the triangles are used as stored.
     let pos = pm.inv_mul(pc);
     let bb = c.aabb(&pos);
-    with_one!(c, |g| m
-        .bvh()
-        .intersect_aabb(&bb)
-        .any(|t| support_maps_intersect(&pos, &m.triangle(t), g, simplex)))
+    let placed = Placed::new(c, &pos);
+    with_one!(c, |g| m.bvh().intersect_aabb(&bb).any(|t| {
+        let tri = m.triangle(t);
+        !facet::plane_separates(&tri, &placed) && support_maps_intersect(&pos, &tri, g, simplex)
+    }))
 }
 
 /// Proven lower bound on the mesh-to-shape distance, capped like
@@ -48,6 +50,7 @@ pub fn mesh_convex_distance(
 ) -> Split {
     let pos = pm.inv_mul(pc);
     let bb = c.aabb(&pos);
+    let placed = Placed::new(c, &pos);
     with_one!(c, |g| {
         let mut best = cap;
         let seed = warm.tri[0];
@@ -69,9 +72,21 @@ pub fn mesh_convex_distance(
                 if axis_gap(&pos, &tri, g, axis.get()) >= best {
                     return None;
                 }
+                let lower = match facet::bracket(&tri, &placed, best) {
+                    Bracket::Known(d, u) => {
+                        if d < best {
+                            axis.set(u);
+                        }
+                        return Some((d, u));
+                    }
+                    Bracket::AtLeast(l) if l >= best => return None,
+                    Bracket::AtLeast(l) => l,
+                };
                 let (simplex, w) = &mut *scratch.borrow_mut();
                 *w = WarmStart::default();
-                let d = support_maps_distance(&pos, &tri, g, best, simplex, w);
+                // GJK may stop short of converging; the closed form's
+                // bound, when higher, stands as well.
+                let d = support_maps_distance(&pos, &tri, g, best, simplex, w).max(lower.min(best));
                 if d < best {
                     axis.set(w.axis);
                 }

@@ -1,0 +1,424 @@
+//! Closed-form brackets for one mesh triangle against a convex primitive,
+//! tried before GJK. A mesh hole that a part fits leaves hundreds of
+//! triangles (a bore's wall, its floor) all about as near as the nearest,
+//! and GJK on each cost thousands of instructions; most of them are settled
+//! by a plane.
+//!
+//! Every answer is a separating-axis gap: along a unit axis `u` (from the
+//! triangle towards the shape) the shape's least extent less the
+//! triangle's greatest, both from support points, which proves the
+//! distance at least that whatever the rounding in `u`. An upper bound
+//! comes from a point of the shape and its nearest point on the triangle;
+//! when the two meet the gap is the answer. The axes tried: the triangle's
+//! normal (a face against a wall or a floor), and for round shapes the
+//! direction between the triangle and the shape's axis segment (an edge or
+//! a corner of the triangle against a side).
+
+use parry3d_f64::math::{Mat3, Pose, Vector};
+use parry3d_f64::shape::Triangle;
+
+use super::Convex;
+use super::round::{Round, TIGHT, closest_on_segments};
+
+/// A direction component within this of zero counts as zero when picking a
+/// shape point on a support face (a cylinder's side, a box's face): the
+/// point nearest the triangle is taken there, not a corner. Only the upper
+/// bound depends on it.
+const FLAT: f64 = 1e-9;
+
+/// What the closed forms learnt about a triangle-shape pair.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Bracket {
+    /// The distance, to [`TIGHT`]: a proven lower bound along the axis.
+    Known(f64, Vector),
+    /// A proven lower bound only (−∞: none).
+    AtLeast(f64),
+}
+
+/// A primitive placed in a mesh's frame once per query, so that each
+/// triangle costs a few dot products: its centre, its local axes as
+/// matrix columns, and its round core when it has one.
+pub(super) struct Placed<'a> {
+    shape: &'a Convex,
+    /// The shape's own origin, and the centre its extents are about (the
+    /// same but for an off-centre capsule).
+    origin: Vector,
+    centre: Vector,
+    rot: Mat3,
+    round: Option<Round>,
+}
+
+impl<'a> Placed<'a> {
+    /// The shape at `pos` (its pose in the mesh's frame).
+    pub(super) fn new(shape: &'a Convex, pos: &Pose) -> Self {
+        let own = match shape {
+            Convex::Capsule(s) => s.center(),
+            _ => Vector::ZERO,
+        };
+        Placed {
+            shape,
+            origin: pos.translation,
+            centre: *pos * own,
+            rot: Mat3::from_quat(pos.rotation),
+            round: Round::of(shape).map(|r| r.placed(pos)),
+        }
+    }
+
+    /// Half the shape's width along unit `n`: its points' largest
+    /// `n·(x − centre)`.
+    #[inline]
+    fn extent(&self, n: Vector) -> f64 {
+        let l = self.rot.transpose() * n;
+        match self.shape {
+            Convex::Cuboid(s) => l.abs().dot(s.half_extents),
+            Convex::Cylinder(s) => {
+                s.half_height * l.y.abs() + s.radius * (1.0 - l.y * l.y).max(0.0).sqrt()
+            }
+            Convex::Ball(s) => s.radius,
+            Convex::Capsule(s) => (s.segment.b - s.segment.a).dot(l).abs() * 0.5 + s.radius,
+        }
+    }
+
+    /// The gap along unit `u` (pointing from the triangle to the shape)
+    /// between the triangle's farthest vertex and the shape's nearest
+    /// point: a proven lower bound of their distance.
+    #[inline]
+    fn gap_along(&self, t: &Triangle, u: Vector) -> f64 {
+        let top = u.dot(t.a).max(u.dot(t.b)).max(u.dot(t.c));
+        u.dot(self.centre) - self.extent(u) - top
+    }
+
+    /// The gap across the triangle's plane (unit normal `n`), and the
+    /// normal turned towards the shape: positive when the plane parts
+    /// them. (Every primitive is symmetric about its centre, so one
+    /// extent serves both sides.)
+    #[inline]
+    fn face_gap(&self, t: &Triangle, n: Vector) -> (f64, Vector) {
+        let (a, b, c) = (n.dot(t.a), n.dot(t.b), n.dot(t.c));
+        let (mid, e) = (n.dot(self.centre), self.extent(n));
+        let (up, down) = (mid - e - a.max(b).max(c), a.min(b).min(c) - mid - e);
+        if up >= down { (up, n) } else { (down, -n) }
+    }
+
+    /// A point of the shape on its support face towards `-u`, the one
+    /// nearest `hint` where that face is flat (mesh frame).
+    fn support_near(&self, u: Vector, hint: Vector) -> Vector {
+        let d = self.rot.transpose() * -u;
+        let h = self.rot.transpose() * (hint - self.origin);
+        self.origin + self.rot * local_support_near(self.shape, d, h)
+    }
+}
+
+/// The triangle's unit normal, `None` for a degenerate triangle.
+#[inline]
+fn normal(t: &Triangle) -> Option<Vector> {
+    (t.b - t.a).cross(t.c - t.a).try_normalize()
+}
+
+/// Proven: does the triangle's plane separate it from the shape? (Boolean
+/// checks skip GJK for such triangles.)
+#[inline]
+pub(super) fn plane_separates(t: &Triangle, p: &Placed) -> bool {
+    normal(t).is_some_and(|n| p.face_gap(t, n).0 > 0.0)
+}
+
+/// The best bracket the closed forms give for the pair, stopping as soon
+/// as a lower bound reaches `best` (the caller's nearest triangle so far).
+pub(super) fn bracket(t: &Triangle, p: &Placed, best: f64) -> Bracket {
+    let mut lower = f64::NEG_INFINITY;
+    if let Some(n) = normal(t) {
+        // The normal pointing at the shape, if the plane parts them.
+        let (gap, u) = p.face_gap(t, n);
+        if gap >= best {
+            return Bracket::AtLeast(gap);
+        }
+        if gap > 0.0 {
+            // On a flat support (a side along a wall) the point nearest the
+            // triangle's middle usually projects inside it.
+            let s = p.support_near(u, (t.a + t.b + t.c) / 3.0);
+            let height = u.dot(s - t.a);
+            if inside(s - u * height, t, n) && gap >= height * (1.0 - TIGHT) {
+                return Bracket::Known(gap, u);
+            }
+            lower = gap;
+        }
+    }
+    if let Some(r) = &p.round
+        && let Some((on_seg, on_tri)) = segment_triangle(r.a, r.b, t)
+        && let Some(u) = (on_seg - on_tri).try_normalize()
+    {
+        let gap = p.gap_along(t, u);
+        if gap >= best {
+            return Bracket::AtLeast(gap);
+        }
+        // Along the segment's nearest direction a capsule or a ball
+        // reaches the triangle at `on_seg − r·u`; a cylinder at its
+        // support point.
+        let s = p.support_near(u, on_tri);
+        if gap > 0.0 && gap >= point_triangle(s, t) * (1.0 - TIGHT) {
+            return Bracket::Known(gap, u);
+        }
+        lower = lower.max(gap);
+    }
+    Bracket::AtLeast(lower)
+}
+
+/// Whether `q`, a point of the triangle's plane, lies in the triangle
+/// (`n` its normal).
+#[inline]
+fn inside(q: Vector, t: &Triangle, n: Vector) -> bool {
+    let side = |a: Vector, b: Vector| (b - a).cross(q - a).dot(n) >= 0.0;
+    side(t.a, t.b) && side(t.b, t.c) && side(t.c, t.a)
+}
+
+/// A point of the shape (local frame) on its support face along `d`, the
+/// one nearest `hint` where that face is flat; elsewhere the support point.
+fn local_support_near(c: &Convex, d: Vector, hint: Vector) -> Vector {
+    let d = d.normalize_or_zero();
+    let pick = |di: f64, hi: f64, e: f64| {
+        if di.abs() <= FLAT {
+            hi.clamp(-e, e)
+        } else {
+            e.copysign(di)
+        }
+    };
+    match c {
+        Convex::Cuboid(s) => {
+            let e = s.half_extents;
+            Vector::new(
+                pick(d.x, hint.x, e.x),
+                pick(d.y, hint.y, e.y),
+                pick(d.z, hint.z, e.z),
+            )
+        }
+        // Parry's cylinder runs along local y.
+        Convex::Cylinder(s) => {
+            let y = pick(d.y, hint.y, s.half_height);
+            let side = Vector::new(d.x, 0.0, d.z);
+            let len = side.length();
+            let across = if len <= FLAT {
+                let h = Vector::new(hint.x, 0.0, hint.z);
+                let l = h.length();
+                if l > s.radius { h * (s.radius / l) } else { h }
+            } else {
+                side * (s.radius / len)
+            };
+            across + Vector::Y * y
+        }
+        Convex::Ball(s) => d * s.radius,
+        Convex::Capsule(s) => {
+            let (a, b) = (s.segment.a, s.segment.b);
+            let axis = b - a;
+            let len2 = axis.length_squared();
+            let along = d.dot(axis);
+            let centre = if len2 <= 0.0 {
+                a
+            } else if along.abs() <= FLAT * len2.sqrt() {
+                a + axis * ((hint - a).dot(axis) / len2).clamp(0.0, 1.0)
+            } else if along > 0.0 {
+                b
+            } else {
+                a
+            };
+            centre + d * s.radius
+        }
+    }
+}
+
+/// Distance from `p` to the triangle.
+fn point_triangle(p: Vector, t: &Triangle) -> f64 {
+    (p - closest_on_triangle(p, t)).length()
+}
+
+/// The triangle's point nearest `p`, by the Voronoi region of `p`: a
+/// vertex, an edge, or the face.
+fn closest_on_triangle(p: Vector, t: &Triangle) -> Vector {
+    let (a, b, c) = (t.a, t.b, t.c);
+    let (ab, ac) = (b - a, c - a);
+    let (d1, d2) = (ab.dot(p - a), ac.dot(p - a));
+    if d1 <= 0.0 && d2 <= 0.0 {
+        return a;
+    }
+    let (d3, d4) = (ab.dot(p - b), ac.dot(p - b));
+    if d3 >= 0.0 && d4 <= d3 {
+        return b;
+    }
+    let (d5, d6) = (ab.dot(p - c), ac.dot(p - c));
+    if d6 >= 0.0 && d5 <= d6 {
+        return c;
+    }
+    let vc = d1 * d4 - d3 * d2;
+    if vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0 {
+        return a + ab * (d1 / (d1 - d3));
+    }
+    let vb = d5 * d2 - d1 * d6;
+    if vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0 {
+        return a + ac * (d2 / (d2 - d6));
+    }
+    let va = d3 * d6 - d5 * d4;
+    if va <= 0.0 && d4 >= d3 && d5 >= d6 {
+        let w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        return b + (c - b) * w;
+    }
+    let sum = va + vb + vc;
+    if sum <= 0.0 {
+        return a;
+    }
+    a + ab * (vb / sum) + ac * (vc / sum)
+}
+
+/// Closest points of segment p–q and the triangle (on the segment, on the
+/// triangle); `None` when the segment crosses the triangle.
+fn segment_triangle(p: Vector, q: Vector, t: &Triangle) -> Option<(Vector, Vector)> {
+    if let Some(n) = normal(t) {
+        let (dp, dq) = (n.dot(p - t.a), n.dot(q - t.a));
+        if dp * dq <= 0.0 && dp != dq {
+            let x = p + (q - p) * (dp / (dp - dq));
+            if (closest_on_triangle(x, t) - x).length() <= 0.0 {
+                return None;
+            }
+        }
+    }
+    let mut best = (p, closest_on_triangle(p, t));
+    let mut consider = |pair: (Vector, Vector)| {
+        if (pair.0 - pair.1).length_squared() < (best.0 - best.1).length_squared() {
+            best = pair;
+        }
+    };
+    consider((q, closest_on_triangle(q, t)));
+    for (e0, e1) in [(t.a, t.b), (t.b, t.c), (t.c, t.a)] {
+        consider(closest_on_segments(p, q, e0, e1));
+    }
+    Some(best)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::collision::WarmStart;
+    use crate::collision::convex::support_maps_distance;
+    use crate::collision::convex::with_one;
+    use parry3d_f64::query;
+    use parry3d_f64::query::gjk::VoronoiSimplex;
+    use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder};
+    use rand::{Rng, SeedableRng};
+
+    fn random_unit(rng: &mut impl Rng) -> Vector {
+        loop {
+            let v = Vector::new(
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+                rng.random_range(-1.0..1.0),
+            );
+            if let Some(u) = v.try_normalize() {
+                return u;
+            }
+        }
+    }
+
+    // Against parry's distance (GJK's witness distance: at or above the
+    // truth) no answer is higher; a `Known` answer is at most TIGHT below
+    // GJK's proven bound.
+    #[test]
+    fn brackets_never_exceed_the_distance() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(7);
+        let shapes = [
+            Convex::Cuboid(Cuboid::new(Vector::new(0.02, 0.01, 0.03))),
+            Convex::Cylinder(Cylinder::new(0.03, 0.018)),
+            Convex::Ball(Ball::new(0.01)),
+            Convex::Capsule(Capsule::new_z(0.02, 0.008)),
+            // Off its origin, as a capsule from two end points is.
+            Convex::Capsule(Capsule::new(
+                Vector::new(0.0, 0.0, 0.01),
+                Vector::new(0.0, 0.02, 0.03),
+                0.006,
+            )),
+        ];
+        let (mut known, mut total) = (0, 0);
+        for i in 0..40_000 {
+            let c = shapes[i % shapes.len()];
+            let t = Triangle::new(
+                random_unit(&mut rng) * 0.05,
+                random_unit(&mut rng) * 0.05,
+                random_unit(&mut rng) * 0.05,
+            );
+            // Poses from touching to well apart, axis-aligned a quarter of
+            // the time (where the flat support faces matter).
+            let rot = if i % 4 == 0 {
+                parry3d_f64::math::Rotation::IDENTITY
+            } else {
+                parry3d_f64::math::Rotation::from_scaled_axis(random_unit(&mut rng) * 3.0)
+            };
+            let pos = Pose::from_parts(random_unit(&mut rng) * rng.random_range(0.0..0.12), rot);
+            let exact = with_one!(&c, |g| query::distance(&Pose::IDENTITY, &t, &pos, g))
+                .expect("supported pair")
+                .distance;
+            let slack = 1e-12;
+            match bracket(&t, &Placed::new(&c, &pos), f64::INFINITY) {
+                Bracket::Known(d, u) => {
+                    known += 1;
+                    assert!(d <= exact + slack, "known {d} above {exact} (case {i})");
+                    // GJK's own proven bound (what the query gives without
+                    // the closed forms): at most TIGHT above the answer.
+                    let mut simplex = VoronoiSimplex::new();
+                    let mut warm = WarmStart::default();
+                    let gjk = with_one!(&c, |g| support_maps_distance(
+                        &pos,
+                        &t,
+                        g,
+                        f64::INFINITY,
+                        &mut simplex,
+                        &mut warm
+                    ));
+                    assert!(
+                        d >= gjk * (1.0 - TIGHT) - 1e-12,
+                        "known {d} below GJK's bound {gjk} (case {i})"
+                    );
+                    assert!((u.length() - 1.0).abs() < 1e-12);
+                }
+                Bracket::AtLeast(d) => assert!(d <= exact + slack, "bound {d} above {exact}"),
+            }
+            if exact > 0.0 {
+                total += 1;
+            }
+            if plane_separates(&t, &Placed::new(&c, &pos)) {
+                assert!(exact > 0.0, "plane said apart, parry touching (case {i})");
+            }
+        }
+        // Random triangles rarely face a shape squarely, but some do.
+        assert!(known * 20 > total, "{known} of {total} known");
+    }
+
+    // A cylinder standing in a square hole of four wall triangles and a
+    // floor: every wall and the floor answered in closed form.
+    #[test]
+    fn a_peg_beside_a_wall_and_over_a_floor_needs_no_gjk() {
+        let peg = Convex::Cylinder(Cylinder::new(0.03, 0.018));
+        // URDF z up: parry's cylinder y turned onto z, centre 30.5 mm up.
+        let pos = Pose::from_parts(
+            Vector::new(0.0005, -0.0003, 0.0305),
+            parry3d_f64::math::Rotation::from_rotation_x(std::f64::consts::FRAC_PI_2),
+        );
+        let wall = Triangle::new(
+            Vector::new(0.02, -0.001, 0.0),
+            Vector::new(0.02, 0.001, 0.0),
+            Vector::new(0.02, 0.0, 0.05),
+        );
+        match bracket(&wall, &Placed::new(&peg, &pos), f64::INFINITY) {
+            Bracket::Known(d, u) => {
+                assert!((d - 0.0015).abs() < 1e-12, "{d}");
+                assert!((u - Vector::new(-1.0, 0.0, 0.0)).length() < 1e-12);
+            }
+            b => panic!("wall not known: {b:?}"),
+        }
+        let floor = Triangle::new(
+            Vector::new(0.0, 0.0, 0.0),
+            Vector::new(0.02, 0.0, 0.0),
+            Vector::new(0.0, 0.02, 0.0),
+        );
+        match bracket(&floor, &Placed::new(&peg, &pos), f64::INFINITY) {
+            Bracket::Known(d, _) => assert!((d - 0.0005).abs() < 1e-12, "{d}"),
+            b => panic!("floor not known: {b:?}"),
+        }
+    }
+}
