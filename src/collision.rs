@@ -8,6 +8,7 @@ mod boxed;
 mod convex;
 mod facet;
 mod mesh_shape;
+mod mesh_step;
 mod near;
 mod part;
 mod round;
@@ -22,6 +23,8 @@ use parry3d_f64::query::gjk::VoronoiSimplex;
 
 pub use convex::Convex;
 pub use mesh_shape::MeshShape;
+pub(crate) use mesh_step::{Approach, BoxBounds, mesh_convex_step, mesh_mesh_step};
+pub use mesh_step::{STEP_SKIPS_AFTER_BUDGET, STEP_TRIANGLE_BUDGET};
 pub(crate) use near::NearLists;
 pub use part::{MeshSource, PartShape, RigidPart};
 pub use trimesh::MESH_PRUNE_SLACK;
@@ -195,6 +198,10 @@ pub struct WarmStart {
     /// ([`WARM_FAR_PER_RADIUS`]); infinity (the default) accepts tight
     /// bounds only.
     pub far: f64,
+    /// Directional mesh step bounds this pair still skips (going straight
+    /// to the distance query) since its last one ran over its budget
+    /// ([`STEP_TRIANGLE_BUDGET`]).
+    pub skip: u32,
 }
 
 /// [`WarmStart::far`] as a fraction of the part's radius: 1 mm for the
@@ -210,6 +217,7 @@ impl Default for WarmStart {
             last: f64::INFINITY,
             tri: [u32::MAX; 2],
             far: f64::INFINITY,
+            skip: 0,
         }
     }
 }

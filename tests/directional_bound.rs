@@ -5,13 +5,13 @@
 //! in a handful of queries, whatever the gap.
 
 use nalgebra::{UnitQuaternion, Vector3};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+mod support;
 use rrt_planner::collision::RigidPart;
 use rrt_planner::robot::RigidBodyTree;
 use rrt_planner::space::{Rotations, State, StateSpace};
 use rrt_planner::validity::{Checker, EdgeMode};
 use rrt_planner::world::World;
+use support::lifts_proven_densely;
 
 const FLOOR: f64 = 1e-4;
 
@@ -61,62 +61,13 @@ fn peg_in_hole(r: f64, side: f64) -> (World, RigidPart, StateSpace, State) {
     (world, part, space, start)
 }
 
-fn jitter(rng: &mut ChaCha8Rng, s: f64) -> Vector3<f64> {
-    Vector3::new(
-        rng.random_range(-s..s),
-        rng.random_range(-s..s),
-        rng.random_range(-s..s),
-    )
-}
-
-/// Edges from near `start`: mostly along z (out of the hole) with lateral
-/// and rotational jitter scaled to the `room` the gap leaves above the
-/// floor, so that many graze the walls.
-fn check_dense(
-    world: &World,
-    part: &RigidPart,
-    space: &StateSpace,
-    start: State,
-    room: f64,
-    seed: u64,
-) -> usize {
-    let mode = EdgeMode::Certified { floor: FLOOR };
-    let mut checker = Checker::new(world, part, space, mode);
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let mut proven = 0;
-    for k in 0..400 {
-        // Turns that move the peg's ends by about the room, or a tenth of it.
-        let turn = if k % 2 == 0 { room } else { room * 10.0 };
-        let a = State {
-            centre: start.centre + jitter(&mut rng, room * 0.8),
-            rotation: UnitQuaternion::from_scaled_axis(jitter(&mut rng, turn)),
-            angles: [0.0; 3],
-        };
-        let lift = Vector3::new(0.0, 0.0, rng.random_range(0.0..0.12));
-        let b = State {
-            centre: start.centre + lift + jitter(&mut rng, room * 3.0),
-            rotation: UnitQuaternion::from_scaled_axis(jitter(&mut rng, turn)),
-            angles: [0.0; 3],
-        };
-        if !checker.is_valid(&a) || !checker.edge_is_free(&a, &b) {
-            continue;
-        }
-        proven += 1;
-        let n = 3000;
-        for k in 0..=n {
-            let s = space.interpolate(&a, &b, k as f64 / n as f64);
-            let d = checker.clearance(&s, f64::INFINITY);
-            assert!(d >= FLOOR * 0.99, "state {k}/{n} of a proven edge: {d} m");
-        }
-    }
-    proven
-}
-
 #[test]
 fn every_state_of_a_proven_edge_keeps_the_floor_in_thin_gaps() {
     for (r, side, seed) in [(0.018, 0.040, 1), (0.0195, 0.040, 2), (0.0198, 0.040, 3)] {
         let (world, part, space, start) = peg_in_hole(r, side);
-        let proven = check_dense(&world, &part, &space, start, side / 2.0 - r - FLOOR, seed);
+        let room = side / 2.0 - r - FLOOR;
+        let proven =
+            lifts_proven_densely(&world, &part, &space, start, FLOOR, room, (400, 3000), seed);
         assert!(
             proven >= 20,
             "gap {}: only {proven} edges proven",

@@ -115,11 +115,15 @@ fn normal(t: &Triangle) -> Option<Vector> {
     (t.b - t.a).cross(t.c - t.a).try_normalize()
 }
 
-/// Proven: does the triangle's plane separate it from the shape? (Boolean
+/// Proven: does the triangle's plane, or for a round shape the plane
+/// across the direction to its axis, separate it from the shape? (Boolean
 /// checks skip GJK for such triangles.)
 #[inline]
 pub(super) fn plane_separates(t: &Triangle, p: &Placed) -> bool {
-    normal(t).is_some_and(|n| p.face_gap(t, n).0 > 0.0)
+    face_and_axis_gaps(t, p)
+        .into_iter()
+        .flatten()
+        .any(|(gap, _)| gap > 0.0)
 }
 
 /// The best bracket the closed forms give for the pair, stopping as soon
@@ -161,6 +165,76 @@ pub(super) fn bracket(t: &Triangle, p: &Placed, best: f64) -> Bracket {
         lower = lower.max(gap);
     }
     Bracket::AtLeast(lower)
+}
+
+/// The triangle's plane gap and, for a round shape, the gap along the
+/// direction from the triangle to the shape's axis segment, each with its
+/// unit axis (from the triangle towards the shape): proven lower bounds of
+/// the distance, and planes a step bound can use (negative gaps: the plane
+/// does not part them).
+pub(super) fn face_and_axis_gaps(t: &Triangle, p: &Placed) -> [Option<(f64, Vector)>; 2] {
+    let face = normal(t).map(|n| p.face_gap(t, n));
+    let axis = p.round.as_ref().and_then(|r| {
+        let (on_seg, on_tri) = segment_triangle(r.a, r.b, t)?;
+        let u = (on_seg - on_tri).try_normalize()?;
+        Some((p.gap_along(t, u), u))
+    });
+    [face, axis]
+}
+
+/// The best bracket the two triangles' planes give (`b` in `a`'s frame),
+/// the axis pointing from `a` to `b`: across either plane, the other's
+/// nearest vertex; exact when that vertex projects inside. (Parallel faces
+/// of two meshes, a tessellated peg in a bore, meet this way; crossing
+/// edges are left to GJK.)
+pub(super) fn triangle_pair(a: &Triangle, b: &Triangle, best: f64) -> Bracket {
+    let mut lower = f64::NEG_INFINITY;
+    for (p, q, towards_b) in [(a, b, 1.0), (b, a, -1.0)] {
+        let Some((gap, u, n)) = across(p, q) else {
+            continue;
+        };
+        if gap >= best {
+            return Bracket::AtLeast(gap);
+        }
+        if gap <= 0.0 {
+            continue;
+        }
+        lower = lower.max(gap);
+        for v in [q.a, q.b, q.c] {
+            let height = u.dot(v - p.a);
+            if height <= gap * (1.0 + TIGHT) && inside(v - u * height, p, n) {
+                return Bracket::Known(gap, u * towards_b);
+            }
+        }
+    }
+    Bracket::AtLeast(lower)
+}
+
+/// The gaps across both triangles' planes (`b` in `a`'s frame), each with
+/// its unit axis pointing from `a` to `b` (negative gaps: that plane does
+/// not part them).
+pub(super) fn pair_planes(a: &Triangle, b: &Triangle) -> [Option<(f64, Vector)>; 2] {
+    [
+        across(a, b).map(|(gap, u, _)| (gap, u)),
+        across(b, a).map(|(gap, u, _)| (gap, -u)),
+    ]
+}
+
+/// The gap from triangle `p`'s plane to triangle `q` (proven: `q`'s
+/// nearest vertex less `p`'s farthest along the normal), the normal turned
+/// towards `q`, and `p`'s unit normal.
+#[inline]
+fn across(p: &Triangle, q: &Triangle) -> Option<(f64, Vector, Vector)> {
+    let n = normal(p)?;
+    let hp = [n.dot(p.a), n.dot(p.b), n.dot(p.c)];
+    let hq = [n.dot(q.a), n.dot(q.b), n.dot(q.c)];
+    let (p_lo, p_hi) = (hp[0].min(hp[1]).min(hp[2]), hp[0].max(hp[1]).max(hp[2]));
+    let (q_lo, q_hi) = (hq[0].min(hq[1]).min(hq[2]), hq[0].max(hq[1]).max(hq[2]));
+    Some(if q_lo - p_hi >= p_lo - q_hi {
+        (q_lo - p_hi, n, n)
+    } else {
+        (p_lo - q_hi, -n, n)
+    })
 }
 
 /// Whether `q`, a point of the triangle's plane, lies in the triangle
@@ -387,6 +461,69 @@ mod tests {
         }
         // Random triangles rarely face a shape squarely, but some do.
         assert!(known * 20 > total, "{known} of {total} known");
+    }
+
+    // Against parry's triangle-triangle distance, as for the primitives.
+    #[test]
+    fn triangle_pair_brackets_never_exceed_the_distance() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+        let mut known = 0;
+        for i in 0..40_000 {
+            let a = Triangle::new(
+                random_unit(&mut rng) * 0.05,
+                random_unit(&mut rng) * 0.05,
+                random_unit(&mut rng) * 0.05,
+            );
+            // Half the time a parallel copy of `a`, shrunk and shifted
+            // along its normal (facing faces, as in a bore).
+            let b = if i % 2 == 0 {
+                let n = (a.b - a.a).cross(a.c - a.a).normalize();
+                let mid = (a.a + a.b + a.c) / 3.0;
+                let shift = n * rng.random_range(-0.02..0.02) + random_unit(&mut rng) * 0.01;
+                let f = rng.random_range(0.2..1.2);
+                Triangle::new(
+                    mid + (a.a - mid) * f + shift,
+                    mid + (a.b - mid) * f + shift,
+                    mid + (a.c - mid) * f + shift,
+                )
+            } else {
+                let shift = random_unit(&mut rng) * rng.random_range(0.0..0.12);
+                Triangle::new(
+                    random_unit(&mut rng) * 0.05 + shift,
+                    random_unit(&mut rng) * 0.05 + shift,
+                    random_unit(&mut rng) * 0.05 + shift,
+                )
+            };
+            let exact = query::distance(&Pose::IDENTITY, &a, &Pose::IDENTITY, &b)
+                .expect("supported pair")
+                .distance;
+            match triangle_pair(&a, &b, f64::INFINITY) {
+                Bracket::Known(d, u) => {
+                    known += 1;
+                    assert!(d <= exact + 1e-12, "known {d} above {exact} (case {i})");
+                    let mut simplex = VoronoiSimplex::new();
+                    let mut warm = WarmStart::default();
+                    let gjk = support_maps_distance(
+                        &Pose::IDENTITY,
+                        &a,
+                        &b,
+                        f64::INFINITY,
+                        &mut simplex,
+                        &mut warm,
+                    );
+                    assert!(
+                        d >= gjk * (1.0 - TIGHT) - 1e-12,
+                        "known {d} below {gjk} (case {i})"
+                    );
+                    // The axis points from `a` to `b`: its gap is the answer.
+                    let top = u.dot(a.a).max(u.dot(a.b)).max(u.dot(a.c));
+                    let bottom = u.dot(b.a).min(u.dot(b.b)).min(u.dot(b.c));
+                    assert!((bottom - top - d).abs() < 1e-12, "axis gap (case {i})");
+                }
+                Bracket::AtLeast(d) => assert!(d <= exact + 1e-12, "bound {d} above {exact}"),
+            }
+        }
+        assert!(known > 4000, "{known} known");
     }
 
     // A cylinder standing in a square hole of four wall triangles and a

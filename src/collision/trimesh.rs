@@ -8,7 +8,7 @@ use std::cell::{Cell, RefCell};
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::query::gjk::VoronoiSimplex;
-use parry3d_f64::shape::SupportMap;
+use parry3d_f64::shape::{SupportMap, Triangle};
 
 use super::convex::{Convex, support_maps_distance, support_maps_intersect, with_one};
 use super::facet::{self, Bracket, Placed};
@@ -167,6 +167,16 @@ fn mesh_mesh_nested(
                         if axis_gap(&pos, &ta, &tb, axis.get()) >= best {
                             return None;
                         }
+                        match facet::triangle_pair(&ta, &placed(&pos, &tb), best) {
+                            Bracket::Known(d, u) => {
+                                if d < best {
+                                    axis.set(u);
+                                }
+                                return Some((d, (i, u)));
+                            }
+                            Bracket::AtLeast(l) if l >= best => return None,
+                            Bracket::AtLeast(_) => {}
+                        }
                         let mut w = WarmStart::default();
                         let s = &mut **simplex.borrow_mut();
                         let d = support_maps_distance(&pos, &ta, &tb, best, s, &mut w);
@@ -191,6 +201,12 @@ fn mesh_mesh_nested(
         };
     }
     (best, pruned.get())
+}
+
+/// Triangle `t` carried by `pos` (into the other mesh's frame).
+#[inline]
+fn placed(pos: &Pose, t: &Triangle) -> Triangle {
+    Triangle::new(*pos * t.a, *pos * t.b, *pos * t.c)
 }
 
 /// Leaf pairs the joint walk of two BVHs may visit before handing over to
@@ -244,7 +260,16 @@ pub fn mesh_mesh_distance(
             continue;
         }
         let mut w = WarmStart::default();
-        let d = support_maps_distance(&pos, &ta, &tb, bound.get(), simplex, &mut w);
+        let d = match facet::triangle_pair(&ta, &placed(&pos, &tb), bound.get()) {
+            Bracket::Known(d, u) => {
+                w.axis = u;
+                d
+            }
+            Bracket::AtLeast(l) if l >= bound.get() => continue,
+            Bracket::AtLeast(_) => {
+                support_maps_distance(&pos, &ta, &tb, bound.get(), simplex, &mut w)
+            }
+        };
         if d < bound.get() {
             bound.set(d);
             axis = w.axis;

@@ -23,13 +23,13 @@
 //! bound (its GJK axis separates one triangle only).
 
 use nalgebra::{Isometry3, Point3};
-use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
+use parry3d_f64::bounding_volume::BoundingVolume;
 use parry3d_f64::math::Vector;
 
 use super::{BroadPhase, World, representable};
 use crate::collision::{
-    QueryScratch, RigidPart, ScratchParts, Shape, WARM_FAR_PER_RADIUS, WarmStart, aabb_distance,
-    distance_split,
+    Approach, BoxBounds, QueryScratch, RigidPart, STEP_SKIPS_AFTER_BUDGET, ScratchParts, Shape,
+    WARM_FAR_PER_RADIUS, WarmStart, distance_split, mesh_convex_step, mesh_mesh_step,
 };
 
 /// The motion of one edge per unit of its parameter, as step bounds need
@@ -123,36 +123,16 @@ impl World {
             }
             None => motion.reach[i],
         };
-        // A pair's bound from its boxes alone, given shape `i`'s rates
-        // towards the planes x_k = const (+e_k, then −e_k), clamped at 0 so
-        // that the float bits sort like the value.
-        let box_bound = |a: &Aabb, b: &Aabb, i: usize, towards: &[[f64; 2]; 3]| {
-            let mut t = (aabb_distance(a, b) - margin) / rates[i];
-            for (k, [plus, minus]) in towards.iter().enumerate() {
-                let (up, down) = (b.mins[k] - a.maxs[k], a.mins[k] - b.maxs[k]);
-                if up > margin {
-                    t = t.max((up - margin) / plus);
-                } else if down > margin {
-                    t = t.max((down - margin) / minus);
-                }
-            }
-            t.max(0.0)
-        };
         let key = |t: f64, i: usize, j: usize| {
             ((t.to_bits() as u128) << 64) | ((i as u128) << 32) | j as u128
         };
         for (i, a) in aabbs.iter().enumerate() {
+            // A pair's bound from its boxes alone, with shape `i`'s rates
+            // towards the planes x_k = const.
             let rho_i = rho(i);
-            let towards = [0, 1, 2].map(|k| {
-                let mut n = Vector::ZERO;
-                n[k] = 1.0;
-                [
-                    motion.rate_along(i, n, rho_i),
-                    motion.rate_along(i, -n, rho_i),
-                ]
-            });
+            let boxes = BoxBounds::new(margin, rates[i], |n| motion.rate_along(i, n, rho_i));
             let mut consider = |j: usize| {
-                let t = box_bound(a, &self.shapes[j].aabb, i, &towards);
+                let t = boxes.between(a, &self.shapes[j].aabb);
                 if t < cap {
                     pairs.push(key(t, i, j));
                 }
@@ -177,6 +157,43 @@ impl World {
             let limit = (margin + best * rates[i]).min(reach);
             let cache = &mut warm[i * n_world + j];
             cache.far = far;
+            // A pair with a mesh: triangle by triangle, each with its own
+            // planes, within a budget (past it, the distance query below).
+            let directional = match (&shapes[i].shape, &w.shape) {
+                (Shape::Convex(_), Shape::Convex(_)) => None,
+                _ if cache.skip > 0 => {
+                    cache.skip -= 1;
+                    None
+                }
+                (a, b) => {
+                    let rho_i = rho(i);
+                    let along = |n: Vector| motion.rate_along(i, n, rho_i);
+                    let approach = Approach {
+                        iso: rates[i],
+                        along: &along,
+                    };
+                    let (pa, pb) = (&poses[i], &w.pose);
+                    let t = match (a, b) {
+                        (Shape::Mesh(p), Shape::Mesh(m)) => {
+                            mesh_mesh_step(p, pa, m, pb, margin, best, &approach, simplex, cache)
+                        }
+                        (Shape::Mesh(m), Shape::Convex(c)) => mesh_convex_step(
+                            m, pa, c, pb, true, margin, best, &approach, simplex, cache,
+                        ),
+                        (Shape::Convex(c), Shape::Mesh(m)) => mesh_convex_step(
+                            m, pb, c, pa, false, margin, best, &approach, simplex, cache,
+                        ),
+                        (Shape::Convex(_), Shape::Convex(_)) => None,
+                    };
+                    if t.is_none() {
+                        cache.skip = STEP_SKIPS_AFTER_BUDGET;
+                    }
+                    t
+                }
+            };
+            if let Some(t) = directional {
+                return t.max(t_of(k));
+            }
             let (seen, skipped) = distance_split(
                 &shapes[i].shape,
                 &poses[i],

@@ -1,7 +1,7 @@
 //! Helpers shared by the tests: seeded random poses, a closed-form
 //! triangle-triangle distance (independent of GJK), a minimal binary
-//! STL reader for the generated SM-465 meshes, and where example-robot-data
-//! is installed.
+//! STL reader for the generated SM-465 meshes, a bored block, and where
+//! example-robot-data is installed.
 #![allow(dead_code)]
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
@@ -218,4 +218,121 @@ pub fn example_robot_data() -> Option<std::path::PathBuf> {
     let site = String::from_utf8(out.stdout).ok()?;
     let dir = std::path::Path::new(site.trim()).join("cmeel.prefix/share/example-robot-data");
     dir.join("robots").is_dir().then_some(dir)
+}
+
+/// A block `2·half` square from z = −0.01 to `depth`, with a blind bore of
+/// radius `radius` (a circumscribed 64-gon: its flats touch the circle)
+/// from its top down to z = 0.
+pub fn bored_block(radius: f64, depth: f64, half: f64) -> TriangleMesh {
+    let n = 64;
+    let rv = radius / (std::f64::consts::PI / n as f64).cos();
+    let mut m = TriangleMesh {
+        vertices: Vec::new(),
+        triangles: Vec::new(),
+    };
+    // A convex polygon, fanned from its first corner.
+    let mut polygon = |p: &[Point3<f64>]| {
+        let i = m.vertices.len() as u32;
+        m.vertices.extend(p);
+        for k in 1..p.len() as u32 - 1 {
+            m.triangles.push([i, i + k, i + k + 1]);
+        }
+    };
+    let angle = |k: usize| std::f64::consts::TAU * k as f64 / n as f64;
+    let ring = |k: usize, z: f64| Point3::new(rv * angle(k).cos(), rv * angle(k).sin(), z);
+    // The square's boundary point at ring point k's angle (n a multiple of
+    // 8: the square's corners are ring angles).
+    let square = |k: usize, z: f64| {
+        let (c, s) = (angle(k).cos(), angle(k).sin());
+        let scale = half / c.abs().max(s.abs());
+        Point3::new(c * scale, s * scale, z)
+    };
+    for k in 0..n {
+        let k1 = (k + 1) % n;
+        // Bore wall, floor, and the top between the bore and the square.
+        polygon(&[ring(k, 0.0), ring(k1, 0.0), ring(k1, depth), ring(k, depth)]);
+        polygon(&[Point3::origin(), ring(k1, 0.0), ring(k, 0.0)]);
+        polygon(&[
+            ring(k, depth),
+            ring(k1, depth),
+            square(k1, depth),
+            square(k, depth),
+        ]);
+    }
+    // Outer sides and bottom.
+    let c = |x: f64, y: f64, z: f64| Point3::new(x, y, z);
+    let (h, lo) = (half, -0.01);
+    for [x0, y0, x1, y1] in [
+        [-h, -h, h, -h],
+        [h, -h, h, h],
+        [h, h, -h, h],
+        [-h, h, -h, -h],
+    ] {
+        polygon(&[
+            c(x0, y0, lo),
+            c(x1, y1, lo),
+            c(x1, y1, depth),
+            c(x0, y0, depth),
+        ]);
+    }
+    polygon(&[c(-h, -h, lo), c(-h, h, lo), c(h, h, lo), c(h, -h, lo)]);
+    m
+}
+
+/// Edges from near `start`, mostly lifts along z of up to 0.12 m, with
+/// lateral and rotational jitter scaled to the `room` the gap leaves above
+/// the floor so that many graze the walls; each edge proven with `floor`
+/// is sampled at `samples` states, every one asserted to keep the floor.
+/// Returns how many of the `edges` were proven.
+#[allow(clippy::too_many_arguments)]
+pub fn lifts_proven_densely(
+    world: &rrt_planner::world::World,
+    part: &rrt_planner::collision::RigidPart,
+    space: &rrt_planner::space::StateSpace,
+    start: rrt_planner::space::State,
+    floor: f64,
+    room: f64,
+    (edges, samples): (usize, usize),
+    seed: u64,
+) -> usize {
+    use rrt_planner::space::State;
+    use rrt_planner::validity::{Checker, EdgeMode};
+    let mut checker = Checker::new(world, part, space, EdgeMode::Certified { floor });
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    fn jitter(rng: &mut ChaCha8Rng, s: f64) -> Vector3<f64> {
+        Vector3::new(
+            rng.random_range(-s..s),
+            rng.random_range(-s..s),
+            rng.random_range(-s..s),
+        )
+    }
+    let mut proven = 0;
+    for k in 0..edges {
+        // Turns that move the peg's ends by about the room, or ten times.
+        let turn = if k % 2 == 0 { room } else { room * 10.0 };
+        let a = State {
+            centre: start.centre + jitter(&mut rng, room * 0.8),
+            rotation: UnitQuaternion::from_scaled_axis(jitter(&mut rng, turn)),
+            angles: [0.0; 3],
+        };
+        let lift = Vector3::new(0.0, 0.0, rng.random_range(0.0..0.12));
+        let b = State {
+            centre: start.centre + lift + jitter(&mut rng, room * 3.0),
+            rotation: UnitQuaternion::from_scaled_axis(jitter(&mut rng, turn)),
+            angles: [0.0; 3],
+        };
+        if !checker.is_valid(&a) || !checker.edge_is_free(&a, &b) {
+            continue;
+        }
+        proven += 1;
+        for k in 0..=samples {
+            let s = space.interpolate(&a, &b, k as f64 / samples as f64);
+            let d = checker.clearance(&s, 2.0 * floor);
+            assert!(
+                d >= floor * 0.99,
+                "state {k}/{samples} of a proven edge: {d} m"
+            );
+        }
+    }
+    proven
 }

@@ -1,0 +1,321 @@
+//! Step bounds for pairs with a mesh, triangle by triangle: the part
+//! provably keeps its margin from a mesh while it keeps it from every
+//! triangle, and each triangle has its own separating planes (its face,
+//! the other triangle's face, the direction to a round shape's axis, GJK's
+//! axis). Lifting a peg out of a mesh hole then counts against no wall's
+//! gap: the walls' planes are parallel to the motion. (The whole-mesh
+//! clearance, spent in every direction, allows steps of the thinnest gap,
+//! a hundred per edge in a close-fitting bore.)
+
+use std::cell::{Cell, RefCell};
+
+use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::gjk::VoronoiSimplex;
+use parry3d_f64::shape::Triangle;
+
+use super::convex::{support_maps_distance, with_one};
+use super::facet::{Placed, face_and_axis_gaps, pair_planes};
+use super::{Convex, MeshShape, WarmStart, aabb_distance};
+
+/// Triangles (or triangle pairs) one directional step bound may examine
+/// before it gives up and leaves the pair to the isotropic bound of a
+/// distance query. Where many triangles are about equally near (gear teeth
+/// against gear teeth) the planes rarely beat the whole clearance by much,
+/// and visiting every triangle whose box could limit the step costs more
+/// than a best-first distance query; a bore's walls settle within a few
+/// dozen. A count, so it is the same at every scale.
+pub const STEP_TRIANGLE_BUDGET: u32 = 256;
+
+/// After a directional step bound ran over its budget, the pair's next
+/// this many step bounds go straight to the distance query (the same
+/// geometry nearby will not settle either), then it is tried again.
+pub const STEP_SKIPS_AFTER_BUDGET: u32 = 8;
+
+/// The motion of the part's shape, as a step bound needs it.
+pub(crate) struct Approach<'a> {
+    /// The most any point of the shape moves per unit of edge.
+    pub iso: f64,
+    /// How fast the shape's points move along a world unit vector
+    /// (pointing from the part's shape to the world's), per unit of edge.
+    pub along: &'a dyn Fn(Vector) -> f64,
+}
+
+/// Step bounds from boxes in one frame: the isotropic bound of their
+/// distance, and the directional bound of each axis they are apart along.
+pub(crate) struct BoxBounds {
+    /// The clearance to keep.
+    pub margin: f64,
+    /// The part's isotropic rate.
+    pub iso: f64,
+    /// Per axis `k`, the part's rates towards +e_k and −e_k.
+    pub towards: [[f64; 2]; 3],
+}
+
+impl BoxBounds {
+    /// With the part's rate towards each axis direction from `rate`.
+    pub(crate) fn new(margin: f64, iso: f64, rate: impl Fn(Vector) -> f64) -> Self {
+        let towards = [0, 1, 2].map(|k| {
+            let mut e = Vector::ZERO;
+            e[k] = 1.0;
+            [rate(e), rate(-e)]
+        });
+        BoxBounds {
+            margin,
+            iso,
+            towards,
+        }
+    }
+
+    /// Anything of the part in box `part` against anything of the world in
+    /// box `world`: clamped at 0.
+    #[inline]
+    pub(crate) fn between(&self, part: &Aabb, world: &Aabb) -> f64 {
+        let margin = self.margin;
+        let mut t = (aabb_distance(part, world) - margin) / self.iso;
+        for (k, [plus, minus]) in self.towards.iter().enumerate() {
+            let (up, down) = (world.mins[k] - part.maxs[k], part.mins[k] - world.maxs[k]);
+            if up > margin {
+                t = t.max((up - margin) / plus);
+            } else if down > margin {
+                t = t.max((down - margin) / minus);
+            }
+        }
+        t.max(0.0)
+    }
+}
+
+/// The examined-triangle count of one step bound, against the budget.
+struct Budget(Cell<u32>);
+
+impl Budget {
+    /// Counts one more; false once the budget is spent.
+    fn take(&self) -> bool {
+        self.0.set(self.0.get() + 1);
+        !self.spent()
+    }
+
+    fn spent(&self) -> bool {
+        self.0.get() > STEP_TRIANGLE_BUDGET
+    }
+
+    /// A node's cost for a best-first search: `f64::MAX` (not opened) when
+    /// it cannot beat `best` or the budget is spent.
+    fn prune(&self, t: f64, best: f64) -> f64 {
+        if t >= best || self.spent() {
+            f64::MAX
+        } else {
+            t
+        }
+    }
+}
+
+/// One triangle pair's bound below `best`, or `None`: the better of its
+/// `planes` (gap, unit axis from the part's side to the world's, mapped to
+/// the part's approach rate by `rate`), then, when those leave it below
+/// `best`, of GJK (`gjk(limit)`: a capped distance and its axis, same
+/// orientation) isotropically and along its axis.
+fn pair_bound(
+    planes: impl IntoIterator<Item = (f64, Vector)>,
+    best: f64,
+    boxes: &BoxBounds,
+    rate: &dyn Fn(Vector) -> f64,
+    gjk: impl FnOnce(f64) -> (f64, Vector),
+) -> Option<f64> {
+    let margin = boxes.margin;
+    let directional = |gap: f64, u: Vector| {
+        if gap > margin {
+            (gap - margin) / rate(u)
+        } else {
+            0.0
+        }
+    };
+    let (mut bound, mut lower) = (0.0f64, f64::NEG_INFINITY);
+    for (gap, u) in planes {
+        bound = bound.max(directional(gap, u));
+        lower = lower.max(gap);
+        if bound >= best {
+            return None;
+        }
+    }
+    // Beyond this distance the isotropic bound alone reaches `best`.
+    let limit = margin + best * boxes.iso;
+    if lower >= limit {
+        return None;
+    }
+    let (d, axis) = gjk(limit);
+    if d.max(lower) >= limit {
+        return None;
+    }
+    bound = bound.max((d.max(lower) - margin) / boxes.iso);
+    // GJK's answer is the gap along its axis.
+    if let Some(u) = axis.try_normalize() {
+        bound = bound.max(directional(d, u));
+    }
+    (bound < best).then_some(bound.max(0.0))
+}
+
+/// The largest fraction of the edge, up to `cap`, over which the mesh
+/// (pose `pm`) and the primitive (pose `pc`) provably stay more than
+/// `margin` apart, one of them being the part's shape (`part_is_mesh`
+/// says which) moving as `approach` says. 0 when they are within `margin`;
+/// `None` past [`STEP_TRIANGLE_BUDGET`].
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn mesh_convex_step(
+    m: &MeshShape,
+    pm: &Pose,
+    c: &Convex,
+    pc: &Pose,
+    part_is_mesh: bool,
+    margin: f64,
+    cap: f64,
+    approach: &Approach,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> Option<f64> {
+    // In the mesh's frame; axes point from the triangle to the primitive,
+    // which `rate` turns into the world direction from part to world.
+    let pos = pm.inv_mul(pc);
+    let bb = c.aabb(&pos);
+    let placed = Placed::new(c, &pos);
+    let rate = |u: Vector| {
+        let n = pm.rotation * u;
+        (approach.along)(if part_is_mesh { n } else { -n })
+    };
+    // Triangles' boxes go first in `between`, as `rate` takes its axes
+    // from the triangles' side.
+    let boxes = BoxBounds::new(margin, approach.iso, rate);
+    let node_bound = |node: &Aabb| boxes.between(node, &bb);
+    let simplex = RefCell::new(simplex);
+    let budget = Budget(Cell::new(0));
+    let triangle_bound = |t: u32, best: f64| -> Option<f64> {
+        if !budget.take() {
+            return None;
+        }
+        let tri = m.triangle(t);
+        let planes = face_and_axis_gaps(&tri, &placed).into_iter().flatten();
+        pair_bound(planes, best, &boxes, &rate, |limit| {
+            let mut w = WarmStart::default();
+            let s = &mut **simplex.borrow_mut();
+            let d = with_one!(c, |g| support_maps_distance(
+                &pos, &tri, g, limit, s, &mut w
+            ));
+            (d, w.axis)
+        })
+    };
+    let mut best = cap;
+    let seed = warm.tri[0];
+    if (seed as usize) < m.num_triangles()
+        && let Some(t) = triangle_bound(seed, best)
+    {
+        best = t;
+        if best <= 0.0 {
+            return Some(0.0);
+        }
+    }
+    let found = m.bvh().find_best(
+        best,
+        |node, best| budget.prune(node_bound(&node.aabb()), best),
+        triangle_bound,
+    );
+    if budget.spent() {
+        return None;
+    }
+    if let Some((t, bound)) = found
+        && bound < best
+    {
+        best = bound;
+        warm.tri[0] = t;
+    }
+    Some(best.max(0.0))
+}
+
+/// [`mesh_convex_step`] for two meshes, the part's (pose `pp`) and the
+/// world's (pose `pw`): each part triangle near the world mesh, lowest
+/// bound first, searches the world mesh's BVH; each triangle pair takes the
+/// better of its two face planes, GJK's axis and the isotropic bound.
+/// `warm.tri` holds the limiting pair of the last query, tried first.
+/// `None` past [`STEP_TRIANGLE_BUDGET`] pairs.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn mesh_mesh_step(
+    part: &MeshShape,
+    pp: &Pose,
+    world: &MeshShape,
+    pw: &Pose,
+    margin: f64,
+    cap: f64,
+    approach: &Approach,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+) -> Option<f64> {
+    // In the world mesh's frame; axes point from the part to the world.
+    let pos = pw.inv_mul(pp);
+    let rate = |u: Vector| (approach.along)(pw.rotation * u);
+    let boxes = BoxBounds::new(margin, approach.iso, rate);
+    let world_box = world.aabb(&Pose::IDENTITY);
+    let simplex = RefCell::new(simplex);
+    let budget = Budget(Cell::new(0));
+    let triangles = |tp: &Triangle, j: u32, best: f64| -> Option<f64> {
+        if !budget.take() {
+            return None;
+        }
+        let tw = world.triangle(j);
+        pair_bound(
+            pair_planes(tp, &tw).into_iter().flatten(),
+            best,
+            &boxes,
+            &rate,
+            |limit| {
+                let mut w = WarmStart::default();
+                let s = &mut **simplex.borrow_mut();
+                let d = support_maps_distance(&Pose::IDENTITY, tp, &tw, limit, s, &mut w);
+                (d, w.axis)
+            },
+        )
+    };
+    let placed = |i: u32| {
+        let t = part.triangle(i);
+        Triangle::new(pos * t.a, pos * t.b, pos * t.c)
+    };
+    let part_bound = |i: u32, best: f64| -> Option<(f64, u32)> {
+        let tp = placed(i);
+        let tp_box = Aabb::from_points([tp.a, tp.b, tp.c]);
+        world
+            .bvh()
+            .find_best(
+                best,
+                |node, best| budget.prune(boxes.between(&tp_box, &node.aabb()), best),
+                |j, best| triangles(&tp, j, best),
+            )
+            .map(|(j, t)| (t, j))
+    };
+    let mut best = cap;
+    let [si, sj] = warm.tri;
+    if (si as usize) < part.num_triangles()
+        && (sj as usize) < world.num_triangles()
+        && let Some(t) = triangles(&placed(si), sj, best)
+    {
+        best = t;
+        if best <= 0.0 {
+            return Some(0.0);
+        }
+    }
+    let found = part.bvh().find_best(
+        best,
+        |node, best| {
+            let b = node.aabb().transform_by(&pos);
+            budget.prune(boxes.between(&b, &world_box), best)
+        },
+        part_bound,
+    );
+    if budget.spent() {
+        return None;
+    }
+    if let Some((i, (t, j))) = found
+        && t < best
+    {
+        best = t;
+        warm.tri = [i, j];
+    }
+    Some(best.max(0.0))
+}

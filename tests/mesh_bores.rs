@@ -1,0 +1,150 @@
+//! Round pegs in bored mesh holes, the way CAD parts arrive: a cylinder
+//! (or a tessellated peg) standing in a blind bore of a block given as
+//! triangles. A lift out along the bore's axis is proven in a few
+//! queries whatever the gap (each triangle's plane is parallel to the
+//! lift), and every state of every proven edge keeps the floor, checked
+//! densely with distance queries, for the primitive in the mesh and for the
+//! mesh peg in a hole of boxes.
+
+use std::sync::Arc;
+
+use nalgebra::{UnitQuaternion, Vector3};
+use rrt_planner::collision::RigidPart;
+use rrt_planner::mesh::TriangleMesh;
+use rrt_planner::robot::RigidBodyTree;
+use rrt_planner::space::{Rotations, State, StateSpace};
+use rrt_planner::tessellate::{self, Fit};
+use rrt_planner::validity::{Checker, EdgeMode};
+use rrt_planner::world::World;
+
+mod support;
+use support::{bored_block, lifts_proven_densely};
+
+const FLOOR: f64 = 1e-4;
+
+/// The mesh world: one link whose collision mesh is `m`.
+fn mesh_world(m: TriangleMesh) -> World {
+    let urdf = r#"<robot name="block"><link name="block"><collision>
+        <geometry><mesh filename="block.stl"/></geometry></collision></link></robot>"#;
+    let tree = RigidBodyTree::from_urdf_str(urdf, "block.urdf").expect("parses");
+    let m = Arc::new(m);
+    World::from_tree_with_meshes(tree, &mut |_, _| Ok(m.clone())).expect("world builds")
+}
+
+/// A peg 0.1 m long, its foot 0.5 mm above the floor (z = 0).
+fn start_of(part: &RigidPart) -> (StateSpace, State) {
+    let start = State {
+        centre: part.centre().coords + Vector3::new(0.0, 0.0, 0.0005),
+        rotation: UnitQuaternion::identity(),
+        angles: [0.0; 3],
+    };
+    let space = StateSpace::checked(
+        part.centre(),
+        part.radius(),
+        (Vector3::repeat(-1.0), Vector3::repeat(1.0)),
+        [true; 3],
+        Rotations::Full,
+        start,
+    )
+    .expect("bounds are fine");
+    (space, start)
+}
+
+/// A URDF cylinder peg of radius `r`.
+fn cylinder_peg(r: f64) -> RigidPart {
+    let urdf = format!(
+        r#"<robot name="peg"><link name="peg"><collision><origin xyz="0 0 0.05"/>
+        <geometry><cylinder radius="{r}" length="0.1"/></geometry></collision></link></robot>"#
+    );
+    let tree = RigidBodyTree::from_urdf_str(&urdf, "peg.urdf").expect("peg loads");
+    RigidPart::new(&tree, &tree.home()).expect("part builds")
+}
+
+/// A tessellated peg of radius `r` (its flats on the circle) in a square
+/// hole of side 0.04 m walled by boxes.
+fn mesh_peg_in_box_hole(r: f64) -> (World, RigidPart) {
+    let urdf = r#"<robot name="peg"><link name="peg"><collision><origin xyz="0 0 0.05"/>
+        <geometry><mesh filename="peg.stl"/></geometry></collision></link></robot>"#;
+    let tree = RigidBodyTree::from_urdf_str(urdf, "peg.urdf").expect("peg loads");
+    let peg = Arc::new(tessellate::cylinder_mesh(r, 0.1, 32, Fit::Circumscribed));
+    let part = RigidPart::with_meshes(&tree, &tree.home(), &mut |_, _| Ok(peg.clone()))
+        .expect("part builds");
+    let h = 0.02;
+    let wall = |x: f64, y: f64, sx: f64, sy: f64| {
+        format!(
+            r#"<collision><origin xyz="{x} {y} 0.03"/><geometry><box size="{sx} {sy} 0.06"/></geometry></collision>"#
+        )
+    };
+    let world = format!(
+        r#"<robot name="block"><link name="block">{}{}{}{}
+        <collision><origin xyz="0 0 -0.01"/><geometry><box size="0.2 0.2 0.02"/></geometry></collision>
+        </link></robot>"#,
+        wall(h + 0.025, 0.0, 0.05, 0.14),
+        wall(-h - 0.025, 0.0, 0.05, 0.14),
+        wall(0.0, h + 0.025, 0.04, 0.05),
+        wall(0.0, -h - 0.025, 0.04, 0.05),
+    );
+    let world = World::from_tree(RigidBodyTree::from_urdf_str(&world, "block.urdf").unwrap())
+        .expect("world builds");
+    (world, part)
+}
+
+#[test]
+fn a_lift_out_of_a_mesh_bore_takes_a_few_queries() {
+    // Radial gaps of 2 mm, 0.5 mm and 0.2 mm (twice the floor).
+    for gap in [0.002, 0.0005, 0.0002] {
+        let world = mesh_world(bored_block(0.02, 0.06, 0.05));
+        let part = cylinder_peg(0.02 - gap);
+        let (space, a) = start_of(&part);
+        let mode = EdgeMode::Certified { floor: FLOOR };
+        let mut checker = Checker::new(&world, &part, &space, mode);
+        let mut b = a;
+        b.centre.z += 0.08;
+        assert!(checker.edge_is_free(&a, &b), "gap {gap}: the lift is free");
+        let queries = checker.counts.distance;
+        assert!(
+            queries <= 4,
+            "gap {gap}: {queries} distance queries for the lift"
+        );
+    }
+}
+
+/// Dense checks of 150 mostly lifting edges from the start, at 1000
+/// states each (see `support::lifts_proven_densely`).
+fn check_dense(world: &World, part: &RigidPart, room: f64, seed: u64) -> usize {
+    let (space, start) = start_of(part);
+    lifts_proven_densely(world, part, &space, start, FLOOR, room, (150, 1000), seed)
+}
+
+#[test]
+fn every_state_of_a_proven_edge_keeps_the_floor_in_a_mesh_bore() {
+    for (gap, seed) in [(0.002, 1), (0.0005, 2), (0.0002, 3)] {
+        let world = mesh_world(bored_block(0.02, 0.06, 0.05));
+        let part = cylinder_peg(0.02 - gap);
+        let proven = check_dense(&world, &part, gap - FLOOR, seed);
+        assert!(proven >= 10, "gap {gap}: only {proven} edges proven");
+    }
+}
+
+#[test]
+fn every_state_of_a_proven_edge_keeps_the_floor_for_a_mesh_peg() {
+    for (gap, seed) in [(0.002, 4), (0.0005, 5)] {
+        let (world, part) = mesh_peg_in_box_hole(0.02 - gap);
+        let proven = check_dense(&world, &part, gap - FLOOR, seed);
+        assert!(proven >= 10, "gap {gap}: only {proven} edges proven");
+        // And the mesh peg's lift is proven in a few queries too.
+        let (space, a) = start_of(&part);
+        let mut checker = Checker::new(&world, &part, &space, EdgeMode::Certified { floor: FLOOR });
+        let mut b = a;
+        b.centre.z += 0.08;
+        assert!(
+            checker.edge_is_free(&a, &b),
+            "gap {gap}: the mesh peg's lift is free"
+        );
+        let queries = checker.counts.distance;
+        assert!(
+            queries <= 4,
+            "gap {gap}: {queries} distance queries for the lift"
+        );
+    }
+}
