@@ -10,6 +10,8 @@
 use assert_cmd::Command;
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
 
+mod support;
+
 /// The `--json` report of a successful plan of `args` with `seed`.
 fn plan_json(args: &[&str], seed: u64) -> serde_json::Value {
     let out = Command::cargo_bin("rrt-planner")
@@ -404,4 +406,89 @@ fn a_lifted_peg_reports_its_walls_gap_in_a_few_queries() {
             "seed {seed}: {post} distance queries after the search"
         );
     }
+}
+
+/// A round peg (a URDF cylinder) in a block exported as a mesh with a
+/// blind bore (a 64-gon), for several sizes, gaps and depths: out straight
+/// at once on every seed, with either planner, and proven in a few
+/// distance queries (each triangle's plane is parallel to the lift; before,
+/// the thinnest gap bounded every step: 144 queries for the 2 mm gap).
+#[test]
+fn a_round_peg_leaves_a_bored_mesh_block_straight() {
+    let dir = std::env::temp_dir().join(format!("rrt-planner-bore-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    for (k, (radius, gap, depth)) in [
+        (0.02, 0.002, 0.06),
+        (0.01, 0.0005, 0.05),
+        (0.05, 0.002, 0.15),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let block = support::bored_block(radius, depth, 2.5 * radius);
+        let triangles: Vec<_> = block
+            .triangles
+            .iter()
+            .map(|t| t.map(|i| block.vertices[i as usize]))
+            .collect();
+        write_stl(&dir.join(format!("block{k}.stl")), &triangles);
+        let length = 1.2 * depth;
+        let (peg, world) = (
+            dir.join(format!("peg{k}.urdf")),
+            dir.join(format!("block{k}.urdf")),
+        );
+        std::fs::write(
+            &peg,
+            format!(
+                "<robot name=\"peg\"><link name=\"peg\"><collision><origin xyz=\"0 0 {}\"/>\
+                 <geometry><cylinder radius=\"{}\" length=\"{length}\"/></geometry></collision>\
+                 </link></robot>",
+                length / 2.0 + 0.0005,
+                radius - gap
+            ),
+        )
+        .expect("writes the peg");
+        std::fs::write(
+            &world,
+            format!(
+                "<robot name=\"block\"><link name=\"block\"><collision><geometry>\
+                 <mesh filename=\"block{k}.stl\"/></geometry></collision></link></robot>"
+            ),
+        )
+        .expect("writes the block");
+        // Its foot from 0.5 mm above the floor to the goal margin above
+        // the block (the STL's f32 vertices: within a micron).
+        let lift = depth + 0.01 - 0.0005;
+        for planner in ["rrt-connect", "rrt"] {
+            for seed in 1..=3 {
+                let args = [
+                    "--robot",
+                    peg.to_str().expect("utf-8 path"),
+                    "--world",
+                    world.to_str().expect("utf-8 path"),
+                    "--goal-margin",
+                    "0.01",
+                    "--planner",
+                    planner,
+                ];
+                let label = format!("bore {k}, {planner}, seed {seed}");
+                let v = plan_json(&args, seed);
+                let q = &v["post"]["quality"];
+                assert_eq!(v["verified"].as_bool(), Some(true), "{label}: not verified");
+                let n = v["iterations"].as_u64().expect("iterations");
+                assert!(n <= 3, "{label}: {n} iterations");
+                let rotation = q["rotation_rad"].as_f64().expect("rotation");
+                assert!(rotation < 0.05, "{label}: turned {rotation} rad");
+                let centre = q["centre_m"].as_f64().expect("centre");
+                assert!(
+                    centre <= lift * 1.05 + 1e-6,
+                    "{label}: centre travelled {centre} m"
+                );
+                let distance = |key: &str| v[key]["distance"].as_u64().expect("queries");
+                let queries = distance("planning_queries") + distance("post_queries");
+                assert!(queries <= 12, "{label}: {queries} distance queries");
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -36,11 +36,21 @@ pub(crate) fn straight_out(
 ) -> Result<Vec<State>, Vec<State>> {
     let mut ways = ways_out(checker, &*problem.goal, &tree.states[from]);
     ways.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let a = tree.states[from];
+    ways.retain(|(_, g)| problem.space.in_bounds(g) && checker.is_valid(g));
+    // Each way free at a few states is first tried as one edge, with the
+    // per-shape and per-plane bounds: a peg lifted along its hole's walls
+    // is proven in a query or two, where CONNECT's steps (the whole part's
+    // clearance spent in every direction) take one per gap's width. Only
+    // when none is free do the blocked ones grow branches.
+    for (_, g) in &ways {
+        if plausible(problem, checker, &a, g) && checker.edge_is_free(&a, g) {
+            let id = tree.add(*g, Some(from), f64::NAN);
+            return Ok(tree.branch(id));
+        }
+    }
     let mut free = Vec::new();
     for (_, g) in ways {
-        if !(problem.space.in_bounds(&g) && checker.is_valid(&g)) {
-            continue;
-        }
         if let Some(id) = connect_from(problem, checker, tree, from, &g, range, budget) {
             return Ok(tree.branch(id));
         }
@@ -51,6 +61,15 @@ pub(crate) fn straight_out(
 
 /// Boolean checks along a probed way out before it is certified.
 const PROBE_CHECKS: usize = 8;
+
+/// Whether the edge from `a` (valid) to `b` is collision-free at
+/// [`PROBE_CHECKS`] evenly spaced states, from the far end back.
+fn plausible(problem: &Problem, checker: &mut Checker<'_>, a: &State, b: &State) -> bool {
+    (0..PROBE_CHECKS).all(|k| {
+        let t = 1.0 - k as f64 / PROBE_CHECKS as f64;
+        checker.is_valid(&problem.space.interpolate(a, b, t))
+    })
+}
 
 /// A node's straight ways out, each tried as one edge: collision-free at
 /// [`PROBE_CHECKS`] evenly spaced states first (most ways from deep inside
@@ -67,13 +86,10 @@ pub(crate) fn probe_out(
     let mut ways = ways_out(checker, &*problem.goal, &a);
     ways.sort_by(|x, y| x.0.total_cmp(&y.0));
     for (_, g) in ways {
-        let plausible = problem.space.in_bounds(&g)
-            // From the far end back; the node itself (t = 0) is valid.
-            && (0..PROBE_CHECKS).all(|k| {
-                let t = 1.0 - k as f64 / PROBE_CHECKS as f64;
-                checker.is_valid(&problem.space.interpolate(&a, &g, t))
-            });
-        if plausible && checker.edge_is_free(&a, &g) {
+        if problem.space.in_bounds(&g)
+            && plausible(problem, checker, &a, &g)
+            && checker.edge_is_free(&a, &g)
+        {
             let mut path = tree.branch(from);
             path.push(g);
             return Some(path);
