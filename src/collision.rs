@@ -24,7 +24,7 @@ use parry3d_f64::query::gjk::VoronoiSimplex;
 pub use convex::Convex;
 pub use mesh_shape::MeshShape;
 pub(crate) use mesh_step::{Approach, BoxBounds, mesh_convex_step, mesh_mesh_step};
-pub use mesh_step::{STEP_SKIPS_AFTER_BUDGET, STEP_TRIANGLE_BUDGET};
+pub use mesh_step::{STEP_GJK_BUDGET, STEP_SKIPS_AFTER_BUDGET, STEP_TRIANGLE_BUDGET};
 pub(crate) use near::NearLists;
 pub use part::{MeshSource, PartShape, RigidPart};
 pub use trimesh::MESH_PRUNE_SLACK;
@@ -200,7 +200,7 @@ pub struct WarmStart {
     pub far: f64,
     /// Directional mesh step bounds this pair still skips (going straight
     /// to the distance query) since its last one ran over its budget
-    /// ([`STEP_TRIANGLE_BUDGET`]).
+    /// ([`STEP_GJK_BUDGET`], [`STEP_TRIANGLE_BUDGET`]).
     pub skip: u32,
 }
 

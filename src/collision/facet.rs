@@ -168,18 +168,26 @@ pub(super) fn bracket(t: &Triangle, p: &Placed, best: f64) -> Bracket {
 }
 
 /// The triangle's plane gap and, for a round shape, the gap along the
-/// direction from the triangle to the shape's axis segment, each with its
-/// unit axis (from the triangle towards the shape): proven lower bounds of
-/// the distance, and planes a step bound can use (negative gaps: the plane
-/// does not part them).
+/// direction from the triangle to the shape's axis segment, or for a box
+/// across its face that the triangle lies most beyond; each with its unit
+/// axis (from the triangle towards the shape): proven lower bounds of the
+/// distance, and planes a step bound can use (negative gaps: the plane does
+/// not part them).
 pub(super) fn face_and_axis_gaps(t: &Triangle, p: &Placed) -> [Option<(f64, Vector)>; 2] {
     let face = normal(t).map(|n| p.face_gap(t, n));
-    let axis = p.round.as_ref().and_then(|r| {
-        let (on_seg, on_tri) = segment_triangle(r.a, r.b, t)?;
-        let u = (on_seg - on_tri).try_normalize()?;
-        Some((p.gap_along(t, u), u))
-    });
-    [face, axis]
+    let own = match (&p.round, p.shape) {
+        (Some(r), _) => segment_triangle(r.a, r.b, t)
+            .and_then(|(on_seg, on_tri)| (on_seg - on_tri).try_normalize()),
+        (None, Convex::Cuboid(s)) => {
+            let local = p.rot.transpose() * ((t.a + t.b + t.c) / 3.0 - p.centre);
+            let beyond = local / s.half_extents;
+            let k = beyond.abs().max_position();
+            // From the triangle towards the box: against its outward face.
+            Some(p.rot.col(k) * -beyond[k].signum())
+        }
+        _ => None,
+    };
+    [face, own.map(|u| (p.gap_along(t, u), u))]
 }
 
 /// The best bracket the two triangles' planes give (`b` in `a`'s frame),

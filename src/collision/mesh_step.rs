@@ -18,14 +18,18 @@ use super::convex::{support_maps_distance, with_one};
 use super::facet::{Placed, face_and_axis_gaps, pair_planes};
 use super::{Convex, MeshShape, WarmStart, aabb_distance};
 
+/// GJK calls one directional step bound may make before it gives up and
+/// leaves the pair to the isotropic bound of a distance query. Most
+/// triangles are settled by their planes for a few dozen instructions;
+/// where many are about equally near and no plane settles them (gear teeth
+/// against gear teeth) each needs GJK, and visiting every one whose box
+/// could limit the step costs more than a best-first distance query. A
+/// count, so it is the same at every scale.
+pub const STEP_GJK_BUDGET: u32 = 64;
+
 /// Triangles (or triangle pairs) one directional step bound may examine
-/// before it gives up and leaves the pair to the isotropic bound of a
-/// distance query. Where many triangles are about equally near (gear teeth
-/// against gear teeth) the planes rarely beat the whole clearance by much,
-/// and visiting every triangle whose box could limit the step costs more
-/// than a best-first distance query; a bore's walls settle within a few
-/// dozen. A count, so it is the same at every scale.
-pub const STEP_TRIANGLE_BUDGET: u32 = 256;
+/// in all, however cheaply: a bound on its work whatever the mesh.
+pub const STEP_TRIANGLE_BUDGET: u32 = 4096;
 
 /// After a directional step bound ran over its budget, the pair's next
 /// this many step bounds go straight to the distance query (the same
@@ -85,18 +89,28 @@ impl BoxBounds {
     }
 }
 
-/// The examined-triangle count of one step bound, against the budget.
-struct Budget(Cell<u32>);
+/// The triangles and GJK calls of one step bound, against their budgets.
+#[derive(Default)]
+struct Budget {
+    triangles: Cell<u32>,
+    gjk: Cell<u32>,
+}
 
 impl Budget {
-    /// Counts one more; false once the budget is spent.
+    /// Counts one more triangle; false once a budget is spent.
     fn take(&self) -> bool {
-        self.0.set(self.0.get() + 1);
+        self.triangles.set(self.triangles.get() + 1);
+        !self.spent()
+    }
+
+    /// Counts one more GJK call; false once a budget is spent.
+    fn take_gjk(&self) -> bool {
+        self.gjk.set(self.gjk.get() + 1);
         !self.spent()
     }
 
     fn spent(&self) -> bool {
-        self.0.get() > STEP_TRIANGLE_BUDGET
+        self.triangles.get() > STEP_TRIANGLE_BUDGET || self.gjk.get() > STEP_GJK_BUDGET
     }
 
     /// A node's cost for a best-first search: `f64::MAX` (not opened) when
@@ -114,12 +128,13 @@ impl Budget {
 /// `planes` (gap, unit axis from the part's side to the world's, mapped to
 /// the part's approach rate by `rate`), then, when those leave it below
 /// `best`, of GJK (`gjk(limit)`: a capped distance and its axis, same
-/// orientation) isotropically and along its axis.
+/// orientation) isotropically and along its axis, if the budget allows.
 fn pair_bound(
     planes: impl IntoIterator<Item = (f64, Vector)>,
     best: f64,
     boxes: &BoxBounds,
     rate: &dyn Fn(Vector) -> f64,
+    budget: &Budget,
     gjk: impl FnOnce(f64) -> (f64, Vector),
 ) -> Option<f64> {
     let margin = boxes.margin;
@@ -140,7 +155,7 @@ fn pair_bound(
     }
     // Beyond this distance the isotropic bound alone reaches `best`.
     let limit = margin + best * boxes.iso;
-    if lower >= limit {
+    if lower >= limit || !budget.take_gjk() {
         return None;
     }
     let (d, axis) = gjk(limit);
@@ -159,7 +174,7 @@ fn pair_bound(
 /// (pose `pm`) and the primitive (pose `pc`) provably stay more than
 /// `margin` apart, one of them being the part's shape (`part_is_mesh`
 /// says which) moving as `approach` says. 0 when they are within `margin`;
-/// `None` past [`STEP_TRIANGLE_BUDGET`].
+/// `None` past a budget ([`STEP_GJK_BUDGET`], [`STEP_TRIANGLE_BUDGET`]).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn mesh_convex_step(
     m: &MeshShape,
@@ -187,14 +202,14 @@ pub(crate) fn mesh_convex_step(
     let boxes = BoxBounds::new(margin, approach.iso, rate);
     let node_bound = |node: &Aabb| boxes.between(node, &bb);
     let simplex = RefCell::new(simplex);
-    let budget = Budget(Cell::new(0));
+    let budget = Budget::default();
     let triangle_bound = |t: u32, best: f64| -> Option<f64> {
         if !budget.take() {
             return None;
         }
         let tri = m.triangle(t);
         let planes = face_and_axis_gaps(&tri, &placed).into_iter().flatten();
-        pair_bound(planes, best, &boxes, &rate, |limit| {
+        pair_bound(planes, best, &boxes, &rate, &budget, |limit| {
             let mut w = WarmStart::default();
             let s = &mut **simplex.borrow_mut();
             let d = with_one!(c, |g| support_maps_distance(
@@ -235,7 +250,7 @@ pub(crate) fn mesh_convex_step(
 /// bound first, searches the world mesh's BVH; each triangle pair takes the
 /// better of its two face planes, GJK's axis and the isotropic bound.
 /// `warm.tri` holds the limiting pair of the last query, tried first.
-/// `None` past [`STEP_TRIANGLE_BUDGET`] pairs.
+/// `None` past a budget ([`STEP_GJK_BUDGET`], [`STEP_TRIANGLE_BUDGET`]).
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn mesh_mesh_step(
     part: &MeshShape,
@@ -254,24 +269,19 @@ pub(crate) fn mesh_mesh_step(
     let boxes = BoxBounds::new(margin, approach.iso, rate);
     let world_box = world.aabb(&Pose::IDENTITY);
     let simplex = RefCell::new(simplex);
-    let budget = Budget(Cell::new(0));
+    let budget = Budget::default();
     let triangles = |tp: &Triangle, j: u32, best: f64| -> Option<f64> {
         if !budget.take() {
             return None;
         }
         let tw = world.triangle(j);
-        pair_bound(
-            pair_planes(tp, &tw).into_iter().flatten(),
-            best,
-            &boxes,
-            &rate,
-            |limit| {
-                let mut w = WarmStart::default();
-                let s = &mut **simplex.borrow_mut();
-                let d = support_maps_distance(&Pose::IDENTITY, tp, &tw, limit, s, &mut w);
-                (d, w.axis)
-            },
-        )
+        let planes = pair_planes(tp, &tw).into_iter().flatten();
+        pair_bound(planes, best, &boxes, &rate, &budget, |limit| {
+            let mut w = WarmStart::default();
+            let s = &mut **simplex.borrow_mut();
+            let d = support_maps_distance(&Pose::IDENTITY, tp, &tw, limit, s, &mut w);
+            (d, w.axis)
+        })
     };
     let placed = |i: u32| {
         let t = part.triangle(i);
