@@ -9,13 +9,24 @@ use parry3d_f64::shape::{TriMesh, Triangle};
 use crate::error::MeshDefect;
 use crate::mesh::TriangleMesh;
 
-/// A triangle mesh with its BVH, in the geometry element's frame: built once
-/// per model and shared (behind an `Arc`) by every query and thread.
+/// A triangle mesh with its BVH: built once per model and shared (behind
+/// an `Arc`) by every query and thread. The triangles are stored in the
+/// BVH's own frame ([`Self::frame`]), which is the surface's principal
+/// axes when they box it tighter than the geometry element's frame: a CAD
+/// export of a tilted part keeps its vertices in the assembly's frame, and
+/// boxes along the assembly's axes around tilted walls hold many more
+/// triangles than boxes along the walls.
 #[derive(Debug, Clone)]
 pub struct MeshShape {
     mesh: TriMesh,
-    /// Centre of the vertices' box, and the largest vertex distance from it:
-    /// a sphere around the surface, for tighter boxes of rotated meshes.
+    /// The BVH's frame in the element's frame (a rotation).
+    frame: Pose,
+    /// The vertices' box in the element's frame (where it may be tighter
+    /// than the BVH's, turned: principal axes of a round part).
+    element_box: Aabb,
+    /// Centre of the vertices' box (BVH frame), and the largest vertex
+    /// distance from it: a sphere around the surface, for tighter boxes of
+    /// rotated meshes.
     centre: Vector,
     radius: f64,
     /// Principal axes of the surface, in the mesh's frame (see
@@ -48,11 +59,8 @@ impl MeshShape {
                 });
             }
         }
-        let vertices: Vec<Vector> = m
-            .vertices
-            .iter()
-            .map(|p| Vector::new(p.x, p.y, p.z))
-            .collect();
+        let axes = principal_axes(m);
+        let (frame, vertices) = bvh_frame(m, &axes);
         let mesh = TriMesh::new(vertices, m.triangles.clone())
             .map_err(|e| MeshDefect::Rejected(e.to_string()))?;
         let centre = mesh.local_aabb().center();
@@ -61,13 +69,22 @@ impl MeshShape {
             .iter()
             .map(|v| (*v - centre).length())
             .fold(0.0, f64::max);
-        let axes = principal_axes(m);
+        let element_box = Aabb::from_points(m.vertices.iter().map(|p| Vector::new(p.x, p.y, p.z)));
         Ok(MeshShape {
             mesh,
+            frame,
+            element_box,
             centre,
             radius,
             axes,
         })
+    }
+
+    /// The pose of the BVH's frame for the element at `pose`: every query
+    /// places the triangles ([`Self::triangle`]) there.
+    #[inline]
+    pub fn placed(&self, pose: &Pose) -> Pose {
+        *pose * self.frame
     }
 
     /// Rotation from the mesh's frame to its surface's principal axes: a
@@ -84,12 +101,13 @@ impl MeshShape {
         self.mesh.num_triangles()
     }
 
-    /// Triangle `i` in the mesh's frame (panics when out of range).
+    /// Triangle `i` in the BVH's frame (see [`Self::placed`]; panics when
+    /// out of range).
     pub fn triangle(&self, i: u32) -> Triangle {
         self.mesh.triangle(i)
     }
 
-    /// The vertices in the mesh's frame, metres.
+    /// The vertices in the BVH's frame, metres.
     pub fn vertices(&self) -> &[Vector] {
         self.mesh.vertices()
     }
@@ -98,22 +116,65 @@ impl MeshShape {
         self.mesh.bvh()
     }
 
-    /// Box of the placed mesh: the rotated local box, cut down to the box of
-    /// the bounding sphere (both contain every vertex, so their overlap does).
+    /// Box of the placed mesh: the rotated boxes of the vertices in the
+    /// BVH's and the element's frames, cut down to the box of the bounding
+    /// sphere (each contains every vertex, so their overlap does).
     pub fn aabb(&self, pose: &Pose) -> Aabb {
-        let rotated = self.mesh.local_aabb().transform_by(pose);
-        let c = pose * self.centre;
+        let placed = self.placed(pose);
+        let c = placed * self.centre;
         let r = Vector::splat(self.radius);
-        let sphere = Aabb::new(c - r, c + r);
-        rotated.intersection(&sphere).unwrap_or(rotated)
+        [
+            self.mesh.local_aabb().transform_by(&placed),
+            self.element_box.transform_by(pose),
+        ]
+        .into_iter()
+        .fold(Aabb::new(c - r, c + r), |b, o| {
+            b.intersection(&o).unwrap_or(o)
+        })
     }
 
     /// Largest |v − c| over the placed vertices: exact for a surface.
     pub fn reach_from(&self, pose: &Pose, c: Vector) -> f64 {
+        let pose = &self.placed(pose);
         self.vertices()
             .iter()
             .map(|v| (pose * *v - c).length())
             .fold(0.0, f64::max)
+    }
+}
+
+/// The BVH's frame (a rotation in the element's frame) and the vertices in
+/// it: the principal axes when the vertices' box is smaller there (by
+/// volume, less a hundredth so that near-ties keep the element's frame),
+/// the element's frame otherwise (an axis-aligned part, or one whose
+/// principal axes are not unique, such as a cube's, where they may lie
+/// anywhere between its faces).
+fn bvh_frame(m: &TriangleMesh, axes: &nalgebra::UnitQuaternion<f64>) -> (Pose, Vec<Vector>) {
+    let plain: Vec<Vector> = m
+        .vertices
+        .iter()
+        .map(|p| Vector::new(p.x, p.y, p.z))
+        .collect();
+    let inv = axes.inverse();
+    let turned: Vec<Vector> = m
+        .vertices
+        .iter()
+        .map(|p| {
+            let v = inv * p.coords;
+            Vector::new(v.x, v.y, v.z)
+        })
+        .collect();
+    let volume = |vs: &[Vector]| {
+        let b = Aabb::from_points(vs.iter().copied());
+        let e = b.maxs - b.mins;
+        e.x * e.y * e.z
+    };
+    if volume(&turned) < 0.99 * volume(&plain) {
+        let q = axes.quaternion();
+        let rotation = parry3d_f64::math::Rotation::from_xyzw(q.i, q.j, q.k, q.w);
+        (Pose::from_parts(Vector::ZERO, rotation), turned)
+    } else {
+        (Pose::IDENTITY, plain)
     }
 }
 

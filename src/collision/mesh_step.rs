@@ -190,6 +190,7 @@ pub(crate) fn mesh_convex_step(
 ) -> Option<f64> {
     // In the mesh's frame; axes point from the triangle to the primitive,
     // which `rate` turns into the world direction from part to world.
+    let pm = &m.placed(pm);
     let pos = pm.inv_mul(pc);
     let bb = c.aabb(&pos);
     let placed = Placed::new(c, &pos);
@@ -264,6 +265,7 @@ pub(crate) fn mesh_mesh_step(
     warm: &mut WarmStart,
 ) -> Option<f64> {
     // In the world mesh's frame; axes point from the part to the world.
+    let (pp, pw) = (&part.placed(pp), &world.placed(pw));
     let pos = pw.inv_mul(pp);
     let rate = |u: Vector| (approach.along)(pw.rotation * u);
     let boxes = BoxBounds::new(margin, approach.iso, rate);

@@ -26,6 +26,7 @@ pub fn mesh_convex_intersects(
     simplex: &mut VoronoiSimplex,
 ) -> bool {
     // Everything in the mesh's frame: the triangles are used as stored.
+    let pm = &m.placed(pm);
     let pos = pm.inv_mul(pc);
     let bb = c.aabb(&pos);
     let placed = Placed::new(c, &pos);
@@ -48,6 +49,7 @@ pub fn mesh_convex_distance(
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
 ) -> Split {
+    let pm = &m.placed(pm);
     let pos = pm.inv_mul(pc);
     let bb = c.aabb(&pos);
     let placed = Placed::new(c, &pos);
@@ -117,6 +119,7 @@ pub fn mesh_mesh_intersects(
     pb: &Pose,
     simplex: &mut VoronoiSimplex,
 ) -> bool {
+    let (pa, pb) = (&a.placed(pa), &b.placed(pb));
     let pos = pa.inv_mul(pb);
     a.bvh()
         .leaf_pairs(b.bvh(), |na, nb| {
@@ -127,7 +130,8 @@ pub fn mesh_mesh_intersects(
 
 /// Best-first mesh-mesh distance: each triangle of `a` near `b`'s box,
 /// nearest first, searches `b`'s BVH best-first (its box taken into `b`'s
-/// frame, so it stays tight). Seeded with the pair in `warm`.
+/// frame, so it stays tight). Seeded with the pair in `warm`. The poses
+/// are the BVHs' ([`MeshShape::placed`]).
 fn mesh_mesh_nested(
     a: &MeshShape,
     pa: &Pose,
@@ -233,6 +237,7 @@ pub fn mesh_mesh_distance(
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
 ) -> Split {
+    let (pa, pb) = (&a.placed(pa), &b.placed(pb));
     let pos = pa.inv_mul(pb);
     let mut best = cap;
     let [si, sj] = warm.tri;
