@@ -408,44 +408,77 @@ fn a_lifted_peg_reports_its_walls_gap_in_a_few_queries() {
     }
 }
 
-/// A round peg (a URDF cylinder) in a block exported as a mesh with a
-/// blind bore (a 64-gon), for several sizes, gaps and depths: out straight
-/// at once on every seed, with either planner, and proven in a few
-/// distance queries (each triangle's plane is parallel to the lift; before,
-/// the thinnest gap bounded every step: 144 queries for the 2 mm gap).
+/// A round peg in a block exported as a mesh with a blind bore (a 64-gon),
+/// for several sizes, gaps and depths, the peg a URDF cylinder or itself a
+/// mesh, and both as a CAD export of a tilted assembly (every vertex in
+/// its frame): out straight at once on every seed, with either planner,
+/// proven in few distance queries. Level, each triangle's plane is
+/// parallel to the lift: 5 queries for the cylinder (before: 144 and
+/// more), 11 for the mesh peg. Tilted, the BVHs follow the parts' axes:
+/// 84-94 and 382-385 (most of them ending the path a hair sooner with a
+/// slip along the rim; before: about 620 and 1,450, the meshes in 6 s).
 #[test]
 fn a_round_peg_leaves_a_bored_mesh_block_straight() {
     let dir = std::env::temp_dir().join(format!("rrt-planner-bore-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
-    for (k, (radius, gap, depth)) in [
-        (0.02, 0.002, 0.06),
-        (0.01, 0.0005, 0.05),
-        (0.05, 0.002, 0.15),
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        let block = support::bored_block(radius, depth, 2.5 * radius);
-        let triangles: Vec<_> = block
-            .triangles
-            .iter()
-            .map(|t| t.map(|i| block.vertices[i as usize]))
-            .collect();
-        write_stl(&dir.join(format!("block{k}.stl")), &triangles);
+    let tilt = Isometry3::from_parts(
+        Translation3::new(0.3, 0.1, -0.2),
+        UnitQuaternion::from_euler_angles(0.4, -0.3, 0.2),
+    );
+    // (radius, gap, depth, mesh peg, tilted, most distance queries)
+    let cases = [
+        (0.02, 0.002, 0.06, false, false, 12),
+        (0.01, 0.0005, 0.05, false, false, 12),
+        (0.05, 0.002, 0.15, false, false, 12),
+        (0.02, 0.002, 0.06, true, false, 24),
+        (0.02, 0.002, 0.06, false, true, 150),
+        (0.02, 0.002, 0.06, true, true, 600),
+    ];
+    for (k, (radius, gap, depth, mesh_peg, tilted, most)) in cases.into_iter().enumerate() {
+        let pose = if tilted { tilt } else { Isometry3::identity() };
+        let to_stl = |m: &rrt_planner::mesh::TriangleMesh, at: &Isometry3<f64>, name: &str| {
+            let triangles: Vec<_> = m
+                .triangles
+                .iter()
+                .map(|t| t.map(|i| at * m.vertices[i as usize]))
+                .collect();
+            write_stl(&dir.join(name), &triangles);
+        };
+        to_stl(
+            &support::bored_block(radius, depth, 2.5 * radius),
+            &pose,
+            &format!("block{k}.stl"),
+        );
         let length = 1.2 * depth;
+        // The peg's axis from 0.5 mm above the floor.
+        let foot = pose * Translation3::new(0.0, 0.0, length / 2.0 + 0.0005);
+        let geometry = if mesh_peg {
+            let peg = rrt_planner::tessellate::cylinder_mesh(
+                radius - gap,
+                length,
+                64,
+                rrt_planner::tessellate::Fit::Inscribed,
+            );
+            to_stl(&peg, &foot, &format!("peg{k}.stl"));
+            format!("<geometry><mesh filename=\"peg{k}.stl\"/></geometry>")
+        } else {
+            let (xyz, (r, p, y)) = (foot.translation.vector, foot.rotation.euler_angles());
+            format!(
+                "<origin xyz=\"{} {} {}\" rpy=\"{r} {p} {y}\"/><geometry><cylinder radius=\"{}\" \
+                 length=\"{length}\"/></geometry>",
+                xyz.x,
+                xyz.y,
+                xyz.z,
+                radius - gap
+            )
+        };
         let (peg, world) = (
             dir.join(format!("peg{k}.urdf")),
             dir.join(format!("block{k}.urdf")),
         );
         std::fs::write(
             &peg,
-            format!(
-                "<robot name=\"peg\"><link name=\"peg\"><collision><origin xyz=\"0 0 {}\"/>\
-                 <geometry><cylinder radius=\"{}\" length=\"{length}\"/></geometry></collision>\
-                 </link></robot>",
-                length / 2.0 + 0.0005,
-                radius - gap
-            ),
+            format!("<robot name=\"peg\"><link name=\"peg\"><collision>{geometry}</collision></link></robot>"),
         )
         .expect("writes the peg");
         std::fs::write(
@@ -456,9 +489,18 @@ fn a_round_peg_leaves_a_bored_mesh_block_straight() {
             ),
         )
         .expect("writes the block");
-        // Its foot from 0.5 mm above the floor to the goal margin above
-        // the block (the STL's f32 vertices: within a micron).
-        let lift = depth + 0.01 - 0.0005;
+        // Along the axis until the peg's box clears the block's grown by
+        // the goal margin (boxes of the shapes' boxes: an upper bound).
+        let h = 2.5 * radius;
+        let block_box = (
+            [0.0, 0.0, (depth - 0.01) / 2.0],
+            [2.0 * h, 2.0 * h, depth + 0.01],
+        );
+        let peg_box = (
+            [0.0, 0.0, length / 2.0 + 0.0005],
+            [2.0 * radius, 2.0 * radius, length],
+        );
+        let pull = straight_pull(&pose, &[peg_box], world_box(&pose, &[block_box]), 0.01);
         for planner in ["rrt-connect", "rrt"] {
             for seed in 1..=3 {
                 let args = [
@@ -480,13 +522,14 @@ fn a_round_peg_leaves_a_bored_mesh_block_straight() {
                 let rotation = q["rotation_rad"].as_f64().expect("rotation");
                 assert!(rotation < 0.05, "{label}: turned {rotation} rad");
                 let centre = q["centre_m"].as_f64().expect("centre");
+                // The STL's f32 vertices: within a micron.
                 assert!(
-                    centre <= lift * 1.05 + 1e-6,
+                    centre <= pull * 1.05 + 1e-6,
                     "{label}: centre travelled {centre} m"
                 );
                 let distance = |key: &str| v[key]["distance"].as_u64().expect("queries");
                 let queries = distance("planning_queries") + distance("post_queries");
-                assert!(queries <= 12, "{label}: {queries} distance queries");
+                assert!(queries <= most, "{label}: {queries} distance queries");
             }
         }
     }
