@@ -66,8 +66,17 @@ fn every_state_of_a_proven_edge_keeps_the_floor_in_thin_gaps() {
     for (r, side, seed) in [(0.018, 0.040, 1), (0.0195, 0.040, 2), (0.0198, 0.040, 3)] {
         let (world, part, space, start) = peg_in_hole(r, side);
         let room = side / 2.0 - r - FLOOR;
-        let proven =
-            lifts_proven_densely(&world, &part, &space, start, FLOOR, room, (400, 3000), seed);
+        let proven = lifts_proven_densely(
+            &world,
+            &part,
+            &space,
+            start,
+            FLOOR,
+            room,
+            Vector3::z(),
+            (400, 3000),
+            seed,
+        );
         assert!(
             proven >= 20,
             "gap {}: only {proven} edges proven",

@@ -9,6 +9,8 @@
 use std::sync::Arc;
 
 use nalgebra::{UnitQuaternion, Vector3};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 use rrt_planner::collision::RigidPart;
 use rrt_planner::mesh::TriangleMesh;
 use rrt_planner::robot::RigidBodyTree;
@@ -31,10 +33,12 @@ fn mesh_world(m: TriangleMesh) -> World {
     World::from_tree_with_meshes(tree, &mut |_, _| Ok(m.clone())).expect("world builds")
 }
 
-/// A peg 0.1 m long, its foot 0.5 mm above the floor (z = 0).
-fn start_of(part: &RigidPart) -> (StateSpace, State) {
+/// A peg 0.1 m long, its foot 0.5 mm above the floor (z = 0), modelled
+/// with its foot on the floor (`lifted`: already 0.5 mm above it).
+fn start_of(part: &RigidPart, lifted: bool) -> (StateSpace, State) {
+    let up = if lifted { 0.0 } else { 0.0005 };
     let start = State {
-        centre: part.centre().coords + Vector3::new(0.0, 0.0, 0.0005),
+        centre: part.centre().coords + Vector3::new(0.0, 0.0, up),
         rotation: UnitQuaternion::identity(),
         angles: [0.0; 3],
     };
@@ -95,7 +99,7 @@ fn a_lift_out_of_a_mesh_bore_takes_a_few_queries() {
     for gap in [0.002, 0.0005, 0.0002] {
         let world = mesh_world(bored_block(0.02, 0.06, 0.05));
         let part = cylinder_peg(0.02 - gap);
-        let (space, a) = start_of(&part);
+        let (space, a) = start_of(&part, false);
         let mode = EdgeMode::Certified { floor: FLOOR };
         let mut checker = Checker::new(&world, &part, &space, mode);
         let mut b = a;
@@ -112,8 +116,19 @@ fn a_lift_out_of_a_mesh_bore_takes_a_few_queries() {
 /// Dense checks of 150 mostly lifting edges from the start, at 1000
 /// states each (see `support::lifts_proven_densely`).
 fn check_dense(world: &World, part: &RigidPart, room: f64, seed: u64) -> usize {
-    let (space, start) = start_of(part);
-    lifts_proven_densely(world, part, &space, start, FLOOR, room, (150, 1000), seed)
+    let (space, start) = start_of(part, false);
+    let up = Vector3::z();
+    lifts_proven_densely(
+        world,
+        part,
+        &space,
+        start,
+        FLOOR,
+        room,
+        up,
+        (150, 1000),
+        seed,
+    )
 }
 
 #[test]
@@ -133,7 +148,7 @@ fn every_state_of_a_proven_edge_keeps_the_floor_for_a_mesh_peg() {
         let proven = check_dense(&world, &part, gap - FLOOR, seed);
         assert!(proven >= 10, "gap {gap}: only {proven} edges proven");
         // And the mesh peg's lift is proven in a few queries too.
-        let (space, a) = start_of(&part);
+        let (space, a) = start_of(&part, false);
         let mut checker = Checker::new(&world, &part, &space, EdgeMode::Certified { floor: FLOOR });
         let mut b = a;
         b.centre.z += 0.08;
@@ -146,5 +161,72 @@ fn every_state_of_a_proven_edge_keeps_the_floor_for_a_mesh_peg() {
             queries <= 4,
             "gap {gap}: {queries} distance queries for the lift"
         );
+    }
+}
+
+/// Both parts meshes with their vertices in a tilted assembly's frame (a
+/// CAD export): their BVHs are built along their principal axes, and every
+/// state of every proven edge, mostly lifts along the tilted bore, keeps
+/// the floor.
+#[test]
+fn every_state_of_a_proven_edge_keeps_the_floor_between_tilted_meshes() {
+    let tilt = nalgebra::Isometry3::new(Vector3::new(0.3, 0.1, -0.2), Vector3::new(0.4, -0.3, 0.2));
+    let turned = |mut m: TriangleMesh, at: nalgebra::Isometry3<f64>| {
+        for v in &mut m.vertices {
+            *v = at * *v;
+        }
+        m
+    };
+    for (gap, seed) in [(0.002, 6), (0.0005, 7)] {
+        let world = mesh_world(turned(bored_block(0.02, 0.06, 0.05), tilt));
+        // Foot 0.5 mm above the floor, as modelled.
+        let foot = tilt * nalgebra::Translation3::new(0.0, 0.0, 0.0505);
+        let peg = tessellate::cylinder_mesh(0.02 - gap, 0.1, 32, Fit::Inscribed);
+        let peg = Arc::new(turned(peg, foot));
+        let urdf = r#"<robot name="peg"><link name="peg"><collision>
+            <geometry><mesh filename="peg.stl"/></geometry></collision></link></robot>"#;
+        let tree = RigidBodyTree::from_urdf_str(urdf, "peg.urdf").expect("peg loads");
+        let part = RigidPart::with_meshes(&tree, &tree.home(), &mut |_, _| Ok(peg.clone()))
+            .expect("part builds");
+        let (space, start) = start_of(&part, true);
+        let axis = tilt.rotation * Vector3::z();
+        // Lifts along the tilted bore from and to points up to 80 % of the
+        // gap off its axis, turned by up to what moves the peg's ends a
+        // tenth of the gap: many graze the walls.
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let mut off = |reach: f64| {
+            let v = Vector3::from_fn(|_, _| rng.random_range(-1.0..1.0));
+            let side = v - axis * v.dot(&axis);
+            side * (reach * rng.random_range(0.0..1.0) / side.norm().max(1e-12))
+        };
+        let mut checker = Checker::new(&world, &part, &space, EdgeMode::Certified { floor: FLOOR });
+        let mut proven = 0;
+        for _ in 0..30 {
+            let turn = UnitQuaternion::from_scaled_axis(off(gap * 0.1 / 0.05));
+            let a = State {
+                centre: start.centre + off(gap * 0.8),
+                rotation: turn,
+                angles: [0.0; 3],
+            };
+            let lift = axis * (0.03 + 0.09 * off(1.0).norm());
+            let b = State {
+                centre: start.centre + lift + off(gap * 0.8),
+                rotation: UnitQuaternion::from_scaled_axis(off(gap * 0.1 / 0.05)),
+                angles: [0.0; 3],
+            };
+            if !checker.is_valid(&a) || !checker.edge_is_free(&a, &b) {
+                continue;
+            }
+            proven += 1;
+            for k in 0..=1000 {
+                let s = space.interpolate(&a, &b, k as f64 / 1000.0);
+                let d = checker.clearance(&s, 2.0 * FLOOR);
+                assert!(
+                    d >= FLOOR * 0.99,
+                    "gap {gap}: state {k} of a proven edge: {d} m"
+                );
+            }
+        }
+        assert!(proven >= 10, "gap {gap}: only {proven} edges proven");
     }
 }

@@ -69,11 +69,26 @@ fn primitives() -> Vec<Geometry> {
     ]
 }
 
+/// Level tessellations, and a cylinder and a box with their vertices
+/// turned and moved (a CAD export's): their BVHs are built along their
+/// principal axes, not the meshes' frame.
 fn meshes() -> Vec<TriangleMesh> {
+    let tilted = |mut m: TriangleMesh| {
+        let turn = Isometry3::new(
+            Vector3::new(0.03, -0.02, 0.01),
+            Vector3::new(0.4, -0.3, 0.2),
+        );
+        for v in &mut m.vertices {
+            *v = turn * *v;
+        }
+        m
+    };
     vec![
         tessellate::cylinder_mesh(0.1, 0.4, 16, Fit::Circumscribed),
         tessellate::sphere_mesh(0.12, 12, 6, Fit::Inscribed),
         tessellate::box_mesh(&Vector3::new(0.2, 0.3, 0.1)),
+        tilted(tessellate::cylinder_mesh(0.05, 0.4, 16, Fit::Circumscribed)),
+        tilted(tessellate::box_mesh(&Vector3::new(0.1, 0.3, 0.05))),
     ]
 }
 

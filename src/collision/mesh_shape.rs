@@ -116,21 +116,27 @@ impl MeshShape {
         self.mesh.bvh()
     }
 
-    /// Box of the placed mesh: the rotated boxes of the vertices in the
-    /// BVH's and the element's frames, cut down to the box of the bounding
-    /// sphere (each contains every vertex, so their overlap does).
+    /// Box of the placed mesh (`pose` the element's): the rotated boxes of
+    /// the vertices in the BVH's and the element's frames, cut down to the
+    /// box of the bounding sphere (each contains every vertex, so their
+    /// overlap does).
     pub fn aabb(&self, pose: &Pose) -> Aabb {
         let placed = self.placed(pose);
+        self.bvh_aabb(&placed)
+            .intersection(&self.element_box.transform_by(pose))
+            .unwrap_or_else(|| self.bvh_aabb(&placed))
+    }
+
+    /// Box of the mesh with its BVH's frame at `placed` (a pose from
+    /// [`Self::placed`], or relative to another BVH's frame): the rotated
+    /// box of the triangles as stored, cut down to the bounding sphere's.
+    pub fn bvh_aabb(&self, placed: &Pose) -> Aabb {
+        let rotated = self.mesh.local_aabb().transform_by(placed);
         let c = placed * self.centre;
         let r = Vector::splat(self.radius);
-        [
-            self.mesh.local_aabb().transform_by(&placed),
-            self.element_box.transform_by(pose),
-        ]
-        .into_iter()
-        .fold(Aabb::new(c - r, c + r), |b, o| {
-            b.intersection(&o).unwrap_or(o)
-        })
+        rotated
+            .intersection(&Aabb::new(c - r, c + r))
+            .unwrap_or(rotated)
     }
 
     /// Largest |v − c| over the placed vertices: exact for a surface.

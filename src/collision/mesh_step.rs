@@ -269,7 +269,7 @@ pub(crate) fn mesh_mesh_step(
     let pos = pw.inv_mul(pp);
     let rate = |u: Vector| (approach.along)(pw.rotation * u);
     let boxes = BoxBounds::new(margin, approach.iso, rate);
-    let world_box = world.aabb(&Pose::IDENTITY);
+    let world_box = world.bvh_aabb(&Pose::IDENTITY);
     let simplex = RefCell::new(simplex);
     let budget = Budget::default();
     let triangles = |tp: &Triangle, j: u32, best: f64| -> Option<f64> {

@@ -151,7 +151,7 @@ fn mesh_mesh_nested(
             return (0.0, f64::INFINITY);
         }
     }
-    let b_box = b.aabb(&pos);
+    let b_box = b.bvh_aabb(&pos);
     let inv = pos.inverse();
     let axis = Cell::new(warm.axis);
     let pruned = Cell::new(f64::INFINITY);

@@ -279,7 +279,7 @@ pub fn bored_block(radius: f64, depth: f64, half: f64) -> TriangleMesh {
     m
 }
 
-/// Edges from near `start`, mostly lifts along z of up to 0.12 m, with
+/// Edges from near `start`, mostly lifts along `axis` of up to 0.12 m, with
 /// lateral and rotational jitter scaled to the `room` the gap leaves above
 /// the floor so that many graze the walls; each edge proven with `floor`
 /// is sampled at `samples` states, every one asserted to keep the floor.
@@ -292,6 +292,7 @@ pub fn lifts_proven_densely(
     start: rrt_planner::space::State,
     floor: f64,
     room: f64,
+    axis: Vector3<f64>,
     (edges, samples): (usize, usize),
     seed: u64,
 ) -> usize {
@@ -315,7 +316,7 @@ pub fn lifts_proven_densely(
             rotation: UnitQuaternion::from_scaled_axis(jitter(&mut rng, turn)),
             angles: [0.0; 3],
         };
-        let lift = Vector3::new(0.0, 0.0, rng.random_range(0.0..0.12));
+        let lift = axis * rng.random_range(0.0..0.12);
         let b = State {
             centre: start.centre + lift + jitter(&mut rng, room * 3.0),
             rotation: UnitQuaternion::from_scaled_axis(jitter(&mut rng, turn)),
