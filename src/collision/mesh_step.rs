@@ -43,6 +43,12 @@ pub(crate) struct Approach<'a> {
     /// How fast the shape's points move along a world unit vector
     /// (pointing from the part's shape to the world's), per unit of edge.
     pub along: &'a dyn Fn(Vector) -> f64,
+    /// The clearance to keep.
+    pub margin: f64,
+    /// The largest fraction of the edge asked for.
+    pub cap: f64,
+    /// GJK calls allowed ([`STEP_GJK_BUDGET`] by default).
+    pub gjk_budget: u32,
 }
 
 /// Step bounds from boxes in one frame: the isotropic bound of their
@@ -90,13 +96,21 @@ impl BoxBounds {
 }
 
 /// The triangles and GJK calls of one step bound, against their budgets.
-#[derive(Default)]
 struct Budget {
     triangles: Cell<u32>,
     gjk: Cell<u32>,
+    gjk_budget: u32,
 }
 
 impl Budget {
+    fn new(gjk_budget: u32) -> Self {
+        Budget {
+            triangles: Cell::new(0),
+            gjk: Cell::new(0),
+            gjk_budget,
+        }
+    }
+
     /// Counts one more triangle; false once a budget is spent.
     fn take(&self) -> bool {
         self.triangles.set(self.triangles.get() + 1);
@@ -110,7 +124,7 @@ impl Budget {
     }
 
     fn spent(&self) -> bool {
-        self.triangles.get() > STEP_TRIANGLE_BUDGET || self.gjk.get() > STEP_GJK_BUDGET
+        self.triangles.get() > STEP_TRIANGLE_BUDGET || self.gjk.get() > self.gjk_budget
     }
 
     /// A node's cost for a best-first search: `f64::MAX` (not opened) when
@@ -182,12 +196,11 @@ pub(crate) fn mesh_convex_step(
     c: &Convex,
     pc: &Pose,
     part_is_mesh: bool,
-    margin: f64,
-    cap: f64,
     approach: &Approach,
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
 ) -> Option<f64> {
+    let (margin, cap) = (approach.margin, approach.cap);
     // In the mesh's frame; axes point from the triangle to the primitive,
     // which `rate` turns into the world direction from part to world.
     let pm = &m.placed(pm);
@@ -203,7 +216,7 @@ pub(crate) fn mesh_convex_step(
     let boxes = BoxBounds::new(margin, approach.iso, rate);
     let node_bound = |node: &Aabb| boxes.between(node, &bb);
     let simplex = RefCell::new(simplex);
-    let budget = Budget::default();
+    let budget = Budget::new(approach.gjk_budget);
     let triangle_bound = |t: u32, best: f64| -> Option<f64> {
         if !budget.take() {
             return None;
@@ -258,12 +271,11 @@ pub(crate) fn mesh_mesh_step(
     pp: &Pose,
     world: &MeshShape,
     pw: &Pose,
-    margin: f64,
-    cap: f64,
     approach: &Approach,
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
 ) -> Option<f64> {
+    let (margin, cap) = (approach.margin, approach.cap);
     // In the world mesh's frame; axes point from the part to the world.
     let (pp, pw) = (&part.placed(pp), &world.placed(pw));
     let pos = pw.inv_mul(pp);
@@ -271,7 +283,7 @@ pub(crate) fn mesh_mesh_step(
     let boxes = BoxBounds::new(margin, approach.iso, rate);
     let world_box = world.bvh_aabb(&Pose::IDENTITY);
     let simplex = RefCell::new(simplex);
-    let budget = Budget::default();
+    let budget = Budget::new(approach.gjk_budget);
     let triangles = |tp: &Triangle, j: u32, best: f64| -> Option<f64> {
         if !budget.take() {
             return None;

@@ -224,7 +224,10 @@ pub fn min_clearance_along(checker: &mut Checker<'_>, path: &[State], spacing: f
                 // A hair below the smallest so far: at exactly it the gap
                 // to spend would be zero, and rounding decides.
                 let floor = best * (1.0 - 1e-6);
-                let (dt, _) = checker.step_capped(&s, floor, 1.0 - t);
+                // One try stands for the rest of the edge's states: mesh
+                // pairs may look at many more triangles for it.
+                let budget = 16 * crate::collision::STEP_GJK_BUDGET;
+                let (dt, _) = checker.step_capped_within(&s, floor, 1.0 - t, budget);
                 let more = ((dt * n as f64).floor() as usize).min(end - k);
                 if more > skip {
                     proved = proved.min(floor);

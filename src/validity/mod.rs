@@ -9,7 +9,7 @@ use std::sync::Arc;
 
 pub use motion::{CertifiedValidator, DiscreteValidator, MotionValidator, ValidityError};
 
-use crate::collision::{QueryScratch, RigidPart, Shape};
+use crate::collision::{QueryScratch, RigidPart, STEP_GJK_BUDGET, Shape};
 use crate::space::{Rotations, State, StateSpace};
 use crate::world::{EdgeMotion, World};
 use parry3d_f64::math::{Pose, Vector};
@@ -230,6 +230,20 @@ impl<'a> Checker<'a> {
     /// world's step bound with margin `floor/(1 − tol)`, shrunk by
     /// `1 − tol` (for gaps along a plane as for distances).
     pub fn step_capped(&mut self, s: &State, floor: f64, cap: f64) -> (f64, bool) {
+        self.step_capped_within(s, floor, cap, STEP_GJK_BUDGET)
+    }
+
+    /// [`Self::step_capped`] with mesh pairs allowed `gjk_budget` GJK calls
+    /// for their triangle-by-triangle bound (see [`STEP_GJK_BUDGET`]): more
+    /// where one step stands for many queries, as where the clearance
+    /// report tries to skip the rest of an edge.
+    pub fn step_capped_within(
+        &mut self,
+        s: &State,
+        floor: f64,
+        cap: f64,
+        gjk_budget: u32,
+    ) -> (f64, bool) {
         self.counts.distance += 1;
         let keep = 1.0 - GJK_RELATIVE_TOLERANCE;
         let raw_cap = cap / keep;
@@ -237,8 +251,8 @@ impl<'a> Checker<'a> {
             self.part,
             &self.space.root_pose(s),
             &self.motion,
-            floor / keep,
-            raw_cap,
+            (floor / keep, raw_cap),
+            gjk_budget,
             &mut self.scratch,
         );
         (t * keep, t >= raw_cap)

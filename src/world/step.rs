@@ -90,8 +90,8 @@ impl World {
         part: &RigidPart,
         base: &Isometry3<f64>,
         motion: &EdgeMotion,
-        margin: f64,
-        cap: f64,
+        (margin, cap): (f64, f64),
+        gjk_budget: u32,
         scratch: &mut QueryScratch,
     ) -> f64 {
         if !representable(base) {
@@ -171,18 +171,21 @@ impl World {
                     let approach = Approach {
                         iso: rates[i],
                         along: &along,
+                        margin,
+                        cap: best,
+                        gjk_budget,
                     };
                     let (pa, pb) = (&poses[i], &w.pose);
                     let t = match (a, b) {
                         (Shape::Mesh(p), Shape::Mesh(m)) => {
-                            mesh_mesh_step(p, pa, m, pb, margin, best, &approach, simplex, cache)
+                            mesh_mesh_step(p, pa, m, pb, &approach, simplex, cache)
                         }
-                        (Shape::Mesh(m), Shape::Convex(c)) => mesh_convex_step(
-                            m, pa, c, pb, true, margin, best, &approach, simplex, cache,
-                        ),
-                        (Shape::Convex(c), Shape::Mesh(m)) => mesh_convex_step(
-                            m, pb, c, pa, false, margin, best, &approach, simplex, cache,
-                        ),
+                        (Shape::Mesh(m), Shape::Convex(c)) => {
+                            mesh_convex_step(m, pa, c, pb, true, &approach, simplex, cache)
+                        }
+                        (Shape::Convex(c), Shape::Mesh(m)) => {
+                            mesh_convex_step(m, pb, c, pa, false, &approach, simplex, cache)
+                        }
                         (Shape::Convex(_), Shape::Convex(_)) => None,
                     };
                     if t.is_none() {
