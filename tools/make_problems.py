@@ -27,6 +27,10 @@ collision checking see the same solid.
 - ur5-ring: a square frame threaded on the forearm of example-robot-data's
   UR5 at its home configuration (the arm is the world, read from
   ${EXAMPLE_ROBOT_DATA_DIR}; only the frame is generated).
+- bore-cad: a round peg in a blind bore, both as binary STL meshes in
+  the frame of a tilted assembly (as a CAD export leaves them): the peg a
+  48-gon with its vertices on a 14.5 mm circle, the bore a 48-gon whose
+  flats touch a 15 mm circle, 50 mm deep.
 - open/...: harder variants of these (a barbed key, a deeper pin hole, the
   piano in six degrees of freedom through 1.0 m doors) that
   the default planner does not yet solve; see problems/open/README.md.
@@ -35,6 +39,7 @@ collision checking see the same solid.
 import math
 import os
 import random
+import struct
 import sys
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "problems")
@@ -449,6 +454,99 @@ section, centred at (0.6, 0.015, 0.089).""",
     r.write(out, "ring.urdf")
 
 
+# ---------------------------------------------------------------------------
+# bore-cad
+
+
+def write_stl(path, triangles):
+    """Binary STL (zero normals: readers recompute them), f32 vertices."""
+    with open(path, "wb") as f:
+        f.write(b"rrt-planner tools/make_problems.py".ljust(80, b" "))
+        f.write(struct.pack("<I", len(triangles)))
+        for t in triangles:
+            f.write(struct.pack("<3f", 0.0, 0.0, 0.0))
+            for p in t:
+                f.write(struct.pack("<3f", *p))
+            f.write(b"\0\0")
+
+
+def rpy_matrix(r, p, y):
+    """URDF fixed-axis roll-pitch-yaw: Rz(y) Ry(p) Rx(r)."""
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return [
+        [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+        [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+        [-sp, cp * sr, cp * cr],
+    ]
+
+
+def polygon(points):
+    """A convex polygon fanned into triangles."""
+    return [(points[0], points[k], points[k + 1]) for k in range(1, len(points) - 1)]
+
+
+def bore(out, radius=0.015, gap=0.0005, depth=0.050, half=0.040, n=48):
+    """Round peg in a blind bore, both meshes in a tilted assembly's frame."""
+    rot = rpy_matrix(0.3, 0.5, -0.4)
+    shift = (0.5, -0.2, 0.8)
+
+    def place(p):
+        return tuple(sum(rot[i][k] * p[k] for k in range(3)) + shift[i] for i in range(3))
+
+    def angle(k):
+        return 2 * math.pi * k / n
+
+    rv = radius / math.cos(math.pi / n)
+
+    def ring(k, z, r=rv):
+        return (r * math.cos(angle(k)), r * math.sin(angle(k)), z)
+
+    def square(k, z):
+        c, s = math.cos(angle(k)), math.sin(angle(k))
+        f = half / max(abs(c), abs(s))
+        return (c * f, s * f, z)
+
+    block = []
+    for k in range(n):
+        k1 = (k + 1) % n
+        block += polygon([ring(k, 0.0), ring(k1, 0.0), ring(k1, depth), ring(k, depth)])
+        block += polygon([(0.0, 0.0, 0.0), ring(k1, 0.0), ring(k, 0.0)])
+        block += polygon([ring(k, depth), ring(k1, depth), square(k1, depth), square(k, depth)])
+    lo, h = -0.010, half
+    for x0, y0, x1, y1 in ((-h, -h, h, -h), (h, -h, h, h), (h, h, -h, h), (-h, h, -h, -h)):
+        block += polygon([(x0, y0, lo), (x1, y1, lo), (x1, y1, depth), (x0, y0, depth)])
+    block += polygon([(-h, -h, lo), (-h, h, lo), (h, h, lo), (h, -h, lo)])
+
+    # The peg, its foot 0.5 mm above the bore's floor, 70 mm long.
+    r, z0, z1 = radius - gap, 0.0005, 0.0705
+    peg = []
+    for k in range(n):
+        k1 = (k + 1) % n
+        peg += polygon([ring(k, z0, r), ring(k1, z0, r), ring(k1, z1, r), ring(k, z1, r)])
+        peg += polygon([(0.0, 0.0, z0), ring(k1, z0, r), ring(k, z0, r)])
+        peg += polygon([(0.0, 0.0, z1), ring(k, z1, r), ring(k1, z1, r)])
+
+    d = os.path.join(ROOT, out)
+    os.makedirs(d, exist_ok=True)
+    for name, tris, what in (
+        ("block", block, "Block %s x %s with a blind bore %s deep: a %d-gon whose flats touch a circle of radius %s"
+         % (num(2 * half), num(2 * half), num(depth), n, num(radius))),
+        ("peg", peg, "Round peg, a %d-gon with its vertices on a circle of radius %s (%s mm less than the bore's), %s long, its foot 0.5 mm above the bore's floor"
+         % (n, num(r), num(gap * 1e3), num(z1 - z0))),
+    ):
+        write_stl(os.path.join(d, name + ".stl"), [tuple(place(p) for p in t) for t in tris])
+        with open(os.path.join(d, name + ".urdf"), "w", newline="\n") as f:
+            f.write(
+                '<?xml version="1.0"?>\n<!--\n  %s, as the binary STL %s.stl\n'
+                "  in the frame of an assembly turned by rpy (0.3, 0.5, -0.4) and moved\n"
+                "  by (0.5, -0.2, 0.8): every URDF frame is the identity.\n  %s\n-->\n"
+                '<robot name="%s">\n  <link name="%s">\n'
+                '    <visual><geometry><mesh filename="%s.stl"/></geometry></visual>\n'
+                '    <collision><geometry><mesh filename="%s.stl"/></geometry></collision>\n'
+                "  </link>\n</robot>\n" % (what, name, LICENCE, name, name, name, name)
+            )
+
+
 if __name__ == "__main__":
     if len(sys.argv) > 1:
         ROOT = sys.argv[1]
@@ -459,6 +557,7 @@ if __name__ == "__main__":
     peg("blind-peg")
     building("building")
     ring("ur5-ring")
+    bore("bore-cad")
     # Harder variants the default planner does not yet solve within their
     # time limits (problems/open/README.md has the measurements).
     key("open/twist-key-barbed", D=0.060, B=0.125, L=0.300, barbs=2)
