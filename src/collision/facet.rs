@@ -1,18 +1,20 @@
-//! Closed-form brackets for one mesh triangle against a convex primitive,
-//! tried before GJK. A mesh hole that a part fits leaves hundreds of
-//! triangles (a bore's wall, its floor) all about as near as the nearest,
-//! and GJK on each cost thousands of instructions; most of them are settled
-//! by a plane.
+//! Closed-form brackets for one mesh triangle against a convex primitive
+//! or another triangle, tried before GJK. A mesh hole that a part fits
+//! leaves hundreds of triangles (a bore's wall, its floor) all about as
+//! near as the nearest, and GJK on each cost thousands of instructions;
+//! most of them are settled by a plane.
 //!
 //! Every answer is a separating-axis gap: along a unit axis `u` (from the
-//! triangle towards the shape) the shape's least extent less the
-//! triangle's greatest, both from support points, which proves the
-//! distance at least that whatever the rounding in `u`. An upper bound
-//! comes from a point of the shape and its nearest point on the triangle;
-//! when the two meet the gap is the answer. The axes tried: the triangle's
-//! normal (a face against a wall or a floor), and for round shapes the
-//! direction between the triangle and the shape's axis segment (an edge or
-//! a corner of the triangle against a side).
+//! triangle towards the shape) the shape's least extent (closed form per
+//! primitive, about its centre) less the triangle's greatest vertex, which
+//! proves the distance at least that, to a few ulps of the coordinates (far
+//! below any clearance floor). An upper bound comes from a point of the
+//! shape and its nearest point on the triangle; when the two meet the gap
+//! is the answer. The axes tried: the triangle's normal (a face against a
+//! wall or a floor), for round shapes the direction between the triangle
+//! and the shape's axis segment (an edge or a corner of the triangle
+//! against a side), for boxes the face the triangle lies most beyond, and
+//! for two triangles each one's normal.
 
 use parry3d_f64::math::{Mat3, Pose, Vector};
 use parry3d_f64::shape::Triangle;
