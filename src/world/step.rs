@@ -19,8 +19,11 @@
 //!
 //! Planes come from two places: the axes along which the boxes of a pair
 //! are apart (free: no GJK at all), and the separating axis GJK leaves for
-//! a convex pair. A mesh is not convex, so its pairs keep the isotropic
-//! bound (its GJK axis separates one triangle only).
+//! a convex pair. A mesh is not convex (one plane separates one triangle
+//! only), so a pair with a mesh is bounded triangle by triangle, each with
+//! its own planes (`collision::mesh_convex_step`,
+//! `collision::mesh_mesh_step`), within a budget past which it
+//! keeps the isotropic bound of its distance.
 
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::BoundingVolume;
