@@ -122,10 +122,10 @@ fn normal(t: &Triangle) -> Option<Vector> {
 /// checks skip GJK for such triangles.)
 #[inline]
 pub(super) fn plane_separates(t: &Triangle, p: &Placed) -> bool {
-    face_and_axis_gaps(t, p)
-        .into_iter()
-        .flatten()
-        .any(|(gap, _)| gap > 0.0)
+    // The triangle's own plane first: it is a few dot products, the
+    // shape's own axis (a segment-triangle search) only when that fails.
+    normal(t).is_some_and(|n| p.face_gap(t, n).0 > 0.0)
+        || own_axis(t, p).is_some_and(|u| p.gap_along(t, u) > 0.0)
 }
 
 /// The best bracket the closed forms give for the pair, stopping as soon
@@ -177,7 +177,15 @@ pub(super) fn bracket(t: &Triangle, p: &Placed, best: f64) -> Bracket {
 /// not part them).
 pub(super) fn face_and_axis_gaps(t: &Triangle, p: &Placed) -> [Option<(f64, Vector)>; 2] {
     let face = normal(t).map(|n| p.face_gap(t, n));
-    let own = match (&p.round, p.shape) {
+    [face, own_axis(t, p).map(|u| (p.gap_along(t, u), u))]
+}
+
+/// The shape's own candidate axis against the triangle (unit, from the
+/// triangle towards the shape): for a round shape the direction from the
+/// triangle to its axis segment, for a box its face the triangle lies
+/// most beyond.
+fn own_axis(t: &Triangle, p: &Placed) -> Option<Vector> {
+    match (&p.round, p.shape) {
         (Some(r), _) => segment_triangle(r.a, r.b, t)
             .and_then(|(on_seg, on_tri)| (on_seg - on_tri).try_normalize()),
         (None, Convex::Cuboid(s)) => {
@@ -188,8 +196,7 @@ pub(super) fn face_and_axis_gaps(t: &Triangle, p: &Placed) -> [Option<(f64, Vect
             Some(p.rot.col(k) * -beyond[k].signum())
         }
         _ => None,
-    };
-    [face, own.map(|u| (p.gap_along(t, u), u))]
+    }
 }
 
 /// The best bracket the two triangles' planes give (`b` in `a`'s frame),
