@@ -2,7 +2,8 @@
 //! per-pair GJK routines (with a few dozen shapes this beat parry's
 //! `Compound` and its dynamic dispatch by about 2×, measured for the
 //! SM-465); triangle meshes are walked through their own BVH down to
-//! per-triangle GJK. Every distance is a proven lower bound.
+//! single triangles (closed forms, GJK against a primitive). Every
+//! distance is a proven lower bound.
 
 mod boxed;
 mod convex;
@@ -12,6 +13,7 @@ mod mesh_step;
 mod near;
 mod part;
 mod round;
+mod tri_pair;
 mod trimesh;
 
 use std::sync::Arc;
@@ -108,7 +110,7 @@ pub fn intersects(
         (Shape::Convex(c), Shape::Mesh(m)) => {
             trimesh::mesh_convex_intersects(m, pb, c, pa, simplex)
         }
-        (Shape::Mesh(a), Shape::Mesh(b)) => trimesh::mesh_mesh_intersects(a, pa, b, pb, simplex),
+        (Shape::Mesh(a), Shape::Mesh(b)) => trimesh::mesh_mesh_intersects(a, pa, b, pb),
     }
 }
 

@@ -113,7 +113,7 @@ impl<'a> Placed<'a> {
 
 /// The triangle's unit normal, `None` for a degenerate triangle.
 #[inline]
-fn normal(t: &Triangle) -> Option<Vector> {
+pub(super) fn normal(t: &Triangle) -> Option<Vector> {
     (t.b - t.a).cross(t.c - t.a).try_normalize()
 }
 
@@ -205,9 +205,21 @@ fn own_axis(t: &Triangle, p: &Placed) -> Option<Vector> {
 /// of two meshes, a tessellated peg in a bore, meet this way; crossing
 /// edges are left to GJK.)
 pub(super) fn triangle_pair(a: &Triangle, b: &Triangle, best: f64) -> Bracket {
+    triangle_pair_with(a, normal(a), b, normal(b), best)
+}
+
+/// [`triangle_pair`] with the triangles' unit normals given (`None`:
+/// degenerate), as a mesh caches them.
+pub(super) fn triangle_pair_with(
+    a: &Triangle,
+    na: Option<Vector>,
+    b: &Triangle,
+    nb: Option<Vector>,
+    best: f64,
+) -> Bracket {
     let mut lower = f64::NEG_INFINITY;
-    for (p, q, towards_b) in [(a, b, 1.0), (b, a, -1.0)] {
-        let Some((gap, u, n)) = across(p, q) else {
+    for (p, np, q, towards_b) in [(a, na, b, 1.0), (b, nb, a, -1.0)] {
+        let Some((gap, u, n)) = np.map(|n| across_normal(p, n, q)) else {
             continue;
         };
         if gap >= best {
@@ -223,8 +235,51 @@ pub(super) fn triangle_pair(a: &Triangle, b: &Triangle, best: f64) -> Bracket {
                 return Bracket::Known(gap, u * towards_b);
             }
         }
+        // Not face to face: the pair is apart across the plane and, maybe,
+        // sideways within it.
+        let side = sideways(p, q, u);
+        if side > 0.0 {
+            lower = lower.max(gap.hypot(side));
+            if lower >= best {
+                return Bracket::AtLeast(lower);
+            }
+        }
     }
     Bracket::AtLeast(lower)
+}
+
+/// The best gap between the triangles along an axis square to unit `u`
+/// (one of the six across `u` and an edge), 0 when none parts them. Two
+/// gaps along square axes bound the distance by their hypotenuse: every
+/// pair of points is at least that far apart along each. A peg's end cap
+/// just below the rim of its bore is 0.66 mm under the face around the
+/// mouth and 0.5 mm inside it: 0.83 mm apart, where the plane alone proves
+/// 0.66 and every other closed form nothing.
+#[inline]
+fn sideways(p: &Triangle, q: &Triangle, u: Vector) -> f64 {
+    let mut best = 0.0f64;
+    for e in [
+        p.b - p.a,
+        p.c - p.b,
+        p.a - p.c,
+        q.b - q.a,
+        q.c - q.b,
+        q.a - q.c,
+    ] {
+        if let Some(v) = u.cross(e).try_normalize() {
+            let (lo_p, hi_p) = extent(p, v);
+            let (lo_q, hi_q) = extent(q, v);
+            best = best.max(lo_q - hi_p).max(lo_p - hi_q);
+        }
+    }
+    best
+}
+
+/// The triangle's least and greatest `v·x`.
+#[inline]
+fn extent(t: &Triangle, v: Vector) -> (f64, f64) {
+    let (a, b, c) = (v.dot(t.a), v.dot(t.b), v.dot(t.c));
+    (a.min(b).min(c), a.max(b).max(c))
 }
 
 /// The gaps across both triangles' planes (`b` in `a`'s frame), each with
@@ -242,16 +297,21 @@ pub(super) fn pair_planes(a: &Triangle, b: &Triangle) -> [Option<(f64, Vector)>;
 /// towards `q`, and `p`'s unit normal.
 #[inline]
 fn across(p: &Triangle, q: &Triangle) -> Option<(f64, Vector, Vector)> {
-    let n = normal(p)?;
+    normal(p).map(|n| across_normal(p, n, q))
+}
+
+/// [`across`] with `p`'s unit normal `n` given.
+#[inline]
+fn across_normal(p: &Triangle, n: Vector, q: &Triangle) -> (f64, Vector, Vector) {
     let hp = [n.dot(p.a), n.dot(p.b), n.dot(p.c)];
     let hq = [n.dot(q.a), n.dot(q.b), n.dot(q.c)];
     let (p_lo, p_hi) = (hp[0].min(hp[1]).min(hp[2]), hp[0].max(hp[1]).max(hp[2]));
     let (q_lo, q_hi) = (hq[0].min(hq[1]).min(hq[2]), hq[0].max(hq[1]).max(hq[2]));
-    Some(if q_lo - p_hi >= p_lo - q_hi {
+    if q_lo - p_hi >= p_lo - q_hi {
         (q_lo - p_hi, n, n)
     } else {
         (p_lo - q_hi, -n, n)
-    })
+    }
 }
 
 /// Whether `q`, a point of the triangle's plane, lies in the triangle
@@ -323,7 +383,7 @@ fn point_triangle(p: Vector, t: &Triangle) -> f64 {
 
 /// The triangle's point nearest `p`, by the Voronoi region of `p`: a
 /// vertex, an edge, or the face.
-fn closest_on_triangle(p: Vector, t: &Triangle) -> Vector {
+pub(super) fn closest_on_triangle(p: Vector, t: &Triangle) -> Vector {
     let (a, b, c) = (t.a, t.b, t.c);
     let (ab, ac) = (b - a, c - a);
     let (d1, d2) = (ab.dot(p - a), ac.dot(p - a));
@@ -384,7 +444,7 @@ fn segment_triangle(p: Vector, q: Vector, t: &Triangle) -> Option<(Vector, Vecto
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use crate::collision::WarmStart;
     use crate::collision::convex::support_maps_distance;
@@ -394,7 +454,8 @@ mod tests {
     use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder};
     use rand::{Rng, SeedableRng};
 
-    fn random_unit(rng: &mut impl Rng) -> Vector {
+    /// A random unit vector (test data of the triangle closed forms).
+    pub(in crate::collision) fn random_unit(rng: &mut impl Rng) -> Vector {
         loop {
             let v = Vector::new(
                 rng.random_range(-1.0..1.0),
@@ -541,6 +602,32 @@ mod tests {
             }
         }
         assert!(known > 4000, "{known} known");
+    }
+
+    // Parallel faces offset sideways (a peg's end cap just under the face
+    // around its bore's mouth): the plane and a sideways axis together.
+    #[test]
+    fn parallel_faces_offset_sideways_are_bounded_by_both_gaps() {
+        let cap = Triangle::new(
+            Vector::new(-0.01, -0.01, 0.0),
+            Vector::new(0.0195, -0.01, 0.0),
+            Vector::new(0.0195, 0.01, 0.0),
+        );
+        let face = Triangle::new(
+            Vector::new(0.02, -0.01, 0.00066),
+            Vector::new(0.05, -0.01, 0.00066),
+            Vector::new(0.02, 0.01, 0.00066),
+        );
+        let exact = query::distance(&Pose::IDENTITY, &cap, &Pose::IDENTITY, &face)
+            .expect("supported pair")
+            .distance;
+        let want = 0.00066f64.hypot(0.0005);
+        assert!((exact - want).abs() < 1e-12, "{exact}");
+        match triangle_pair(&cap, &face, f64::INFINITY) {
+            Bracket::AtLeast(d) | Bracket::Known(d, _) => {
+                assert!((d - want).abs() < 1e-12, "{d} for {want}")
+            }
+        }
     }
 
     // A cylinder standing in a square hole of four wall triangles and a

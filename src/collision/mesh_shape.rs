@@ -32,6 +32,9 @@ pub struct MeshShape {
     /// Principal axes of the surface, in the mesh's frame (see
     /// [`principal_axes`]).
     axes: nalgebra::UnitQuaternion<f64>,
+    /// Each triangle's unit normal (BVH frame), `None` when degenerate:
+    /// pair checks use them thousands of times per query.
+    normals: Vec<Option<Vector>>,
 }
 
 impl MeshShape {
@@ -70,6 +73,9 @@ impl MeshShape {
             .map(|v| (*v - centre).length())
             .fold(0.0, f64::max);
         let element_box = Aabb::from_points(m.vertices.iter().map(|p| Vector::new(p.x, p.y, p.z)));
+        let normals = (0..mesh.num_triangles() as u32)
+            .map(|i| super::facet::normal(&mesh.triangle(i)))
+            .collect();
         Ok(MeshShape {
             mesh,
             frame,
@@ -77,6 +83,7 @@ impl MeshShape {
             centre,
             radius,
             axes,
+            normals,
         })
     }
 
@@ -105,6 +112,12 @@ impl MeshShape {
     /// out of range).
     pub fn triangle(&self, i: u32) -> Triangle {
         self.mesh.triangle(i)
+    }
+
+    /// Triangle `i`'s unit normal in the BVH's frame (`None`: degenerate).
+    #[inline]
+    pub(super) fn normal(&self, i: u32) -> Option<Vector> {
+        self.normals[i as usize]
     }
 
     /// The vertices in the BVH's frame, metres.

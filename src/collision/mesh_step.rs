@@ -1,8 +1,9 @@
 //! Step bounds for pairs with a mesh, triangle by triangle: the part
 //! provably keeps its margin from a mesh while it keeps it from every
 //! triangle, and each triangle has its own separating planes (its face,
-//! the other triangle's face, the direction to a round shape's axis, GJK's
-//! axis). Lifting a peg out of a mesh hole then counts against no wall's
+//! the other triangle's face, the direction to a round shape's axis, the
+//! nearest direction that GJK or, for two triangles, the closed form of
+//! [`super::tri_pair`] finds). Lifting a peg out of a mesh hole then counts against no wall's
 //! gap: the walls' planes are parallel to the motion. (The whole-mesh
 //! clearance, spent in every direction, allows steps of the thinnest gap,
 //! a hundred per edge in a close-fitting bore.)
@@ -18,13 +19,14 @@ use super::convex::{support_maps_distance, with_one};
 use super::facet::{Placed, face_and_axis_gaps, pair_planes};
 use super::{Convex, MeshShape, WarmStart, aabb_distance};
 
-/// GJK calls one directional step bound may make before it gives up and
-/// leaves the pair to the isotropic bound of a distance query. Most
-/// triangles are settled by their planes for a few dozen instructions;
-/// where many are about equally near and no plane settles them (gear teeth
-/// against gear teeth) each needs GJK, and visiting every one whose box
-/// could limit the step costs more than a best-first distance query. A
-/// count, so it is the same at every scale.
+/// Closer looks (GJK calls; for two triangles, closed-form distances) one
+/// directional step bound may make before it gives up and leaves the pair
+/// to the isotropic bound of a distance query. Most triangles are settled
+/// by their planes for a few dozen instructions; where many are about
+/// equally near and no plane settles them (gear teeth against gear teeth)
+/// each needs a closer look, and visiting every one whose box could limit
+/// the step costs more than a best-first distance query. A count, so it is
+/// the same at every scale.
 pub const STEP_GJK_BUDGET: u32 = 64;
 
 /// Triangles (or triangle pairs) one directional step bound may examine
@@ -262,7 +264,8 @@ pub(crate) fn mesh_convex_step(
 /// [`mesh_convex_step`] for two meshes, the part's (pose `pp`) and the
 /// world's (pose `pw`): each part triangle near the world mesh, lowest
 /// bound first, searches the world mesh's BVH; each triangle pair takes the
-/// better of its two face planes, GJK's axis and the isotropic bound.
+/// better of its two face planes, the nearest direction (closed form) and
+/// the isotropic bound.
 /// `warm.tri` holds the limiting pair of the last query, tried first.
 /// `None` past a budget ([`STEP_GJK_BUDGET`], [`STEP_TRIANGLE_BUDGET`]).
 #[allow(clippy::too_many_arguments)]
@@ -272,7 +275,6 @@ pub(crate) fn mesh_mesh_step(
     world: &MeshShape,
     pw: &Pose,
     approach: &Approach,
-    simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
 ) -> Option<f64> {
     let (margin, cap) = (approach.margin, approach.cap);
@@ -282,7 +284,6 @@ pub(crate) fn mesh_mesh_step(
     let rate = |u: Vector| (approach.along)(pw.rotation * u);
     let boxes = BoxBounds::new(margin, approach.iso, rate);
     let world_box = world.bvh_aabb(&Pose::IDENTITY);
-    let simplex = RefCell::new(simplex);
     let budget = Budget::new(approach.gjk_budget);
     let triangles = |tp: &Triangle, j: u32, best: f64| -> Option<f64> {
         if !budget.take() {
@@ -291,10 +292,8 @@ pub(crate) fn mesh_mesh_step(
         let tw = world.triangle(j);
         let planes = pair_planes(tp, &tw).into_iter().flatten();
         pair_bound(planes, best, &boxes, &rate, &budget, |limit| {
-            let mut w = WarmStart::default();
-            let s = &mut **simplex.borrow_mut();
-            let d = support_maps_distance(&Pose::IDENTITY, tp, &tw, limit, s, &mut w);
-            (d, w.axis)
+            let (d, u) = super::tri_pair::distance(tp, &tw);
+            (d.min(limit), u)
         })
     };
     let placed = |i: u32| {

@@ -1,6 +1,7 @@
 //! Exact queries on triangle meshes: every answer comes from the actual
-//! triangles (per-triangle GJK), with the mesh's own BVH only deciding which
-//! triangles to look at. A mesh is a surface, not a solid: a shape wholly
+//! triangles (closed forms, then per-triangle GJK against a primitive; two
+//! triangles are settled in closed form, [`super::tri_pair`]), with the
+//! mesh's own BVH only deciding which triangles to look at. A mesh is a surface, not a solid: a shape wholly
 //! inside a closed mesh touches no triangle and so does not collide.
 
 use std::cell::{Cell, RefCell};
@@ -12,6 +13,7 @@ use parry3d_f64::shape::{SupportMap, Triangle};
 
 use super::convex::{Convex, support_maps_distance, support_maps_intersect, with_one};
 use super::facet::{self, Bracket, Placed};
+use super::tri_pair;
 use super::{MeshShape, WarmStart, aabb_distance};
 
 /// No triangle is "unknown" in a warm start.
@@ -81,7 +83,7 @@ pub fn mesh_convex_distance(
                         }
                         return Some((d, u));
                     }
-                    Bracket::AtLeast(l) if l >= best => return None,
+                    Bracket::AtLeast(l) if prune(l, best, &pruned) == f64::MAX => return None,
                     Bracket::AtLeast(l) => l,
                 };
                 let (simplex, w) = &mut *scratch.borrow_mut();
@@ -112,26 +114,21 @@ pub fn mesh_convex_distance(
 
 /// Does any triangle of `a` touch any triangle of `b`? Both BVHs are walked
 /// together; `b`'s boxes are carried into `a`'s frame conservatively.
-pub fn mesh_mesh_intersects(
-    a: &MeshShape,
-    pa: &Pose,
-    b: &MeshShape,
-    pb: &Pose,
-    simplex: &mut VoronoiSimplex,
-) -> bool {
+pub fn mesh_mesh_intersects(a: &MeshShape, pa: &Pose, b: &MeshShape, pb: &Pose) -> bool {
     let (pa, pb) = (&a.placed(pa), &b.placed(pb));
     let pos = pa.inv_mul(pb);
     a.bvh()
         .leaf_pairs(b.bvh(), |na, nb| {
             na.aabb().intersects(&nb.aabb().transform_by(&pos))
         })
-        .any(|(i, j)| support_maps_intersect(&pos, &a.triangle(i), &b.triangle(j), simplex))
+        .any(|(i, j)| !tri_pair::apart(&a.triangle(i), &placed(&pos, &b.triangle(j))))
 }
 
 /// Best-first mesh-mesh distance: each triangle of `a` near `b`'s box,
-/// nearest first, searches `b`'s BVH best-first (its box taken into `b`'s
-/// frame, so it stays tight). Seeded with the pair in `warm`. The poses
-/// are the BVHs' ([`MeshShape::placed`]).
+/// nearest first, searches `b`'s BVH best-first (the triangle carried into
+/// `b`'s frame once, so `b`'s triangles and their cached normals are used
+/// as stored). Seeded with the pair in `warm`. The poses are the BVHs'
+/// ([`MeshShape::placed`]).
 fn mesh_mesh_nested(
     a: &MeshShape,
     pa: &Pose,
@@ -153,41 +150,38 @@ fn mesh_mesh_nested(
     }
     let b_box = b.bvh_aabb(&pos);
     let inv = pos.inverse();
-    let axis = Cell::new(warm.axis);
+    // The best pair's axis, in `b`'s frame (from `a` towards `b`).
+    let axis = Cell::new(inv.rotation * warm.axis);
     let pruned = Cell::new(f64::INFINITY);
-    let simplex = RefCell::new(simplex);
     let found = a.bvh().find_best(
         best,
         |node, best| prune(aabb_distance(&node.aabb(), &b_box), best, &pruned),
         |i, best| {
-            let ta = a.triangle(i);
-            let in_b = Aabb::from_points([inv * ta.a, inv * ta.b, inv * ta.c]);
+            let ta = placed(&inv, &a.triangle(i));
+            let na = a.normal(i).map(|n| inv.rotation * n);
+            let in_b = Aabb::from_points([ta.a, ta.b, ta.c]);
             b.bvh()
                 .find_best(
                     best,
                     |node, best| prune(aabb_distance(&node.aabb(), &in_b), best, &pruned),
                     |j, best| {
                         let tb = b.triangle(j);
-                        if axis_gap(&pos, &ta, &tb, axis.get()) >= best {
+                        if gap_along(&ta, &tb, axis.get()) >= best {
                             return None;
                         }
-                        match facet::triangle_pair(&ta, &placed(&pos, &tb), best) {
-                            Bracket::Known(d, u) => {
-                                if d < best {
-                                    axis.set(u);
-                                }
-                                return Some((d, (i, u)));
+                        let pair =
+                            facet::triangle_pair_with(&ta, na, &tb, b.normal(j), enough(best));
+                        let (d, u) = match pair {
+                            Bracket::Known(d, u) => (d, u),
+                            Bracket::AtLeast(l) if prune(l, best, &pruned) == f64::MAX => {
+                                return None;
                             }
-                            Bracket::AtLeast(l) if l >= best => return None,
-                            Bracket::AtLeast(_) => {}
-                        }
-                        let mut w = WarmStart::default();
-                        let s = &mut **simplex.borrow_mut();
-                        let d = support_maps_distance(&pos, &ta, &tb, best, s, &mut w);
+                            Bracket::AtLeast(_) => tri_pair::distance(&ta, &tb),
+                        };
                         if d < best {
-                            axis.set(w.axis);
+                            axis.set(u);
                         }
-                        Some((d, (i, w.axis)))
+                        Some((d, (i, u)))
                     },
                 )
                 .map(|(j, (d, (i, axis)))| (d, (i, j, axis)))
@@ -198,13 +192,24 @@ fn mesh_mesh_nested(
     {
         best = d;
         *warm = WarmStart {
-            axis,
+            axis: pos.rotation * axis,
             last: d,
             tri: [i, j],
             ..*warm
         };
     }
     (best, pruned.get())
+}
+
+/// Along unit `n` (zero: none), `b`'s least extent less `a`'s greatest: the
+/// best pair's axis rules out most neighbouring triangles at once.
+#[inline]
+fn gap_along(a: &Triangle, b: &Triangle, n: Vector) -> f64 {
+    if n == Vector::ZERO {
+        return f64::NEG_INFINITY;
+    }
+    let top = n.dot(a.a).max(n.dot(a.b)).max(n.dot(a.c));
+    n.dot(b.a).min(n.dot(b.b)).min(n.dot(b.c)) - top
 }
 
 /// Triangle `t` carried by `pos` (into the other mesh's frame).
@@ -264,22 +269,17 @@ pub fn mesh_mesh_distance(
         if axis_gap(&pos, &ta, &tb, axis) >= bound.get() {
             continue;
         }
-        let mut w = WarmStart::default();
-        let d = match facet::triangle_pair(&ta, &placed(&pos, &tb), bound.get()) {
-            Bracket::Known(d, u) => {
-                w.axis = u;
-                d
-            }
-            Bracket::AtLeast(l) if l >= bound.get() => continue,
-            Bracket::AtLeast(_) => {
-                support_maps_distance(&pos, &ta, &tb, bound.get(), simplex, &mut w)
-            }
+        let tb = placed(&pos, &tb);
+        let (d, u) = match facet::triangle_pair(&ta, &tb, enough(bound.get())) {
+            Bracket::Known(d, u) => (d, u),
+            Bracket::AtLeast(l) if prune(l, bound.get(), &pruned) == f64::MAX => continue,
+            Bracket::AtLeast(_) => tri_pair::distance(&ta, &tb),
         };
         if d < bound.get() {
             bound.set(d);
-            axis = w.axis;
+            axis = u;
             *warm = WarmStart {
-                axis: w.axis,
+                axis: u,
                 last: d,
                 tri: [i, j],
                 ..*warm
@@ -292,18 +292,20 @@ pub fn mesh_mesh_distance(
     (bound.get(), pruned.get())
 }
 
-/// A mesh distance in two parts: the least bound of the triangles GJK saw
-/// (capped) and the least box distance of the nodes skipped in the slack
-/// band (infinite if none). The distance is at least the smaller of the two.
+/// A mesh distance in two parts: the least bound of the triangles looked at
+/// (capped) and the least bound of the nodes and triangle pairs skipped in
+/// the slack band (infinite if none). The distance is at least the smaller of the two.
 /// Callers that go on to other shapes cap them with the first part only, so
 /// the slack never compounds from one shape to the next.
 pub type Split = (f64, f64);
 
 /// Nodes whose box is nearly as far as the best triangle so far are not
-/// opened: near-parallel faces (a cylinder's end cap against a wall) put
-/// hundreds of triangles within rounding of the same distance. Their box
-/// distance is remembered, so the answer stays a proven lower bound, at
-/// most this fraction below the nearest triangle's.
+/// opened, and triangle pairs whose closed-form bound is are not looked at
+/// closer: near-parallel faces (a cylinder's end cap against a wall, a
+/// tessellated peg in a tessellated bore) put hundreds of triangles within
+/// rounding of the same distance. Their bound is remembered, so the answer
+/// stays a proven lower bound, at most this fraction below the nearest
+/// triangle's.
 pub const MESH_PRUNE_SLACK: f64 = 0.01;
 
 /// The cost of opening a node with box distance `lb` against the best
@@ -319,6 +321,13 @@ fn prune(lb: f64, best: f64, pruned: &Cell<f64>) -> f64 {
     } else {
         lb
     }
+}
+
+/// The bound at which a triangle pair needs no closer look: within the
+/// slack of `best` (see [`prune`]).
+#[inline]
+fn enough(best: f64) -> f64 {
+    best * (1.0 - MESH_PRUNE_SLACK)
 }
 
 /// The seed triangle's bound prunes the whole search, so its cached axis is

@@ -181,7 +181,7 @@ impl World {
                     let (pa, pb) = (&poses[i], &w.pose);
                     let t = match (a, b) {
                         (Shape::Mesh(p), Shape::Mesh(m)) => {
-                            mesh_mesh_step(p, pa, m, pb, &approach, simplex, cache)
+                            mesh_mesh_step(p, pa, m, pb, &approach, cache)
                         }
                         (Shape::Mesh(m), Shape::Convex(c)) => {
                             mesh_convex_step(m, pa, c, pb, true, &approach, simplex, cache)
