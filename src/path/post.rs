@@ -138,6 +138,7 @@ pub fn post_process<R: Rng>(
             }
             step("goal", checker, &path, t0, q0);
         }
+        let after_goal = path.clone();
         let (t0, q0) = (Instant::now(), queries(checker));
         // Redundant waypoints go first: raw paths have dozens, bisection
         // drops most in a few certifications, and untwisting and the
@@ -149,7 +150,11 @@ pub fn post_process<R: Rng>(
         step("shortcut", checker, &path, t0, q0);
         // The shortened path may leave earlier, or untwist further, now.
         let (t0, q0) = (Instant::now(), queries(checker));
+        // Unless shortcutting changed nothing: the same path would meet the
+        // same candidates again (all but the random samples, which the
+        // first pass drew from the same late points).
         if opts.better_goal
+            && path != after_goal
             && let Some(p) = improve_goal(checker, goal, &path, GOAL_SAMPLES, rng, deadline)
         {
             path = p;
