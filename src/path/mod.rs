@@ -216,7 +216,7 @@ pub fn min_clearance_along(checker: &mut Checker<'_>, path: &[State], spacing: f
             // Only near the smallest so far (elsewhere the displacement
             // rule skips as far), and on an edge where it has not yet
             // failed to skip further.
-            if skip == 0 && paying && best.is_finite() && best > 0.0 && k < end {
+            if (skip == 0 || capped) && paying && best.is_finite() && best > 0.0 && k < end {
                 if !moving {
                     checker.set_motion(&w[0], &w[1]);
                     moving = true;
