@@ -66,6 +66,7 @@ const PROBE_CHECKS: usize = 8;
 /// [`PROBE_CHECKS`] evenly spaced states, from the far end back.
 fn plausible(problem: &Problem, checker: &mut Checker<'_>, a: &State, b: &State) -> bool {
     (0..PROBE_CHECKS).all(|k| {
+        let k = if k == 0 { PROBE_CHECKS - 1 } else { k - 1 };
         let t = 1.0 - k as f64 / PROBE_CHECKS as f64;
         checker.is_valid(&problem.space.interpolate(a, b, t))
     })
