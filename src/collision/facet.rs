@@ -204,6 +204,7 @@ fn own_axis(t: &Triangle, p: &Placed) -> Option<Vector> {
 /// nearest vertex; exact when that vertex projects inside. (Parallel faces
 /// of two meshes, a tessellated peg in a bore, meet this way; crossing
 /// edges are left to GJK.)
+#[cfg(test)]
 pub(super) fn triangle_pair(a: &Triangle, b: &Triangle, best: f64) -> Bracket {
     triangle_pair_with(a, normal(a), b, normal(b), best)
 }
@@ -219,7 +220,7 @@ pub(super) fn triangle_pair_with(
 ) -> Bracket {
     let mut lower = f64::NEG_INFINITY;
     for (p, np, q, towards_b) in [(a, na, b, 1.0), (b, nb, a, -1.0)] {
-        let Some((gap, u, n)) = np.map(|n| across_normal(p, n, q)) else {
+        let Some((gap, u, n)) = np.map(|n| across(p, n, q)) else {
             continue;
         };
         if gap >= best {
@@ -282,27 +283,26 @@ fn extent(t: &Triangle, v: Vector) -> (f64, f64) {
     (a.min(b).min(c), a.max(b).max(c))
 }
 
-/// The gaps across both triangles' planes (`b` in `a`'s frame), each with
-/// its unit axis pointing from `a` to `b` (negative gaps: that plane does
-/// not part them).
-pub(super) fn pair_planes(a: &Triangle, b: &Triangle) -> [Option<(f64, Vector)>; 2] {
+/// The gaps across both triangles' planes (`b` in `a`'s frame; their unit
+/// normals given, `None` when degenerate), each with its unit axis
+/// pointing from `a` to `b` (negative gaps: that plane does not part them).
+pub(super) fn pair_planes(
+    a: &Triangle,
+    na: Option<Vector>,
+    b: &Triangle,
+    nb: Option<Vector>,
+) -> [Option<(f64, Vector)>; 2] {
     [
-        across(a, b).map(|(gap, u, _)| (gap, u)),
-        across(b, a).map(|(gap, u, _)| (gap, -u)),
+        na.map(|n| across(a, n, b)).map(|(gap, u, _)| (gap, u)),
+        nb.map(|n| across(b, n, a)).map(|(gap, u, _)| (gap, -u)),
     ]
 }
 
 /// The gap from triangle `p`'s plane to triangle `q` (proven: `q`'s
 /// nearest vertex less `p`'s farthest along the normal), the normal turned
-/// towards `q`, and `p`'s unit normal.
+/// towards `q`, and `p`'s unit normal `n` (given).
 #[inline]
-fn across(p: &Triangle, q: &Triangle) -> Option<(f64, Vector, Vector)> {
-    normal(p).map(|n| across_normal(p, n, q))
-}
-
-/// [`across`] with `p`'s unit normal `n` given.
-#[inline]
-fn across_normal(p: &Triangle, n: Vector, q: &Triangle) -> (f64, Vector, Vector) {
+fn across(p: &Triangle, n: Vector, q: &Triangle) -> (f64, Vector, Vector) {
     let hp = [n.dot(p.a), n.dot(p.b), n.dot(p.c)];
     let hq = [n.dot(q.a), n.dot(q.b), n.dot(q.c)];
     let (p_lo, p_hi) = (hp[0].min(hp[1]).min(hp[2]), hp[0].max(hp[1]).max(hp[2]));

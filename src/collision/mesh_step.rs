@@ -285,24 +285,28 @@ pub(crate) fn mesh_mesh_step(
     let boxes = BoxBounds::new(margin, approach.iso, rate);
     let world_box = world.bvh_aabb(&Pose::IDENTITY);
     let budget = Budget::new(approach.gjk_budget);
-    let triangles = |tp: &Triangle, j: u32, best: f64| -> Option<f64> {
+    let triangles = |(tp, np): &(Triangle, Option<Vector>), j: u32, best: f64| -> Option<f64> {
         if !budget.take() {
             return None;
         }
         let tw = world.triangle(j);
-        let planes = pair_planes(tp, &tw).into_iter().flatten();
+        let planes = pair_planes(tp, *np, &tw, world.normal(j))
+            .into_iter()
+            .flatten();
         pair_bound(planes, best, &boxes, &rate, &budget, |limit| {
             let (d, u) = super::tri_pair::distance(tp, &tw);
             (d.min(limit), u)
         })
     };
+    // A part triangle in the world mesh's frame, with its unit normal.
     let placed = |i: u32| {
         let t = part.triangle(i);
-        Triangle::new(pos * t.a, pos * t.b, pos * t.c)
+        let n = part.normal(i).map(|n| pos.rotation * n);
+        (Triangle::new(pos * t.a, pos * t.b, pos * t.c), n)
     };
     let part_bound = |i: u32, best: f64| -> Option<(f64, u32)> {
         let tp = placed(i);
-        let tp_box = Aabb::from_points([tp.a, tp.b, tp.c]);
+        let tp_box = Aabb::from_points([tp.0.a, tp.0.b, tp.0.c]);
         world
             .bvh()
             .find_best(
@@ -323,10 +327,11 @@ pub(crate) fn mesh_mesh_step(
             return Some(0.0);
         }
     }
+    let carry = super::trimesh::BoxCarrier::new(&pos);
     let found = part.bvh().find_best(
         best,
         |node, best| {
-            let b = node.aabb().transform_by(&pos);
+            let b = carry.carry(&node.aabb());
             budget.prune(boxes.between(&b, &world_box), best)
         },
         part_bound,

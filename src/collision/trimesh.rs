@@ -7,7 +7,7 @@
 use std::cell::{Cell, RefCell};
 
 use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
-use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::math::{Mat3, Pose, Vector};
 use parry3d_f64::query::gjk::VoronoiSimplex;
 use parry3d_f64::shape::{SupportMap, Triangle};
 
@@ -117,9 +117,10 @@ pub fn mesh_convex_distance(
 pub fn mesh_mesh_intersects(a: &MeshShape, pa: &Pose, b: &MeshShape, pb: &Pose) -> bool {
     let (pa, pb) = (&a.placed(pa), &b.placed(pb));
     let pos = pa.inv_mul(pb);
+    let carry = BoxCarrier::new(&pos);
     a.bvh()
         .leaf_pairs(b.bvh(), |na, nb| {
-            na.aabb().intersects(&nb.aabb().transform_by(&pos))
+            na.aabb().intersects(&carry.carry(&nb.aabb()))
         })
         .any(|(i, j)| !tri_pair::apart(&a.triangle(i), &placed(&pos, &b.triangle(j))))
 }
@@ -212,6 +213,31 @@ fn gap_along(a: &Triangle, b: &Triangle, n: Vector) -> f64 {
     n.dot(b.a).min(n.dot(b.b)).min(n.dot(b.c)) - top
 }
 
+/// Boxes carried by one pose into another frame (the box of the carried
+/// box, as [`Aabb::transform_by`]), with the pose's rotation and its
+/// absolute value as matrices once per query rather than per node pair.
+pub(super) struct BoxCarrier {
+    pos: Pose,
+    abs: Mat3,
+}
+
+impl BoxCarrier {
+    pub(super) fn new(pos: &Pose) -> Self {
+        let rot = Mat3::from_quat(pos.rotation);
+        BoxCarrier {
+            pos: *pos,
+            abs: Mat3::from_cols(rot.x_axis.abs(), rot.y_axis.abs(), rot.z_axis.abs()),
+        }
+    }
+
+    #[inline]
+    pub(super) fn carry(&self, b: &Aabb) -> Aabb {
+        let centre = self.pos * b.center();
+        let half = self.abs * b.half_extents();
+        Aabb::new(centre - half, centre + half)
+    }
+}
+
 /// Triangle `t` carried by `pos` (into the other mesh's frame).
 #[inline]
 fn placed(pos: &Pose, t: &Triangle) -> Triangle {
@@ -256,8 +282,9 @@ pub fn mesh_mesh_distance(
     let bound = Cell::new(best);
     let pruned = Cell::new(f64::INFINITY);
     let mut axis = warm.axis;
+    let carry = BoxCarrier::new(&pos);
     let pairs = a.bvh().leaf_pairs(b.bvh(), |na, nb| {
-        let lb = aabb_distance(&na.aabb(), &nb.aabb().transform_by(&pos));
+        let lb = aabb_distance(&na.aabb(), &carry.carry(&nb.aabb()));
         prune(lb, bound.get(), &pruned) < f64::MAX
     });
     for (n, (i, j)) in pairs.enumerate() {
@@ -270,7 +297,9 @@ pub fn mesh_mesh_distance(
             continue;
         }
         let tb = placed(&pos, &tb);
-        let (d, u) = match facet::triangle_pair(&ta, &tb, enough(bound.get())) {
+        let nb = b.normal(j).map(|n| pos.rotation * n);
+        let pair = facet::triangle_pair_with(&ta, a.normal(i), &tb, nb, enough(bound.get()));
+        let (d, u) = match pair {
             Bracket::Known(d, u) => (d, u),
             Bracket::AtLeast(l) if prune(l, bound.get(), &pruned) == f64::MAX => continue,
             Bracket::AtLeast(_) => tri_pair::distance(&ta, &tb),
