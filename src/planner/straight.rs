@@ -63,7 +63,9 @@ pub(crate) fn straight_out(
 const PROBE_CHECKS: usize = 8;
 
 /// Whether the edge from `a` (valid) to `b` is collision-free at
-/// [`PROBE_CHECKS`] evenly spaced states, from the far end back.
+/// [`PROBE_CHECKS`] evenly spaced states: the one nearest `a` first (a
+/// way blocked at once, as most are from a close hole, costs one check),
+/// then from the far end back.
 fn plausible(problem: &Problem, checker: &mut Checker<'_>, a: &State, b: &State) -> bool {
     (0..PROBE_CHECKS).all(|k| {
         let k = if k == 0 { PROBE_CHECKS - 1 } else { k - 1 };
