@@ -206,6 +206,43 @@ mod tests {
         );
     }
 
+    // Zero-area triangles (a repeated vertex, three points on a line), as
+    // CAD exports leave among their slivers: never above the distance of
+    // sampled point pairs (an upper bound of the truth), and apart only
+    // when that is positive.
+    #[test]
+    fn degenerate_triangles_stay_below_the_distance() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(9);
+        let sample = |t: &Triangle, n: usize| {
+            let mut out = Vec::new();
+            for i in 0..=n {
+                for j in 0..=n - i {
+                    let (u, v) = (i as f64 / n as f64, j as f64 / n as f64);
+                    out.push(t.a + (t.b - t.a) * u + (t.c - t.a) * v);
+                }
+            }
+            out
+        };
+        for i in 0..2_000 {
+            let (a, b) = random_pair(&mut rng, i);
+            let a = match i % 3 {
+                0 => Triangle::new(a.a, a.b, a.b),
+                1 => Triangle::new(a.a, a.b, a.a + (a.b - a.a) * rng.random_range(-1.0..2.0)),
+                _ => Triangle::new(a.a, a.a, a.a),
+            };
+            let (d, _) = distance(&a, &b);
+            let (pa, pb) = (sample(&a, 12), sample(&b, 12));
+            let upper = pa
+                .iter()
+                .flat_map(|p| pb.iter().map(move |q| (*q - *p).length()))
+                .fold(f64::INFINITY, f64::min);
+            assert!(d <= upper + 1e-12, "{d} above sampled {upper} (case {i})");
+            if apart(&a, &b) {
+                assert!(upper > 0.0, "apart but sampled touching (case {i})");
+            }
+        }
+    }
+
     // Crossing triangles: one pierces the other's middle, no vertex or edge
     // near the other's edges.
     #[test]
