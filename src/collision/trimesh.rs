@@ -83,7 +83,7 @@ pub fn mesh_convex_distance(
                         }
                         return Some((d, u));
                     }
-                    Bracket::AtLeast(l) if prune(l, best, &pruned) == f64::MAX => return None,
+                    Bracket::AtLeast(l) if l >= best => return None,
                     Bracket::AtLeast(l) => l,
                 };
                 let (simplex, w) = &mut *scratch.borrow_mut();
@@ -170,11 +170,10 @@ fn mesh_mesh_nested(
                         if gap_along(&ta, &tb, axis.get()) >= best {
                             return None;
                         }
-                        let pair =
-                            facet::triangle_pair_with(&ta, na, &tb, b.normal(j), enough(best));
+                        let pair = facet::triangle_pair_with(&ta, na, &tb, b.normal(j), best);
                         let (d, u) = match pair {
                             Bracket::Known(d, u) => (d, u),
-                            Bracket::AtLeast(l) if prune(l, best, &pruned) == f64::MAX => {
+                            Bracket::AtLeast(l) if l >= best => {
                                 return None;
                             }
                             Bracket::AtLeast(_) => tri_pair::distance(&ta, &tb),
@@ -298,10 +297,10 @@ pub fn mesh_mesh_distance(
         }
         let tb = placed(&pos, &tb);
         let nb = b.normal(j).map(|n| pos.rotation * n);
-        let pair = facet::triangle_pair_with(&ta, a.normal(i), &tb, nb, enough(bound.get()));
+        let pair = facet::triangle_pair_with(&ta, a.normal(i), &tb, nb, bound.get());
         let (d, u) = match pair {
             Bracket::Known(d, u) => (d, u),
-            Bracket::AtLeast(l) if prune(l, bound.get(), &pruned) == f64::MAX => continue,
+            Bracket::AtLeast(l) if l >= bound.get() => continue,
             Bracket::AtLeast(_) => tri_pair::distance(&ta, &tb),
         };
         if d < bound.get() {
@@ -322,19 +321,20 @@ pub fn mesh_mesh_distance(
 }
 
 /// A mesh distance in two parts: the least bound of the triangles looked at
-/// (capped) and the least bound of the nodes and triangle pairs skipped in
-/// the slack band (infinite if none). The distance is at least the smaller of the two.
+/// (capped) and the least box distance of the nodes skipped in the slack
+/// band (infinite if none). The distance is at least the smaller of the two.
 /// Callers that go on to other shapes cap them with the first part only, so
 /// the slack never compounds from one shape to the next.
 pub type Split = (f64, f64);
 
 /// Nodes whose box is nearly as far as the best triangle so far are not
-/// opened, and triangle pairs whose closed-form bound is are not looked at
-/// closer: near-parallel faces (a cylinder's end cap against a wall, a
-/// tessellated peg in a tessellated bore) put hundreds of triangles within
-/// rounding of the same distance. Their bound is remembered, so the answer
-/// stays a proven lower bound, at most this fraction below the nearest
-/// triangle's.
+/// opened: near-parallel faces (a cylinder's end cap against a wall) put
+/// hundreds of triangles within rounding of the same distance. Their box
+/// distance is remembered, so the answer stays a proven lower bound, at
+/// most this fraction below the nearest triangle's. (Triangle pairs are
+/// not skipped this way: a skipped pair may be the nearest, and the warm
+/// start would then never learn it; on the mesh SM-465 that made distance
+/// queries five times slower.)
 pub const MESH_PRUNE_SLACK: f64 = 0.01;
 
 /// The cost of opening a node with box distance `lb` against the best
@@ -350,13 +350,6 @@ fn prune(lb: f64, best: f64, pruned: &Cell<f64>) -> f64 {
     } else {
         lb
     }
-}
-
-/// The bound at which a triangle pair needs no closer look: within the
-/// slack of `best` (see [`prune`]).
-#[inline]
-fn enough(best: f64) -> f64 {
-    best * (1.0 - MESH_PRUNE_SLACK)
 }
 
 /// The seed triangle's bound prunes the whole search, so its cached axis is
