@@ -83,7 +83,7 @@ fn parts(a: &Triangle, b: &Triangle, n: Vector) -> bool {
 
 /// Along unit `u`: `b`'s least extent less `a`'s greatest.
 #[inline]
-fn gap_along(a: &Triangle, b: &Triangle, u: Vector) -> f64 {
+pub(super) fn gap_along(a: &Triangle, b: &Triangle, u: Vector) -> f64 {
     let top = u.dot(a.a).max(u.dot(a.b)).max(u.dot(a.c));
     let bottom = u.dot(b.a).min(u.dot(b.b)).min(u.dot(b.c));
     bottom - top

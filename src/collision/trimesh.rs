@@ -1,8 +1,9 @@
 //! Exact queries on triangle meshes: every answer comes from the actual
 //! triangles (closed forms, then per-triangle GJK against a primitive; two
 //! triangles are settled in closed form, [`super::tri_pair`]), with the
-//! mesh's own BVH only deciding which triangles to look at. A mesh is a surface, not a solid: a shape wholly
-//! inside a closed mesh touches no triangle and so does not collide.
+//! mesh's own BVH only deciding which triangles to look at. A mesh is a
+//! surface, not a solid: a shape wholly inside a closed mesh touches no
+//! triangle and so does not collide.
 
 use std::cell::{Cell, RefCell};
 
@@ -208,8 +209,7 @@ fn gap_along(a: &Triangle, b: &Triangle, n: Vector) -> f64 {
     if n == Vector::ZERO {
         return f64::NEG_INFINITY;
     }
-    let top = n.dot(a.a).max(n.dot(a.b)).max(n.dot(a.c));
-    n.dot(b.a).min(n.dot(b.b)).min(n.dot(b.c)) - top
+    tri_pair::gap_along(a, b, n)
 }
 
 /// Boxes carried by one pose into another frame (the box of the carried
