@@ -586,7 +586,15 @@ impl<'m> Setup<'m> {
             // when the proof fails). It gets its own checker, and hands back
             // its query counts.
             let clearance = |mut c: Checker<'_>| {
-                let m = path::min_clearance_along(&mut c, &simplified, self.path_resolution);
+                // The path starts at the start, whose clearance is known.
+                let start =
+                    Some(self.start_clearance).filter(|_| simplified[0] == self.problem.start);
+                let m = path::min_clearance_along_from(
+                    &mut c,
+                    &simplified,
+                    self.path_resolution,
+                    start,
+                );
                 (m, c.counts)
             };
             let clearer = || checker.with_other_validator(self.certifier.clone());

@@ -185,6 +185,18 @@ pub fn min_clearance_spaced(checker: &mut Checker<'_>, states: &[State], spacing
 /// the displacement rule of [`min_clearance_spaced`] skips nothing). The
 /// answer is a lower bound on every one of those states' clearance.
 pub fn min_clearance_along(checker: &mut Checker<'_>, path: &[State], spacing: f64) -> f64 {
+    min_clearance_along_from(checker, path, spacing, None)
+}
+
+/// [`min_clearance_along`] with the first state's clearance known (the
+/// start's, which setting a problem up measures): one query fewer, and
+/// near contact it is the dearest of them.
+pub fn min_clearance_along_from(
+    checker: &mut Checker<'_>,
+    path: &[State],
+    spacing: f64,
+    first: Option<f64>,
+) -> f64 {
     let space = checker.space();
     // The smallest clearance queried, and the least floor a skip proved.
     let (mut best, mut proved) = (f64::INFINITY, f64::INFINITY);
@@ -192,7 +204,7 @@ pub fn min_clearance_along(checker: &mut Checker<'_>, path: &[State], spacing: f
         return best;
     };
     if last == 0 {
-        return checker.clearance(&path[0], f64::INFINITY);
+        return first.unwrap_or_else(|| checker.clearance(&path[0], f64::INFINITY));
     }
     for (e, w) in path.windows(2).enumerate() {
         let n = (space.distance(&w[0], &w[1]) / spacing).ceil().max(1.0) as usize;
@@ -204,7 +216,10 @@ pub fn min_clearance_along(checker: &mut Checker<'_>, path: &[State], spacing: f
             let t = k as f64 / n as f64;
             let s = space.interpolate(&w[0], &w[1], t);
             let cap = best + MAX_SKIP as f64 * spacing;
-            let (d, capped) = checker.clearance_capped(&s, cap);
+            let (d, capped) = match first {
+                Some(d) if e == 0 && k == 0 => (d, false),
+                _ => checker.clearance_capped(&s, cap),
+            };
             if !capped {
                 best = best.min(d);
             }
