@@ -14,7 +14,9 @@
 //! wall or a floor), for round shapes the direction between the triangle
 //! and the shape's axis segment (an edge or a corner of the triangle
 //! against a side), for boxes the face the triangle lies most beyond, and
-//! for two triangles each one's normal.
+//! for two triangles each one's normal and, for faces apart across it,
+//! a sideways axis square to it. (What these leave of two triangles goes
+//! to the closed form of [`super::tri_pair`], of a primitive to GJK.)
 
 use parry3d_f64::math::{Mat3, Pose, Vector};
 use parry3d_f64::shape::Triangle;
@@ -203,7 +205,7 @@ fn own_axis(t: &Triangle, p: &Placed) -> Option<Vector> {
 /// the axis pointing from `a` to `b`: across either plane, the other's
 /// nearest vertex; exact when that vertex projects inside. (Parallel faces
 /// of two meshes, a tessellated peg in a bore, meet this way; crossing
-/// edges are left to GJK.)
+/// edges are left to [`super::tri_pair`].)
 #[cfg(test)]
 pub(super) fn triangle_pair(a: &Triangle, b: &Triangle, best: f64) -> Bracket {
     triangle_pair_with(a, normal(a), b, normal(b), best)

@@ -49,7 +49,7 @@ pub(crate) struct Approach<'a> {
     pub margin: f64,
     /// The largest fraction of the edge asked for.
     pub cap: f64,
-    /// GJK calls allowed ([`STEP_GJK_BUDGET`] by default).
+    /// Closer looks allowed ([`STEP_GJK_BUDGET`] by default).
     pub gjk_budget: u32,
 }
 
@@ -97,7 +97,8 @@ impl BoxBounds {
     }
 }
 
-/// The triangles and GJK calls of one step bound, against their budgets.
+/// The triangles and closer looks of one step bound, against their
+/// budgets.
 struct Budget {
     triangles: Cell<u32>,
     gjk: Cell<u32>,
@@ -119,7 +120,7 @@ impl Budget {
         !self.spent()
     }
 
-    /// Counts one more GJK call; false once a budget is spent.
+    /// Counts one more closer look; false once a budget is spent.
     fn take_gjk(&self) -> bool {
         self.gjk.set(self.gjk.get() + 1);
         !self.spent()
@@ -143,8 +144,9 @@ impl Budget {
 /// One triangle pair's bound below `best`, or `None`: the better of its
 /// `planes` (gap, unit axis from the part's side to the world's, mapped to
 /// the part's approach rate by `rate`), then, when those leave it below
-/// `best`, of GJK (`gjk(limit)`: a capped distance and its axis, same
-/// orientation) isotropically and along its axis, if the budget allows.
+/// `best`, of a closer look (`gjk(limit)`: GJK, or for two triangles the
+/// closed form; a capped distance and its axis, same orientation)
+/// isotropically and along its axis, if the budget allows.
 fn pair_bound(
     planes: impl IntoIterator<Item = (f64, Vector)>,
     best: f64,
@@ -179,7 +181,7 @@ fn pair_bound(
         return None;
     }
     bound = bound.max((d.max(lower) - margin) / boxes.iso);
-    // GJK's answer is the gap along its axis.
+    // The closer look's answer is the gap along its axis.
     if let Some(u) = axis.try_normalize() {
         bound = bound.max(directional(d, u));
     }
