@@ -1,7 +1,7 @@
 //! Two triangles' distance in closed form, in place of GJK. Two meshes
 //! meeting along a bore's wall, or a shaft's gears against a case's ribs,
 //! leave hundreds of triangle pairs about as near as the nearest; the
-//! planes of [`super::facet::triangle_pair`] settle the facing ones, and
+//! planes of [`super::facet::triangle_pair_with`] settle the facing ones, and
 //! before this every crossing pair cost a GJK run (the tilted bore's
 //! booleans were a third of its run time in parry's GJK).
 //!
