@@ -14,6 +14,13 @@ use rand::Rng;
 
 use crate::geometry::{MAX_COORDINATE, within_limit};
 
+/// Absolute rounding allowance (radians) of [`StateSpace::angle_lower_bound`]
+/// for the angle it bounds.
+const ANGLE_ROUNDING: f64 = 1e-14;
+/// Allowance for the rounding of a dot product of unit quaternions (each
+/// normalised within a few ulps) as the cosine of their half angle.
+const COS_ROUNDING: f64 = 1e-15;
+
 /// A pose of the part: centre position (world) and rotation. `angles` holds
 /// roll, pitch, yaw in Euler mode (see [`Rotations::Euler`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -277,22 +284,32 @@ impl StateSpace {
         }
     }
 
-    /// At most [`Self::angle_between`], without trigonometry. With full
-    /// rotations the angle θ of `a⁻¹·b` is 2·atan2(|v|, |w|) for its
-    /// quaternion (w, v), and atan2(y, x) ≥ y / |(x, y)| = sin of itself
-    /// (φ ≥ sin φ), with |(w, v)| = 1; the factor 1 − 1e-12 absorbs the
-    /// rounding of the norm and of atan2 (within an ulp or two).
+    /// At most [`Self::angle_between`], without trigonometry and without
+    /// composing the rotations. With full rotations the angle θ is 2φ,
+    /// φ ∈ [0, π/2] with cos φ = |p·q| for the unit quaternions p and q,
+    /// and by the Cusa-Huygens inequality (sin φ / φ ≤ (2 + cos φ) / 3
+    /// there) φ ≥ 3·sin φ / (2 + cos φ): below φ by at most 4.5 % (at
+    /// π/2) and by φ⁴/180 of it for small φ, so it settles almost every
+    /// comparison that would otherwise need the atan2 (the plain φ ≥ sin φ
+    /// is 36 % low at π/2). Rounding: the dot product of two quaternions
+    /// normalised to within a few ulps is cos φ within [`COS_ROUNDING`],
+    /// so sin² is taken four times that low (near φ = 0 this loses 1.3e-7
+    /// rad of bound, harmless: it only decides which candidates get the
+    /// exact angle); then the factor 1 − 1e-12 and [`ANGLE_ROUNDING`]
+    /// cover the rounding of atan2 and of the angle's own quaternion
+    /// product, an absolute error of a few ulps of 1 however small the
+    /// angle.
     #[inline]
     pub fn angle_lower_bound(&self, a: &State, b: &State) -> f64 {
         match &self.rotations {
             Rotations::Full => {
-                let q = a.rotation.quaternion().conjugate() * b.rotation.quaternion();
-                let n = q.coords.norm();
-                if n > 0.0 {
-                    2.0 * q.imag().norm() / n * (1.0 - 1e-12)
-                } else {
-                    0.0
+                let cos = a.rotation.coords.dot(&b.rotation.coords).abs();
+                let sin2 = 1.0 - cos * cos - 4.0 * COS_ROUNDING;
+                if sin2 <= 0.0 {
+                    return 0.0;
                 }
+                let phi = 3.0 * sin2.sqrt() / (2.0 + (cos + COS_ROUNDING).min(1.0));
+                (2.0 * phi * (1.0 - 1e-12) - ANGLE_ROUNDING).max(0.0)
             }
             Rotations::Euler { .. } => self.angle_between(a, b),
         }
@@ -381,6 +398,7 @@ pub fn uniform_rotation<R: Rng + ?Sized>(rng: &mut R) -> UnitQuaternion<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Unit;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
 
@@ -398,6 +416,44 @@ mod tests {
             rotations,
             start,
         )
+    }
+
+    /// The trigonometry-free bound never exceeds the angle, at any size
+    /// (random pairs, pairs a hair apart, nearly opposite pairs), and stays
+    /// within 4.6 % of it, less 1.3e-7 rad (what lets nearest-neighbour
+    /// search skip atan2).
+    #[test]
+    fn angle_lower_bound_is_below_the_angle_and_close_to_it() {
+        let sp = space(Rotations::Full);
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        for i in 0..30_000 {
+            let a = sp.sample(&mut rng);
+            let b = match i % 3 {
+                0 => sp.sample(&mut rng),
+                1 => {
+                    let axis = Vector3::new(rng.random(), rng.random(), 0.5).normalize();
+                    let tiny = 10f64.powf(-rng.random_range(2.0..12.0));
+                    let turn = UnitQuaternion::from_axis_angle(&Unit::new_normalize(axis), tiny);
+                    State {
+                        rotation: a.rotation * turn,
+                        ..a
+                    }
+                }
+                _ => {
+                    let axis = Vector3::new(0.3, rng.random(), rng.random()).normalize();
+                    let near_pi = PI - 10f64.powf(-rng.random_range(1.0..9.0));
+                    let turn = UnitQuaternion::from_axis_angle(&Unit::new_normalize(axis), near_pi);
+                    State {
+                        rotation: a.rotation * turn,
+                        ..a
+                    }
+                }
+            };
+            let (lb, angle) = (sp.angle_lower_bound(&a, &b), sp.angle_between(&a, &b));
+            assert!(lb <= angle, "bound {lb} above angle {angle}");
+            let close = angle * (1.0 - 0.046) - 1.3e-7;
+            assert!(lb >= close, "bound {lb} far below angle {angle}");
+        }
     }
 
     #[test]

@@ -20,6 +20,14 @@ use crate::space::{Rotations, State, StateSpace};
 
 /// Inserts are buffered and scanned linearly until this many.
 pub const BUCKET: usize = 32;
+/// Trees of at most this many states are scanned, not searched. Why: in
+/// the seven key dimensions of full rotations the pruning bound is weak
+/// against the far nearest neighbours of uniform samples (an SM-465 search
+/// visited 93 % of its nodes), and a plain scan costs a third of a visit.
+/// Measured on RRT-grown trees in a 1 m cube, radius 0.3 m (`cargo bench
+/// --bench nearest`): the scan is 3x faster at 100 states, 2x at 1,000,
+/// 1.7x at 3,000, level near 10,000 and slower beyond.
+const SCAN_MAX: usize = 4096;
 
 /// One balanced tree in implicit layout: the node of the index range
 /// `[lo, hi)` sits at its middle, its subtrees at the two halves.
@@ -31,11 +39,14 @@ struct StaticTree {
 }
 
 /// Index over the states of one search tree (node ids are their indices).
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct NearestIndex {
     /// Scale of the rotation keys (see [`rotation_weight`]); 0 indexes the
     /// centre only.
     rot_weight: f64,
+    /// Trees up to this size are scanned ([`SCAN_MAX`]; tests lower it to
+    /// exercise the search).
+    scan_max: usize,
     /// Ids not yet in a tree (fewer than BUCKET).
     loose: Vec<u32>,
     /// Sizes strictly decreasing, each BUCKET times a power of two.
@@ -44,11 +55,33 @@ pub struct NearestIndex {
     built: u64,
 }
 
+impl Default for NearestIndex {
+    fn default() -> Self {
+        NearestIndex {
+            rot_weight: 0.0,
+            scan_max: SCAN_MAX,
+            loose: Vec::new(),
+            trees: Vec::new(),
+            built: 0,
+        }
+    }
+}
+
 impl NearestIndex {
     /// An empty index over the centre only (exact for any metric at least
     /// the centre distance).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// `self`, searching every tree, however small (for tests of the
+    /// search).
+    #[cfg(test)]
+    fn searching(self) -> Self {
+        NearestIndex {
+            scan_max: 0,
+            ..self
+        }
     }
 
     /// An empty index keyed for `space`'s metric.
@@ -82,7 +115,8 @@ impl NearestIndex {
             weight: self.rot_weight,
             axes: self.axes(),
         };
-        self.trees.push(StaticTree::build(ids, states, keys));
+        self.trees
+            .push(StaticTree::build(ids, states, keys, self.scan_max));
     }
 
     /// Number of states indexed.
@@ -132,6 +166,15 @@ impl NearestIndex {
         // The largest tree first: it most likely holds the nearest state.
         let mut stack: Vec<(usize, usize, f64, [f64; 7])> = Vec::with_capacity(64);
         for tree in &self.trees {
+            if tree.ids.len() <= self.scan_max {
+                visits += tree.ids.len();
+                for &id in &tree.ids {
+                    if let Some(d) = distance_below(space, &states[id as usize], q, best.1) {
+                        best = (id as usize, d);
+                    }
+                }
+                continue;
+            }
             stack.push((0, tree.ids.len(), 0.0, [0.0; 7]));
             while let Some((lo, hi, lb, off)) = stack.pop() {
                 if lo >= hi || lb >= best.1 {
@@ -198,9 +241,12 @@ impl Keys {
 }
 
 impl StaticTree {
-    fn build(mut ids: Vec<u32>, states: &[State], keys: Keys) -> Self {
+    fn build(mut ids: Vec<u32>, states: &[State], keys: Keys, scan_max: usize) -> Self {
         let mut axes = vec![0; ids.len()];
-        split(&mut ids, &mut axes, states, keys);
+        // A tree that will be scanned needs no order.
+        if ids.len() > scan_max {
+            split(&mut ids, &mut axes, states, keys);
+        }
         StaticTree { ids, axes }
     }
 }
@@ -237,7 +283,14 @@ fn split(ids: &mut [u32], axes: &mut [u8], states: &[State], keys: Keys) {
 /// inverse trigonometric function).
 #[inline]
 fn distance_below(space: &StateSpace, a: &State, b: &State, bound: f64) -> Option<f64> {
-    let centre = (b.centre - a.centre).norm();
+    // Squared first, which skips the root for most candidates (with a
+    // margin over the rounding, so that it rejects only what the test on
+    // the root would).
+    let centre2 = (b.centre - a.centre).norm_squared();
+    if centre2 > bound * bound * (1.0 + 1e-12) {
+        return None;
+    }
+    let centre = centre2.sqrt();
     if centre >= bound {
         return None;
     }
@@ -276,25 +329,38 @@ mod tests {
         )
     }
 
+    /// Searched or scanned, centre or rotation keys, the index finds the
+    /// nearest state exactly; 9,000 states put one tree above
+    /// [`SCAN_MAX`], so the default index both searches and scans.
     #[test]
     fn kd_tree_agrees_with_a_linear_scan() {
         let space = cube_space(0.3, 1.0);
         let mut rng = ChaCha8Rng::seed_from_u64(9);
         let mut states = Vec::new();
-        let mut index = NearestIndex::new();
-        for _ in 0..2000 {
+        let mut indexes = [
+            NearestIndex::new(),
+            NearestIndex::new().searching(),
+            NearestIndex::for_space(&space),
+            NearestIndex::for_space(&space).searching(),
+        ];
+        for _ in 0..9000 {
             states.push(space.sample(&mut rng));
-            index.insert(&states);
+            for index in &mut indexes {
+                index.insert(&states);
+            }
         }
+        assert!(indexes[0].trees[0].ids.len() > SCAN_MAX);
         for _ in 0..300 {
             let q = space.sample(&mut rng);
-            let (id, d) = index.nearest(&space, &states, &q).expect("not empty");
             let brute = states
                 .iter()
                 .map(|s| space.distance(s, &q))
                 .fold(f64::INFINITY, f64::min);
-            assert_eq!(d, brute);
-            assert_eq!(space.distance(&states[id], &q), d);
+            for index in &indexes {
+                let (id, d) = index.nearest(&space, &states, &q).expect("not empty");
+                assert_eq!(d, brute);
+                assert_eq!(space.distance(&states[id], &q), d);
+            }
         }
     }
 
@@ -306,7 +372,10 @@ mod tests {
         let space = cube_space(1.0, 0.5);
         let mut rng = ChaCha8Rng::seed_from_u64(4);
         let states: Vec<State> = (0..3000).map(|_| space.sample(&mut rng)).collect();
-        let (mut plain, mut keyed) = (NearestIndex::new(), NearestIndex::for_space(&space));
+        let (mut plain, mut keyed) = (
+            NearestIndex::new().searching(),
+            NearestIndex::for_space(&space).searching(),
+        );
         for n in 1..=states.len() {
             plain.insert(&states[..n]);
             keyed.insert(&states[..n]);
@@ -349,7 +418,7 @@ mod tests {
         let space = line_space();
         let n = 20_000;
         let mut states = Vec::new();
-        let mut index = NearestIndex::new();
+        let mut index = NearestIndex::new().searching();
         for i in 0..n {
             states.push(at(i as f64 * 1e-5, 0.0));
             index.insert(&states);
@@ -383,7 +452,7 @@ mod tests {
         let space = line_space();
         let n = 5_000;
         let mut states = Vec::new();
-        let mut index = NearestIndex::new();
+        let mut index = NearestIndex::new().searching();
         for _ in 0..n {
             states.push(at(0.25, 0.25));
             index.insert(&states);
