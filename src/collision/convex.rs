@@ -350,6 +350,16 @@ fn gjk_distance<G1: SupportMap, G2: SupportMap>(
         initial_dir(pos12)
     };
     simplex.reset(CsoPoint::from_shapes(pos12, g1, g2, start));
+    if let Some((lower, n)) = converge(pos12, g1, g2, cap, simplex) {
+        *axis = n;
+        if lower >= cap {
+            *last = f64::INFINITY;
+            return cap;
+        }
+        *last = lower;
+        return lower;
+    }
+    simplex.reset(CsoPoint::from_shapes(pos12, g1, g2, start));
     match gjk::closest_points(pos12, g1, g2, cap, true, simplex) {
         GJKResult::Intersection => 0.0,
         // GJK's witness distance is an upper bound, and parry returns it
@@ -371,12 +381,82 @@ fn gjk_distance<G1: SupportMap, G2: SupportMap>(
             *last = lower.clamp(0.0, upper);
             lower.clamp(0.0, upper).min(cap)
         }
+        // Parry also answers `NoIntersection` when it gives up after 100
+        // iterations, along an arbitrary axis: the answer stands only as
+        // far as the gap along that axis proves it.
         GJKResult::Proximity(dir) | GJKResult::NoIntersection(dir) => {
+            let (gap, _) = probe(dir);
             *axis = dir;
-            *last = f64::INFINITY;
-            cap
+            if gap >= cap {
+                *last = f64::INFINITY;
+                cap
+            } else {
+                *last = gap.max(0.0);
+                gap.max(0.0)
+            }
         }
     }
+}
+
+/// GJK iterations of [`converge`] before leaving the pair to parry's.
+const CONVERGE_ITERATIONS: usize = 32;
+
+/// Relative gap between GJK's bounds at which [`converge`] stops. What it
+/// costs: a certified step spends the clearance above the floor, so an
+/// answer this fraction low shortens a step by this fraction of the
+/// clearance, 1 % of the step where the clearance is 1.1 floors.
+/// Measured on the SM-465 (callgrind, seeds 1-3, one thread): 1e-4 (the
+/// closed forms' [`super::round::TIGHT`]) 94/245/108 M instructions,
+/// 1e-3 92/178/105 M, 1e-2 90/178/95 M.
+const CONVERGE_TOLERANCE: f64 = 1e-3;
+
+/// GJK from `simplex` (holding one point of the CSO) that stops as soon as
+/// the best separating-axis gap seen, a proven lower bound, is within
+/// [`CONVERGE_TOLERANCE`] of the simplex's distance, an upper bound, or
+/// reaches `cap`. Parry's GJK goes on to a relative 5e-8, and near-parallel
+/// faces (gears side by side, a shaft along a wall) converge slowly: each
+/// support point is anywhere on a face's rim, and the simplex crawls
+/// across the face (30,000 instructions a call on the SM-465, 16
+/// iterations to 1e-4). `None` near contact (no positive gap found) or when
+/// the simplex stops improving: parry's GJK decides those.
+fn converge<G1: SupportMap, G2: SupportMap>(
+    pos12: &Pose,
+    g1: &G1,
+    g2: &G2,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+) -> Option<(f64, Vector)> {
+    let mut proj = simplex.project_origin_and_reduce();
+    let mut best: Option<(f64, Vector)> = None;
+    for _ in 0..CONVERGE_ITERATIONS {
+        // The simplex point nearest the origin is a difference of points
+        // of the two shapes: its length bounds the distance from above.
+        let (dir, upper) = (-proj).normalize_and_length();
+        if !(upper > 0.0 && upper.is_finite()) {
+            return None;
+        }
+        let w = CsoPoint::from_shapes(pos12, g1, g2, dir);
+        // The support-point gap along `dir`, shape 1 to shape 2.
+        let gap = -dir.dot(w.point);
+        if best.is_none_or(|(b, _)| gap > b) {
+            best = Some((gap, dir));
+        }
+        let (lower, n) = best?;
+        if lower >= cap {
+            return Some((cap, n));
+        }
+        if lower > 0.0 && upper - lower <= CONVERGE_TOLERANCE * upper {
+            return Some((lower, n));
+        }
+        if !simplex.add_point(w) {
+            return None;
+        }
+        proj = simplex.project_origin_and_reduce();
+        if simplex.dimension() == 3 {
+            return None;
+        }
+    }
+    None
 }
 
 /// Relative padding of [`Convex::aabb_rotated`]: a few rotations and
