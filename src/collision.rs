@@ -200,6 +200,13 @@ pub struct WarmStart {
     /// ([`WARM_FAR_PER_RADIUS`]); infinity (the default) accepts tight
     /// bounds only.
     pub far: f64,
+    /// The nearest points GJK found last time for two primitives: shape
+    /// 1's in its frame, shape 2's in its own (`None`: unknown, or a mesh
+    /// pair, whose triangles share the cache). Their difference starts the
+    /// next GJK: near-parallel faces give support points anywhere on a
+    /// rim, far from the nearest points, and the simplex then has to crawl
+    /// back across the face.
+    pub near: Option<[Vector; 2]>,
     /// Directional mesh step bounds this pair still skips (going straight
     /// to the distance query) since its last one ran over its budget
     /// ([`STEP_GJK_BUDGET`], [`STEP_TRIANGLE_BUDGET`]).
@@ -219,6 +226,7 @@ impl Default for WarmStart {
             last: f64::INFINITY,
             tri: [u32::MAX; 2],
             far: f64::INFINITY,
+            near: None,
             skip: 0,
         }
     }

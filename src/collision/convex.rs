@@ -220,7 +220,7 @@ pub fn distance_capped(
     }
     // (A box pair's cached axis was tried above.)
     let d = with_pair!(a, b, |g1, g2| if boxed {
-        gjk_distance(&pos12, g1, g2, cap, simplex, warm)
+        gjk_distance(&pos12, g1, g2, cap, simplex, warm, true)
     } else {
         support_maps_distance(&pos12, g1, g2, cap, simplex, warm)
     });
@@ -292,7 +292,7 @@ pub(crate) fn support_maps_distance<G1: SupportMap, G2: SupportMap>(
     warm: &mut WarmStart,
 ) -> f64 {
     warm_axis_distance(pos12, g1, g2, cap, warm)
-        .unwrap_or_else(|| gjk_distance(pos12, g1, g2, cap, simplex, warm))
+        .unwrap_or_else(|| gjk_distance(pos12, g1, g2, cap, simplex, warm, false))
 }
 
 /// The answer along the axis that separated this pair at its previous
@@ -331,7 +331,8 @@ fn warm_axis_distance<G1: SupportMap, G2: SupportMap>(
     None
 }
 
-/// GJK's answer for the pair, started from the cached axis, with the
+/// GJK's answer for the pair, started from the cached nearest points
+/// (when `keep_near`: two primitives) or the cached axis, with the
 /// separating-axis bound that certifies it.
 #[inline]
 fn gjk_distance<G1: SupportMap, G2: SupportMap>(
@@ -341,20 +342,32 @@ fn gjk_distance<G1: SupportMap, G2: SupportMap>(
     cap: f64,
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
+    keep_near: bool,
 ) -> f64 {
-    let WarmStart { axis, last, .. } = warm;
+    let WarmStart {
+        axis, last, near, ..
+    } = warm;
     let probe = |n: Vector| axis_bracket(pos12, g1, g2, n);
     let start = if *axis != Vector::ZERO {
         *axis
     } else {
         initial_dir(pos12)
     };
-    simplex.reset(CsoPoint::from_shapes(pos12, g1, g2, start));
-    if let Some((lower, n)) = converge(pos12, g1, g2, cap, simplex) {
+    // Any point of each shape makes a point of their difference, so the
+    // last nearest pair (moved with its shapes) is a valid start.
+    match (*near, keep_near) {
+        (Some([p1, p2]), true) => simplex.reset(CsoPoint::new(p1, pos12.transform_point(p2))),
+        _ => simplex.reset(CsoPoint::from_shapes(pos12, g1, g2, start)),
+    }
+    *near = None;
+    if let Some((lower, n, pair)) = converge(pos12, g1, g2, cap, simplex) {
         *axis = n;
         if lower >= cap {
             *last = f64::INFINITY;
             return cap;
+        }
+        if keep_near {
+            *near = Some([pair[0], pos12.inverse_transform_point(pair[1])]);
         }
         *last = lower;
         return lower;
@@ -425,7 +438,7 @@ fn converge<G1: SupportMap, G2: SupportMap>(
     g2: &G2,
     cap: f64,
     simplex: &mut VoronoiSimplex,
-) -> Option<(f64, Vector)> {
+) -> Option<(f64, Vector, [Vector; 2])> {
     let mut proj = simplex.project_origin_and_reduce();
     let mut best: Option<(f64, Vector)> = None;
     for _ in 0..CONVERGE_ITERATIONS {
@@ -443,10 +456,10 @@ fn converge<G1: SupportMap, G2: SupportMap>(
         }
         let (lower, n) = best?;
         if lower >= cap {
-            return Some((cap, n));
+            return Some((cap, n, nearest_pair(simplex)));
         }
         if lower > 0.0 && upper - lower <= CONVERGE_TOLERANCE * upper {
-            return Some((lower, n));
+            return Some((lower, n, nearest_pair(simplex)));
         }
         if !simplex.add_point(w) {
             return None;
@@ -457,6 +470,18 @@ fn converge<G1: SupportMap, G2: SupportMap>(
         }
     }
     None
+}
+
+/// The points of the two shapes (shape 1's frame) whose difference is the
+/// simplex's point nearest the origin, by its barycentric coordinates.
+fn nearest_pair(simplex: &VoronoiSimplex) -> [Vector; 2] {
+    let (mut p1, mut p2) = (Vector::ZERO, Vector::ZERO);
+    for i in 0..=simplex.dimension() {
+        let (w, p) = (simplex.proj_coord(i), simplex.point(i));
+        p1 += p.orig1 * w;
+        p2 += p.orig2 * w;
+    }
+    [p1, p2]
 }
 
 /// Relative padding of [`Convex::aabb_rotated`]: a few rotations and
