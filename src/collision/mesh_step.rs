@@ -79,6 +79,25 @@ impl BoxBounds {
         }
     }
 
+    /// [`Self::between`] when it is below `cap`. Why: most pairs of a step
+    /// bound are further apart than the whole part's rate could close
+    /// within `cap` (three in four on the SM-465), and the squared box gap
+    /// shows it without a root or a division. (The test's margin over
+    /// rounding makes it reject only what `between` would put at `cap` or
+    /// above.)
+    #[inline]
+    pub(crate) fn between_below(&self, part: &Aabb, world: &Aabb, cap: f64) -> Option<f64> {
+        let gap = (part.mins - world.maxs)
+            .max(world.mins - part.maxs)
+            .max(Vector::ZERO);
+        let reach = self.margin + cap * self.iso;
+        if gap.length_squared() > reach * reach * (1.0 + 1e-9) {
+            return None;
+        }
+        let t = self.between(part, world);
+        (t < cap).then_some(t)
+    }
+
     /// Anything of the part in box `part` against anything of the world in
     /// box `world`: clamped at 0.
     #[inline]

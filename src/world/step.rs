@@ -135,8 +135,7 @@ impl World {
             let rho_i = rho(i);
             let boxes = BoxBounds::new(margin, rates[i], |n| motion.rate_along(i, n, rho_i));
             let mut consider = |j: usize| {
-                let t = boxes.between(a, &self.shapes[j].aabb);
-                if t < cap {
+                if let Some(t) = boxes.between_below(a, &self.shapes[j].aabb, cap) {
                     pairs.push(key(t, i, j));
                 }
             };
