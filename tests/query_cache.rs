@@ -5,12 +5,12 @@
 //! handed between worlds.
 
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+use parry3d_f64::query;
 use parry3d_f64::query::gjk::VoronoiSimplex;
+use parry3d_f64::shape::Shape as ParryShape;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rrt_planner::collision::{
-    GJK_EPS_REL, QueryScratch, RigidPart, WarmStart, distance_capped, intersects,
-};
+use rrt_planner::collision::{Convex, GJK_EPS_REL, QueryScratch, RigidPart, Shape, intersects};
 use rrt_planner::math::to_parry;
 use rrt_planner::robot::RigidBodyTree;
 use rrt_planner::world::World;
@@ -21,7 +21,18 @@ fn sm465() -> (RigidPart, World) {
     (part, World::from_urdf_file("urdf/case.urdf").unwrap())
 }
 
-/// Every pair, each with a fresh simplex and cache.
+fn parry(s: &Shape) -> &dyn ParryShape {
+    match s {
+        Shape::Convex(Convex::Cylinder(c)) => c,
+        Shape::Convex(Convex::Capsule(c)) => c,
+        Shape::Convex(Convex::Ball(c)) => c,
+        Shape::Convex(Convex::Cuboid(c)) => c,
+        Shape::Mesh(_) => panic!("the SM-465's primitives only"),
+    }
+}
+
+/// Every pair, each with a fresh simplex: our verdicts, and parry's own
+/// distance (converged to 5e-8, where ours may stop at 1e-3 below).
 fn scan(part: &RigidPart, world: &World, base: &Isometry3<f64>, cap: f64) -> (bool, f64) {
     let b = to_parry(base);
     let mut simplex = VoronoiSimplex::new();
@@ -30,16 +41,10 @@ fn scan(part: &RigidPart, world: &World, base: &Isometry3<f64>, cap: f64) -> (bo
         let p = b * s.pose;
         for w in world.shapes() {
             hit |= intersects(&s.shape, &p, &w.shape, &w.pose, &mut simplex);
-            let mut warm = WarmStart::default();
-            d = d.min(distance_capped(
-                &s.shape,
-                &p,
-                &w.shape,
-                &w.pose,
-                cap,
-                &mut simplex,
-                &mut warm,
-            ));
+            let exact = query::distance(&p, parry(&s.shape), &w.pose, parry(&w.shape))
+                .expect("primitives")
+                .distance;
+            d = d.min(exact);
         }
     }
     (hit, d)
@@ -68,9 +73,8 @@ fn check(part: &RigidPart, world: &World, base: &Isometry3<f64>, s: &mut QuerySc
         let (hit, exact) = scan(part, world, base, cap);
         assert_eq!(world.in_collision(part, base, s), hit, "at {base}");
         let d = world.distance(part, base, cap, s);
-        // A lower bound (a pair left out would show here: the scan's
-        // answers are tight to GJK's tolerance), 0 exactly on contact, and
-        // `cap` beyond. Warm starts may answer lower than a fresh query.
+        // A lower bound of parry's distance (a pair left out would show
+        // here), 0 exactly on contact, and `cap` beyond.
         assert!(
             d <= exact * (1.0 + GJK_EPS_REL) + 1e-12,
             "{d} > {exact} at {base}"

@@ -219,10 +219,14 @@ pub fn distance_capped(
         return d;
     }
     // (A box pair's cached axis was tried above.)
+    // A round pair's cached axis next, bracketed by the last nearest
+    // points too (see `warm_axis_distance`): the closed form leaves gears
+    // side by side (their capsules meet) to GJK.
     let d = with_pair!(a, b, |g1, g2| if boxed {
         gjk_distance(&pos12, g1, g2, cap, simplex, warm, true)
     } else {
-        support_maps_distance(&pos12, g1, g2, cap, simplex, warm)
+        warm_axis_distance(&pos12, g1, g2, cap, warm)
+            .unwrap_or_else(|| gjk_distance(&pos12, g1, g2, cap, simplex, warm, true))
     });
     // GJK stalls on near-parallel cylinders, and may call a gap of microns
     // contact; the larger of two proven bounds stands.
@@ -307,7 +311,11 @@ fn warm_axis_distance<G1: SupportMap, G2: SupportMap>(
     warm: &mut WarmStart,
 ) -> Option<f64> {
     let WarmStart {
-        axis, last, far, ..
+        axis,
+        last,
+        far,
+        near,
+        ..
     } = warm;
     // The axis that separated this pair at the previous query usually still
     // brackets the distance tightly after the small moves along an edge;
@@ -315,7 +323,13 @@ fn warm_axis_distance<G1: SupportMap, G2: SupportMap>(
     if *axis == Vector::ZERO {
         return None;
     }
-    let (lower, upper) = axis_bracket(pos12, g1, g2, *axis);
+    let (lower, mut upper) = axis_bracket(pos12, g1, g2, *axis);
+    // The last nearest points, moved with their shapes, are points of both
+    // too: on near-parallel faces far nearer each other than the support
+    // points (anywhere on a rim) are.
+    if let Some([p1, p2]) = *near {
+        upper = upper.min((pos12.transform_point(p2) - p1).length());
+    }
     if lower >= cap {
         return Some(cap);
     }
