@@ -418,12 +418,14 @@ fn gjk_distance<G1: SupportMap, G2: SupportMap>(
             *last = lower.clamp(0.0, upper);
             lower.clamp(0.0, upper).min(cap)
         }
-        // Parry also answers `NoIntersection` when it gives up after 100
-        // iterations, along an arbitrary axis: the answer stands only as
-        // far as the gap along that axis proves it.
+        // Beyond the cap: the gap along `dir` exceeded it. Except that
+        // parry also answers `NoIntersection` when it gives up after 100
+        // iterations, with the x axis whatever the shapes: that answer
+        // stands only as far as the gap along the axis proves it. (Probing
+        // every answer cost a mesh-heavy run 4 % more instructions.)
         GJKResult::Proximity(dir) | GJKResult::NoIntersection(dir) => {
-            let (gap, _) = probe(dir);
             *axis = dir;
+            let gap = if dir == Vector::X { probe(dir).0 } else { cap };
             if gap >= cap {
                 *last = f64::INFINITY;
                 cap
