@@ -387,9 +387,7 @@ fn gjk_distance<G1: SupportMap, G2: SupportMap>(
             *last = f64::INFINITY;
             return cap;
         }
-        if primitives {
-            *near = Some([pair[0], pos12.inverse_transform_point(pair[1])]);
-        }
+        *near = Some([pair[0], pos12.inverse_transform_point(pair[1])]);
         *last = lower;
         return lower;
     }
