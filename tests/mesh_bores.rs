@@ -20,7 +20,7 @@ use rrt_planner::validity::{Checker, EdgeMode};
 use rrt_planner::world::World;
 
 mod support;
-use support::{bored_block, lifts_proven_densely};
+use support::{bored_block, bored_block_n, lifts_proven_densely};
 
 const FLOOR: f64 = 1e-4;
 
@@ -164,6 +164,31 @@ fn every_state_of_a_proven_edge_keeps_the_floor_for_a_mesh_peg() {
     }
 }
 
+/// A world of the mesh `block` and a part of the mesh `peg`, both with
+/// their vertices moved by `tilt` (a CAD export in a tilted assembly's
+/// frame), the peg's foot first lifted 0.5 mm above the floor.
+fn tilted(
+    block: TriangleMesh,
+    peg: TriangleMesh,
+    tilt: nalgebra::Isometry3<f64>,
+) -> (World, RigidPart) {
+    let turned = |mut m: TriangleMesh, at: nalgebra::Isometry3<f64>| {
+        for v in &mut m.vertices {
+            *v = at * *v;
+        }
+        m
+    };
+    let world = mesh_world(turned(block, tilt));
+    let foot = tilt * nalgebra::Translation3::new(0.0, 0.0, 0.0505);
+    let peg = Arc::new(turned(peg, foot));
+    let urdf = r#"<robot name="peg"><link name="peg"><collision>
+        <geometry><mesh filename="peg.stl"/></geometry></collision></link></robot>"#;
+    let tree = RigidBodyTree::from_urdf_str(urdf, "peg.urdf").expect("peg loads");
+    let part = RigidPart::with_meshes(&tree, &tree.home(), &mut |_, _| Ok(peg.clone()))
+        .expect("part builds");
+    (world, part)
+}
+
 /// Both parts meshes with their vertices in a tilted assembly's frame (a
 /// CAD export): their BVHs are built along their principal axes, and every
 /// state of every proven edge, mostly lifts along the tilted bore, keeps
@@ -171,23 +196,12 @@ fn every_state_of_a_proven_edge_keeps_the_floor_for_a_mesh_peg() {
 #[test]
 fn every_state_of_a_proven_edge_keeps_the_floor_between_tilted_meshes() {
     let tilt = nalgebra::Isometry3::new(Vector3::new(0.3, 0.1, -0.2), Vector3::new(0.4, -0.3, 0.2));
-    let turned = |mut m: TriangleMesh, at: nalgebra::Isometry3<f64>| {
-        for v in &mut m.vertices {
-            *v = at * *v;
-        }
-        m
-    };
     for (gap, seed) in [(0.002, 6), (0.0005, 7)] {
-        let world = mesh_world(turned(bored_block(0.02, 0.06, 0.05), tilt));
-        // Foot 0.5 mm above the floor, as modelled.
-        let foot = tilt * nalgebra::Translation3::new(0.0, 0.0, 0.0505);
-        let peg = tessellate::cylinder_mesh(0.02 - gap, 0.1, 32, Fit::Inscribed);
-        let peg = Arc::new(turned(peg, foot));
-        let urdf = r#"<robot name="peg"><link name="peg"><collision>
-            <geometry><mesh filename="peg.stl"/></geometry></collision></link></robot>"#;
-        let tree = RigidBodyTree::from_urdf_str(urdf, "peg.urdf").expect("peg loads");
-        let part = RigidPart::with_meshes(&tree, &tree.home(), &mut |_, _| Ok(peg.clone()))
-            .expect("part builds");
+        let (world, part) = tilted(
+            bored_block(0.02, 0.06, 0.05),
+            tessellate::cylinder_mesh(0.02 - gap, 0.1, 32, Fit::Inscribed),
+            tilt,
+        );
         let (space, start) = start_of(&part, true);
         let axis = tilt.rotation * Vector3::z();
         // Lifts along the tilted bore from and to points up to 80 % of the
@@ -229,4 +243,36 @@ fn every_state_of_a_proven_edge_keeps_the_floor_between_tilted_meshes() {
         }
         assert!(proven >= 10, "gap {gap}: only {proven} edges proven");
     }
+}
+
+/// A finely tessellated peg (a 192-gon, as CAD exports at a fine chord
+/// tolerance) lifted out of its 192-gon bore, both in a tilted assembly's
+/// frame: the clearance report proves the lift at (a hair below) its
+/// smallest clearance in a few step bounds. Before, the end face rising
+/// past the bore's rim left some thousand triangle pairs to closer looks
+/// (their faces are level, the gap lies across the lift), the step bound
+/// gave up, and the report measured the exact clearance at 388 of the
+/// 900 states (0.7 s).
+#[test]
+fn the_report_of_a_lift_out_of_a_fine_mesh_bore_takes_a_few_queries() {
+    let tilt = nalgebra::Isometry3::new(Vector3::new(0.3, 0.1, -0.2), Vector3::new(0.4, -0.3, 0.2));
+    let gap = 0.0005;
+    let (world, part) = tilted(
+        bored_block_n(0.015, 0.05, 0.04, 192),
+        tessellate::cylinder_mesh(0.015 - gap, 0.07, 192, Fit::Inscribed),
+        tilt,
+    );
+    let (space, a) = start_of(&part, true);
+    let mut b = a;
+    b.centre += tilt.rotation * Vector3::new(0.0, 0.0, 0.09);
+    let mut checker = Checker::new(&world, &part, &space, EdgeMode::Certified { floor: FLOOR });
+    assert!(checker.edge_is_free(&a, &b), "the lift is free");
+    let before = checker.counts.distance;
+    let spacing = 1e-4;
+    let report = rrt_planner::path::min_clearance_along(&mut checker, &[a, b], spacing);
+    let queries = checker.counts.distance - before;
+    assert!(queries <= 12, "{queries} distance queries for the report");
+    // The smallest clearance is the seated peg's, a shade under the gap
+    // (the peg's flats lie inside its circle).
+    assert!(report > gap * 0.98 && report <= gap, "reported {report} m");
 }

@@ -260,7 +260,15 @@ pub(super) fn triangle_pair_with(
 /// 0.66 and every other closed form nothing.
 #[inline]
 fn sideways(p: &Triangle, q: &Triangle, u: Vector) -> f64 {
-    let mut best = 0.0f64;
+    sideways_axis(p, q, u).map_or(0.0, |(gap, _)| gap.max(0.0))
+}
+
+/// The best gap of [`sideways`] (negative when no axis parts the
+/// triangles) and its axis, pointing from `p` to `q`; `None` when every
+/// edge lies along `u` (or `u` is zero).
+#[inline]
+fn sideways_axis(p: &Triangle, q: &Triangle, u: Vector) -> Option<(f64, Vector)> {
+    let mut best: Option<(f64, Vector)> = None;
     for e in [
         p.b - p.a,
         p.c - p.b,
@@ -272,7 +280,11 @@ fn sideways(p: &Triangle, q: &Triangle, u: Vector) -> f64 {
         if let Some(v) = u.cross(e).try_normalize() {
             let (lo_p, hi_p) = extent(p, v);
             let (lo_q, hi_q) = extent(q, v);
-            best = best.max(lo_q - hi_p).max(lo_p - hi_q);
+            for (gap, axis) in [(lo_q - hi_p, v), (lo_p - hi_q, -v)] {
+                if best.is_none_or(|(g, _)| gap > g) {
+                    best = Some((gap, axis));
+                }
+            }
         }
     }
     best
@@ -298,6 +310,18 @@ pub(super) fn pair_planes(
         na.map(|n| across(a, n, b)).map(|(gap, u, _)| (gap, u)),
         nb.map(|n| across(b, n, a)).map(|(gap, u, _)| (gap, -u)),
     ]
+}
+
+/// The best gap from triangle `p` to triangle `q` along an axis square to
+/// `motion` (a unit vector) and to an edge of either ([`sideways_axis`]),
+/// and that axis, pointing from `p` to `q`; `None` when `motion` is zero
+/// or along every edge. Proven like any plane's gap. Why these planes: a
+/// part translated along `motion` approaches no plane parallel to it, so
+/// two triangles side by side across the motion (a part's end passing the
+/// rim of the hole it leaves) keep their gap whatever their faces say.
+#[inline]
+pub(super) fn across_motion(p: &Triangle, q: &Triangle, motion: Vector) -> Option<(f64, Vector)> {
+    sideways_axis(p, q, motion)
 }
 
 /// The gap from triangle `p`'s plane to triangle `q` (proven: `q`'s
@@ -470,6 +494,59 @@ pub(super) mod tests {
         }
     }
 
+    // The gap across the motion is a true separation (every point of `q`
+    // is at least that far beyond every point of `p` along the direction),
+    // the direction is perpendicular to the motion, and it separates a
+    // peg's end from the rim it passes, where both face planes are level
+    // with each other.
+    #[test]
+    fn the_gap_across_the_motion_separates_and_ignores_the_motion() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(11);
+        let point = |t: &Triangle, rng: &mut rand::rngs::StdRng| {
+            let (mut u, mut v) = (rng.random::<f64>(), rng.random::<f64>());
+            if u + v > 1.0 {
+                (u, v) = (1.0 - u, 1.0 - v);
+            }
+            t.a + (t.b - t.a) * u + (t.c - t.a) * v
+        };
+        let mut found = 0;
+        for _ in 0..5_000 {
+            let p = Triangle::new(
+                random_unit(&mut rng) * 0.05,
+                random_unit(&mut rng) * 0.05,
+                random_unit(&mut rng) * 0.05,
+            );
+            let shift = random_unit(&mut rng) * rng.random_range(0.0..0.15);
+            let q = Triangle::new(
+                random_unit(&mut rng) * 0.05 + shift,
+                random_unit(&mut rng) * 0.05 + shift,
+                random_unit(&mut rng) * 0.05 + shift,
+            );
+            let motion = random_unit(&mut rng);
+            let Some((gap, u)) = across_motion(&p, &q, motion) else {
+                continue;
+            };
+            found += 1;
+            assert!((u.length() - 1.0).abs() < 1e-12 && u.dot(motion).abs() < 1e-12);
+            for _ in 0..20 {
+                let (x, y) = (point(&p, &mut rng), point(&q, &mut rng));
+                assert!(
+                    u.dot(y - x) >= gap - 1e-12,
+                    "gap {gap} exceeds a separation"
+                );
+            }
+        }
+        assert!(found > 4_900, "{found}");
+        // A peg's end cap rising past the face around its bore's mouth:
+        // level faces, the gap lies across the rise.
+        let (cap, face) = cap_beside_face();
+        let (gap, u) = across_motion(&cap, &face, Vector::Z).expect("a direction");
+        assert!(
+            (gap - 0.0005).abs() < 1e-12 && (u - Vector::X).length() < 1e-12,
+            "{gap} {u:?}"
+        );
+    }
+
     // Against parry's distance (GJK's witness distance: at or above the
     // truth) no answer is higher; a `Known` answer is at most TIGHT below
     // GJK's proven bound.
@@ -606,10 +683,10 @@ pub(super) mod tests {
         assert!(known > 4000, "{known} known");
     }
 
-    // Parallel faces offset sideways (a peg's end cap just under the face
-    // around its bore's mouth): the plane and a sideways axis together.
-    #[test]
-    fn parallel_faces_offset_sideways_are_bounded_by_both_gaps() {
+    /// Parallel faces offset sideways: a peg's end cap (z = 0, to x =
+    /// 0.0195) just under the face around its bore's mouth (z = 0.00066,
+    /// from x = 0.02).
+    fn cap_beside_face() -> (Triangle, Triangle) {
         let cap = Triangle::new(
             Vector::new(-0.01, -0.01, 0.0),
             Vector::new(0.0195, -0.01, 0.0),
@@ -620,6 +697,14 @@ pub(super) mod tests {
             Vector::new(0.05, -0.01, 0.00066),
             Vector::new(0.02, 0.01, 0.00066),
         );
+        (cap, face)
+    }
+
+    // Parallel faces offset sideways: the plane and a sideways axis
+    // together.
+    #[test]
+    fn parallel_faces_offset_sideways_are_bounded_by_both_gaps() {
+        let (cap, face) = cap_beside_face();
         let exact = query::distance(&Pose::IDENTITY, &cap, &Pose::IDENTITY, &face)
             .expect("supported pair")
             .distance;

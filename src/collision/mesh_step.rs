@@ -1,9 +1,10 @@
 //! Step bounds for pairs with a mesh, triangle by triangle: the part
 //! provably keeps its margin from a mesh while it keeps it from every
 //! triangle, and each triangle has its own separating planes (its face,
-//! the other triangle's face, the direction to a round shape's axis, the
-//! nearest direction that GJK or, for two triangles, the closed form of
-//! [`super::tri_pair`] finds). Lifting a peg out of a mesh hole then counts against no wall's
+//! the other triangle's face, the direction to a round shape's axis, for
+//! two triangles the best plane along the motion across which they lie
+//! side by side, the nearest direction that GJK or, for two triangles, the
+//! closed form of [`super::tri_pair`] finds). Lifting a peg out of a mesh hole then counts against no wall's
 //! gap: the walls' planes are parallel to the motion. (The whole-mesh
 //! clearance, spent in every direction, allows steps of the thinnest gap,
 //! a hundred per edge in a close-fitting bore.)
@@ -16,7 +17,7 @@ use parry3d_f64::query::gjk::VoronoiSimplex;
 use parry3d_f64::shape::Triangle;
 
 use super::convex::{support_maps_distance, with_one};
-use super::facet::{Placed, face_and_axis_gaps, pair_planes};
+use super::facet::{Placed, across_motion, face_and_axis_gaps, pair_planes};
 use super::{Convex, MeshShape, WarmStart, aabb_distance};
 
 /// Closer looks (GJK calls; for two triangles, closed-form distances) one
@@ -30,7 +31,9 @@ use super::{Convex, MeshShape, WarmStart, aabb_distance};
 pub const STEP_GJK_BUDGET: u32 = 64;
 
 /// Triangles (or triangle pairs) one directional step bound may examine
-/// in all, however cheaply: a bound on its work whatever the mesh.
+/// in all, however cheaply: a bound on its work whatever the mesh. It
+/// grows with the closer looks allowed (a caller whose step stands for
+/// many queries allows more of both).
 pub const STEP_TRIANGLE_BUDGET: u32 = 4096;
 
 /// After a directional step bound ran over its budget, the pair's next
@@ -51,6 +54,9 @@ pub(crate) struct Approach<'a> {
     pub cap: f64,
     /// Closer looks allowed ([`STEP_GJK_BUDGET`] by default).
     pub gjk_budget: u32,
+    /// The pivot's displacement over the edge (world frame): planes
+    /// parallel to it are where a translation spends no gap.
+    pub shift: Vector,
 }
 
 /// Step bounds from boxes in one frame: the isotropic bound of their
@@ -122,14 +128,17 @@ struct Budget {
     triangles: Cell<u32>,
     gjk: Cell<u32>,
     gjk_budget: u32,
+    triangle_budget: u32,
 }
 
 impl Budget {
     fn new(gjk_budget: u32) -> Self {
+        let scale = gjk_budget.div_ceil(STEP_GJK_BUDGET).max(1);
         Budget {
             triangles: Cell::new(0),
             gjk: Cell::new(0),
             gjk_budget,
+            triangle_budget: STEP_TRIANGLE_BUDGET.saturating_mul(scale),
         }
     }
 
@@ -146,7 +155,7 @@ impl Budget {
     }
 
     fn spent(&self) -> bool {
-        self.triangles.get() > STEP_TRIANGLE_BUDGET || self.gjk.get() > self.gjk_budget
+        self.triangles.get() > self.triangle_budget || self.gjk.get() > self.gjk_budget
     }
 
     /// A node's cost for a best-first search: `f64::MAX` (not opened) when
@@ -306,13 +315,19 @@ pub(crate) fn mesh_mesh_step(
     let boxes = BoxBounds::new(margin, approach.iso, rate);
     let world_box = world.bvh_aabb(&Pose::IDENTITY);
     let budget = Budget::new(approach.gjk_budget);
+    let shift = (pw.rotation.inverse() * approach.shift).normalize_or_zero();
     let triangles = |(tp, np): &(Triangle, Option<Vector>), j: u32, best: f64| -> Option<f64> {
         if !budget.take() {
             return None;
         }
         let tw = world.triangle(j);
+        // The face planes first; the plane along the motion only when they
+        // leave the pair open (a part's end passing the rim of the hole it
+        // leaves: its face and the rim's are parallel, the gap between them
+        // lies across the motion).
         let planes = pair_planes(tp, *np, &tw, world.normal(j))
             .into_iter()
+            .chain(std::iter::once_with(|| across_motion(tp, &tw, shift)))
             .flatten();
         pair_bound(planes, best, &boxes, &rate, &budget, |limit| {
             let (d, u) = super::tri_pair::distance(tp, &tw);

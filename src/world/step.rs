@@ -176,6 +176,7 @@ impl World {
                         margin,
                         cap: best,
                         gjk_budget,
+                        shift: motion.shift,
                     };
                     let (pa, pb) = (&poses[i], &w.pose);
                     let t = match (a, b) {

@@ -224,7 +224,11 @@ pub fn example_robot_data() -> Option<std::path::PathBuf> {
 /// radius `radius` (a circumscribed 64-gon: its flats touch the circle)
 /// from its top down to z = 0.
 pub fn bored_block(radius: f64, depth: f64, half: f64) -> TriangleMesh {
-    let n = 64;
+    bored_block_n(radius, depth, half, 64)
+}
+
+/// [`bored_block`] with an `n`-gon bore (`n` a multiple of 8).
+pub fn bored_block_n(radius: f64, depth: f64, half: f64, n: usize) -> TriangleMesh {
     let rv = radius / (std::f64::consts::PI / n as f64).cos();
     let mut m = TriangleMesh {
         vertices: Vec::new(),
