@@ -293,6 +293,20 @@ fn box_triangles(pose: &Isometry3<f64>, (c, s): &([f64; 3], [f64; 3])) -> Vec<[P
         .collect()
 }
 
+/// Writes mesh `m`, its vertices moved by `at`, as a binary STL.
+fn write_mesh_stl(
+    path: &std::path::Path,
+    m: &rrt_planner::mesh::TriangleMesh,
+    at: &Isometry3<f64>,
+) {
+    let triangles: Vec<_> = m
+        .triangles
+        .iter()
+        .map(|t| t.map(|i| at * m.vertices[i as usize]))
+        .collect();
+    write_stl(path, &triangles);
+}
+
 /// Writes a binary STL.
 fn write_stl(path: &std::path::Path, triangles: &[[Point3<f64>; 3]]) {
     let mut out = vec![0u8; 80];
@@ -437,12 +451,7 @@ fn a_round_peg_leaves_a_bored_mesh_block_straight() {
     for (k, (radius, gap, depth, mesh_peg, tilted, most)) in cases.into_iter().enumerate() {
         let pose = if tilted { tilt } else { Isometry3::identity() };
         let to_stl = |m: &rrt_planner::mesh::TriangleMesh, at: &Isometry3<f64>, name: &str| {
-            let triangles: Vec<_> = m
-                .triangles
-                .iter()
-                .map(|t| t.map(|i| at * m.vertices[i as usize]))
-                .collect();
-            write_stl(&dir.join(name), &triangles);
+            write_mesh_stl(&dir.join(name), m, at)
         };
         to_stl(
             &support::bored_block(radius, depth, 2.5 * radius),
@@ -533,5 +542,65 @@ fn a_round_peg_leaves_a_bored_mesh_block_straight() {
             }
         }
     }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// tools/make_problems.py's bore-cad at a fine chord tolerance: a
+/// 768-gon peg (about 3,000 triangles) in a 768-gon bore (3,800), both in
+/// the frame of a tilted assembly. Out straight at once, in few queries.
+/// Before, a step bound's work budget was a fixed 4,096 triangle pairs,
+/// fewer than such a peg has within reach of its bore: the step bounds
+/// gave up and the proofs crept at the isotropic bound of exact distances
+/// (300 queries of 5 ms and more).
+#[test]
+fn a_finely_tessellated_cad_peg_leaves_its_bore_in_few_queries() {
+    let dir = std::env::temp_dir().join(format!("rrt-planner-fine-bore-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let tilt = Isometry3::from_parts(
+        Translation3::new(0.5, -0.2, 0.8),
+        UnitQuaternion::from_euler_angles(0.3, 0.5, -0.4),
+    );
+    let (radius, gap, n) = (0.015, 0.0005, 768);
+    let to_stl = |m: &rrt_planner::mesh::TriangleMesh, at: &Isometry3<f64>, name: &str| {
+        write_mesh_stl(&dir.join(name), m, at)
+    };
+    to_stl(
+        &support::bored_block_n(radius, 0.05, 0.04, n),
+        &tilt,
+        "block.stl",
+    );
+    let peg = rrt_planner::tessellate::cylinder_mesh(
+        radius - gap,
+        0.07,
+        n,
+        rrt_planner::tessellate::Fit::Inscribed,
+    );
+    to_stl(
+        &peg,
+        &(tilt * Translation3::new(0.0, 0.0, 0.0355)),
+        "peg.stl",
+    );
+    for name in ["block", "peg"] {
+        std::fs::write(
+            dir.join(format!("{name}.urdf")),
+            format!(
+                "<robot name=\"{name}\"><link name=\"{name}\"><collision><geometry>\
+                 <mesh filename=\"{name}.stl\"/></geometry></collision></link></robot>"
+            ),
+        )
+        .expect("writes the URDF");
+    }
+    let (peg, world) = (dir.join("peg.urdf"), dir.join("block.urdf"));
+    let args = [
+        "--robot",
+        peg.to_str().expect("utf-8 path"),
+        "--world",
+        world.to_str().expect("utf-8 path"),
+    ];
+    let v = plan_json(&args, 1);
+    assert_eq!(v["verified"].as_bool(), Some(true), "not verified");
+    let distance = |key: &str| v[key]["distance"].as_u64().expect("queries");
+    let queries = distance("planning_queries") + distance("post_queries");
+    assert!(queries <= 100, "{queries} distance queries");
     std::fs::remove_dir_all(&dir).ok();
 }

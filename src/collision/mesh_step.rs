@@ -31,10 +31,16 @@ use super::{Convex, MeshShape, WarmStart, aabb_distance};
 pub const STEP_GJK_BUDGET: u32 = 64;
 
 /// Triangles (or triangle pairs) one directional step bound may examine
-/// in all, however cheaply: a bound on its work whatever the mesh. It
-/// grows with the closer looks allowed (a caller whose step stands for
-/// many queries allows more of both).
+/// in all, however cheaply: a bound on its work, at least this and
+/// [`STEP_TRIANGLES_PER_TRIANGLE`] per triangle of the meshes involved (a
+/// finely tessellated peg in its bore has that many pairs within reach,
+/// and a distance query there visits as many). It grows with the closer
+/// looks allowed (a caller whose step stands for many queries allows more
+/// of both).
 pub const STEP_TRIANGLE_BUDGET: u32 = 4096;
+
+/// See [`STEP_TRIANGLE_BUDGET`].
+pub const STEP_TRIANGLES_PER_TRIANGLE: u32 = 2;
 
 /// After a directional step bound ran over its budget, the pair's next
 /// this many step bounds go straight to the distance query (the same
@@ -132,13 +138,17 @@ struct Budget {
 }
 
 impl Budget {
-    fn new(gjk_budget: u32) -> Self {
+    /// For closer looks `gjk_budget` and meshes of `triangles` in all.
+    fn new(gjk_budget: u32, triangles: usize) -> Self {
         let scale = gjk_budget.div_ceil(STEP_GJK_BUDGET).max(1);
+        let per_mesh = u32::try_from(triangles)
+            .unwrap_or(u32::MAX)
+            .saturating_mul(STEP_TRIANGLES_PER_TRIANGLE);
         Budget {
             triangles: Cell::new(0),
             gjk: Cell::new(0),
             gjk_budget,
-            triangle_budget: STEP_TRIANGLE_BUDGET.saturating_mul(scale),
+            triangle_budget: STEP_TRIANGLE_BUDGET.max(per_mesh).saturating_mul(scale),
         }
     }
 
@@ -248,7 +258,7 @@ pub(crate) fn mesh_convex_step(
     let boxes = BoxBounds::new(margin, approach.iso, rate);
     let node_bound = |node: &Aabb| boxes.between(node, &bb);
     let simplex = RefCell::new(simplex);
-    let budget = Budget::new(approach.gjk_budget);
+    let budget = Budget::new(approach.gjk_budget, m.num_triangles());
     let triangle_bound = |t: u32, best: f64| -> Option<f64> {
         if !budget.take() {
             return None;
@@ -314,7 +324,10 @@ pub(crate) fn mesh_mesh_step(
     let rate = |u: Vector| (approach.along)(pw.rotation * u);
     let boxes = BoxBounds::new(margin, approach.iso, rate);
     let world_box = world.bvh_aabb(&Pose::IDENTITY);
-    let budget = Budget::new(approach.gjk_budget);
+    let budget = Budget::new(
+        approach.gjk_budget,
+        part.num_triangles() + world.num_triangles(),
+    );
     let shift = (pw.rotation.inverse() * approach.shift).normalize_or_zero();
     let triangles = |(tp, np): &(Triangle, Option<Vector>), j: u32, best: f64| -> Option<f64> {
         if !budget.take() {
