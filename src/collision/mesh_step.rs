@@ -256,7 +256,8 @@ pub(crate) fn mesh_convex_step(
     // Triangles' boxes go first in `between`, as `rate` takes its axes
     // from the triangles' side.
     let boxes = BoxBounds::new(margin, approach.iso, rate);
-    let node_bound = |node: &Aabb| boxes.between(node, &bb);
+    let node_bound =
+        |node: &Aabb, best: f64| boxes.between_below(node, &bb, best).unwrap_or(f64::MAX);
     let simplex = RefCell::new(simplex);
     let budget = Budget::new(approach.gjk_budget, m.num_triangles());
     let triangle_bound = |t: u32, best: f64| -> Option<f64> {
@@ -286,7 +287,7 @@ pub(crate) fn mesh_convex_step(
     }
     let found = m.bvh().find_best(
         best,
-        |node, best| budget.prune(node_bound(&node.aabb()), best),
+        |node, best| budget.prune(node_bound(&node.aabb(), best), best),
         triangle_bound,
     );
     if budget.spent() {
@@ -360,7 +361,10 @@ pub(crate) fn mesh_mesh_step(
             .bvh()
             .find_best(
                 best,
-                |node, best| budget.prune(boxes.between(&tp_box, &node.aabb()), best),
+                |node, best| match boxes.between_below(&tp_box, &node.aabb(), best) {
+                    Some(t) => budget.prune(t, best),
+                    None => f64::MAX,
+                },
                 |j, best| triangles(&tp, j, best),
             )
             .map(|(j, t)| (t, j))
