@@ -127,7 +127,7 @@ pub(super) fn plane_separates(t: &Triangle, p: &Placed) -> bool {
     // The triangle's own plane first: it is a few dot products, the
     // shape's own axis (a segment-triangle search) only when that fails.
     normal(t).is_some_and(|n| p.face_gap(t, n).0 > 0.0)
-        || own_axis(t, p).is_some_and(|u| p.gap_along(t, u) > 0.0)
+        || own_axis(t, p).is_some_and(|(gap, _)| gap > 0.0)
 }
 
 /// The best bracket the closed forms give for the pair, stopping as soon
@@ -179,23 +179,40 @@ pub(super) fn bracket(t: &Triangle, p: &Placed, best: f64) -> Bracket {
 /// not part them).
 pub(super) fn face_and_axis_gaps(t: &Triangle, p: &Placed) -> [Option<(f64, Vector)>; 2] {
     let face = normal(t).map(|n| p.face_gap(t, n));
-    [face, own_axis(t, p).map(|u| (p.gap_along(t, u), u))]
+    [face, own_axis(t, p)]
 }
 
 /// The shape's own candidate axis against the triangle (unit, from the
-/// triangle towards the shape): for a round shape the direction from the
-/// triangle to its axis segment, for a box its face the triangle lies
-/// most beyond.
-fn own_axis(t: &Triangle, p: &Placed) -> Option<Vector> {
+/// triangle towards the shape) and the gap along it: for a round shape the
+/// direction from the triangle to its axis segment, for a box the face the
+/// triangle's middle lies most beyond, or when that one does not part
+/// them the best of its three faces on the triangle's side (a long
+/// triangle beside a box, a tessellated peg's side along a wall, often has
+/// its middle beyond the wrong face).
+fn own_axis(t: &Triangle, p: &Placed) -> Option<(f64, Vector)> {
     match (&p.round, p.shape) {
         (Some(r), _) => segment_triangle(r.a, r.b, t)
-            .and_then(|(on_seg, on_tri)| (on_seg - on_tri).try_normalize()),
+            .and_then(|(on_seg, on_tri)| (on_seg - on_tri).try_normalize())
+            .map(|u| (p.gap_along(t, u), u)),
         (None, Convex::Cuboid(s)) => {
             let local = p.rot.transpose() * ((t.a + t.b + t.c) / 3.0 - p.centre);
-            let beyond = local / s.half_extents;
-            let k = beyond.abs().max_position();
-            // From the triangle towards the box: against its outward face.
-            Some(p.rot.col(k) * -beyond[k].signum())
+            // From the triangle towards the box: against its outward faces.
+            let face = |k: usize| {
+                let u = p.rot.col(k) * -local[k].signum();
+                (p.gap_along(t, u), u)
+            };
+            // The face the middle lies most beyond first: where it parts
+            // them (most pairs), the others are not looked at.
+            let first = (local / s.half_extents).abs().max_position();
+            let best = face(first);
+            if best.0 > 0.0 {
+                return Some(best);
+            }
+            (0..3)
+                .filter(|&k| k != first)
+                .map(face)
+                .chain([best])
+                .max_by(|a, b| a.0.total_cmp(&b.0))
         }
         _ => None,
     }
@@ -715,6 +732,27 @@ pub(super) mod tests {
                 assert!((d - want).abs() < 1e-12, "{d} for {want}")
             }
         }
+    }
+
+    // A long triangle beside a box (a tessellated peg's side along a wall
+    // of its hole, reaching above the wall's top): its middle lies most
+    // beyond the top face, which does not part them; the side face does,
+    // by the 0.5 mm gap, and is the axis given.
+    #[test]
+    fn a_long_triangle_beside_a_box_gets_the_face_that_parts_them() {
+        let wall = Convex::Cuboid(Cuboid::new(Vector::new(0.01, 0.035, 0.025)));
+        let side = Triangle::new(
+            Vector::new(-0.0105, -0.001, -0.02),
+            Vector::new(-0.0105, 0.001, 0.07),
+            Vector::new(-0.0105, -0.001, 0.07),
+        );
+        let placed = Placed::new(&wall, &Pose::IDENTITY);
+        let (gap, u) = face_and_axis_gaps(&side, &placed)[1].expect("a box has faces");
+        assert!(
+            (gap - 0.0005).abs() < 1e-12 && (u - Vector::X).length() < 1e-12,
+            "{gap} {u:?}"
+        );
+        assert!(plane_separates(&side, &placed));
     }
 
     // A cylinder standing in a square hole of four wall triangles and a
