@@ -511,6 +511,16 @@ pub(super) mod tests {
         }
     }
 
+    /// A random triangle, its corners on the sphere of radius 0.05 m about
+    /// `centre` (test data of the triangle closed forms).
+    pub(in crate::collision) fn random_triangle(rng: &mut impl Rng, centre: Vector) -> Triangle {
+        Triangle::new(
+            random_unit(rng) * 0.05 + centre,
+            random_unit(rng) * 0.05 + centre,
+            random_unit(rng) * 0.05 + centre,
+        )
+    }
+
     // The gap across the motion is a true separation (every point of `q`
     // is at least that far beyond every point of `p` along the direction),
     // the direction is perpendicular to the motion, and it separates a
@@ -528,17 +538,9 @@ pub(super) mod tests {
         };
         let mut found = 0;
         for _ in 0..5_000 {
-            let p = Triangle::new(
-                random_unit(&mut rng) * 0.05,
-                random_unit(&mut rng) * 0.05,
-                random_unit(&mut rng) * 0.05,
-            );
+            let p = random_triangle(&mut rng, Vector::ZERO);
             let shift = random_unit(&mut rng) * rng.random_range(0.0..0.15);
-            let q = Triangle::new(
-                random_unit(&mut rng) * 0.05 + shift,
-                random_unit(&mut rng) * 0.05 + shift,
-                random_unit(&mut rng) * 0.05 + shift,
-            );
+            let q = random_triangle(&mut rng, shift);
             let motion = random_unit(&mut rng);
             let Some((gap, u)) = across_motion(&p, &q, motion) else {
                 continue;
@@ -585,11 +587,7 @@ pub(super) mod tests {
         let (mut known, mut total) = (0, 0);
         for i in 0..40_000 {
             let c = shapes[i % shapes.len()];
-            let t = Triangle::new(
-                random_unit(&mut rng) * 0.05,
-                random_unit(&mut rng) * 0.05,
-                random_unit(&mut rng) * 0.05,
-            );
+            let t = random_triangle(&mut rng, Vector::ZERO);
             // Poses from touching to well apart, axis-aligned a quarter of
             // the time (where the flat support faces matter).
             let rot = if i % 4 == 0 {
@@ -643,11 +641,7 @@ pub(super) mod tests {
         let mut rng = rand::rngs::StdRng::seed_from_u64(11);
         let mut known = 0;
         for i in 0..40_000 {
-            let a = Triangle::new(
-                random_unit(&mut rng) * 0.05,
-                random_unit(&mut rng) * 0.05,
-                random_unit(&mut rng) * 0.05,
-            );
+            let a = random_triangle(&mut rng, Vector::ZERO);
             // Half the time a parallel copy of `a`, shrunk and shifted
             // along its normal (facing faces, as in a bore).
             let b = if i % 2 == 0 {
@@ -662,11 +656,7 @@ pub(super) mod tests {
                 )
             } else {
                 let shift = random_unit(&mut rng) * rng.random_range(0.0..0.12);
-                Triangle::new(
-                    random_unit(&mut rng) * 0.05 + shift,
-                    random_unit(&mut rng) * 0.05 + shift,
-                    random_unit(&mut rng) * 0.05 + shift,
-                )
+                random_triangle(&mut rng, shift)
             };
             let exact = query::distance(&Pose::IDENTITY, &a, &Pose::IDENTITY, &b)
                 .expect("supported pair")
