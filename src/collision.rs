@@ -93,7 +93,8 @@ impl QueryScratch {
 }
 
 /// Do two placed shapes touch or overlap? For meshes this means a triangle
-/// touches: a shape enclosed by a mesh does not.
+/// touches: a shape enclosed by a mesh does not. The first is the part's
+/// (a mesh there is tried as its enclosing primitive first).
 #[inline]
 pub fn intersects(
     a: &Shape,
@@ -105,12 +106,21 @@ pub fn intersects(
     match (a, b) {
         (Shape::Convex(a), Shape::Convex(b)) => convex::intersects(a, pa, b, pb, simplex),
         (Shape::Mesh(m), Shape::Convex(c)) => {
-            trimesh::mesh_convex_intersects(m, pa, c, pb, simplex)
+            let (p, pp) = m.proxy(pa);
+            convex::intersects(p, &pp, c, pb, simplex)
+                && trimesh::mesh_convex_intersects(m, pa, c, pb, simplex)
         }
         (Shape::Convex(c), Shape::Mesh(m)) => {
             trimesh::mesh_convex_intersects(m, pb, c, pa, simplex)
         }
-        (Shape::Mesh(a), Shape::Mesh(b)) => trimesh::mesh_mesh_intersects(a, pa, b, pb),
+        (Shape::Mesh(a), Shape::Mesh(b)) => {
+            // Clear of one mesh's enclosing primitive is clear of the mesh:
+            // a tessellated peg in its bore is decided by the primitive
+            // against the bore's triangles, not by its triangles' pairs.
+            let (c, pc) = a.proxy(pa);
+            trimesh::mesh_convex_intersects(b, pb, c, &pc, simplex)
+                && trimesh::mesh_mesh_intersects(a, pa, b, pb)
+        }
     }
 }
 
@@ -211,6 +221,15 @@ pub struct WarmStart {
     /// to the distance query) since its last one ran over its budget
     /// ([`STEP_GJK_BUDGET`], [`STEP_TRIANGLE_BUDGET`]).
     pub skip: u32,
+    /// The world triangle that limited the part mesh's enclosing primitive
+    /// last time (see [`MeshShape::proxy`]; `u32::MAX`: unknown).
+    pub proxy_tri: u32,
+    /// Step bounds this pair still takes without the enclosing primitive
+    /// since it last proved too little.
+    pub proxy_skip: u32,
+    /// Step bounds this pair still takes from the enclosing primitive
+    /// alone since it last came close to the triangles' bound.
+    pub proxy_trust: u32,
 }
 
 /// [`WarmStart::far`] as a fraction of the part's radius: 1 mm for the
@@ -228,6 +247,9 @@ impl Default for WarmStart {
             far: f64::INFINITY,
             near: None,
             skip: 0,
+            proxy_tri: u32::MAX,
+            proxy_skip: 0,
+            proxy_trust: 0,
         }
     }
 }

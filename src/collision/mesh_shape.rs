@@ -6,6 +6,7 @@ use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::partitioning::Bvh;
 use parry3d_f64::shape::{TriMesh, Triangle};
 
+use super::Convex;
 use crate::error::MeshDefect;
 use crate::mesh::TriangleMesh;
 
@@ -35,6 +36,10 @@ pub struct MeshShape {
     /// Each triangle's unit normal (BVH frame), `None` when degenerate:
     /// pair checks use them thousands of times per query.
     normals: Vec<Option<Vector>>,
+    /// A primitive enclosing every vertex (and so the surface), the
+    /// smaller of the BVH-frame box and the cylinders along its axes, with
+    /// its pose in the BVH's frame: see [`Self::proxy`].
+    proxy: (Convex, Pose),
 }
 
 impl MeshShape {
@@ -76,7 +81,9 @@ impl MeshShape {
         let normals = (0..mesh.num_triangles() as u32)
             .map(|i| super::facet::normal(&mesh.triangle(i)))
             .collect();
+        let proxy = enclosing_primitive(mesh.vertices(), &mesh.local_aabb());
         Ok(MeshShape {
+            proxy,
             mesh,
             frame,
             element_box,
@@ -101,6 +108,16 @@ impl MeshShape {
     /// hole's axis).
     pub fn principal_axes(&self) -> nalgebra::UnitQuaternion<f64> {
         self.axes
+    }
+
+    /// A convex primitive that encloses the surface, placed for the
+    /// element at `pose`: nothing of the mesh lies outside it, so what
+    /// keeps clear of it keeps clear of the mesh (a tessellated peg's
+    /// cylinder, a few hundredths of a millimetre proud of its facets,
+    /// answers for its hundreds of triangles; a loose one, around a gear's
+    /// teeth, only far from contact).
+    pub fn proxy(&self, pose: &Pose) -> (&Convex, Pose) {
+        (&self.proxy.0, self.placed(pose) * self.proxy.1)
     }
 
     /// Number of triangles.
@@ -160,6 +177,48 @@ impl MeshShape {
             .map(|v| (pose * *v - c).length())
             .fold(0.0, f64::max)
     }
+}
+
+/// The smallest by volume of the vertices' box and the cylinders along
+/// its three axes (each about the box's centre line, as wide as the
+/// farthest vertex from it), with its pose: all in the BVH's frame.
+fn enclosing_primitive(vertices: &[Vector], b: &Aabb) -> (Convex, Pose) {
+    use parry3d_f64::shape::{Cuboid, Cylinder};
+    let (centre, half) = (b.center(), b.half_extents());
+    // A hair beyond the vertices' box, against the rounding of its centre.
+    let pad = (centre.abs().max_element() + half.max_element()) * 1e-12 + f64::MIN_POSITIVE;
+    let boxed = (
+        Convex::Cuboid(Cuboid::new(half + pad)),
+        Pose::from_parts(centre, Default::default()),
+        8.0 * half.x * half.y * half.z,
+    );
+    // Parry's cylinders run along their local y: turn y onto axis k.
+    let turns = [
+        parry3d_f64::math::Rotation::from_rotation_z(-std::f64::consts::FRAC_PI_2),
+        parry3d_f64::math::Rotation::IDENTITY,
+        parry3d_f64::math::Rotation::from_rotation_x(std::f64::consts::FRAC_PI_2),
+    ];
+    let cylinders = (0..3).map(|k| {
+        let radius2 = vertices
+            .iter()
+            .map(|v| {
+                let mut d = *v - centre;
+                d[k] = 0.0;
+                d.length_squared()
+            })
+            .fold(0.0, f64::max);
+        // A hair wider than the farthest vertex, against the rounding of
+        // the cylinder's own support points.
+        let radius = radius2.sqrt() * (1.0 + 1e-12) + pad;
+        let h = half[k] + pad;
+        (
+            Convex::Cylinder(Cylinder::new(h, radius)),
+            Pose::from_parts(centre, turns[k]),
+            std::f64::consts::PI * radius * radius * 2.0 * h,
+        )
+    });
+    let (shape, pose, _) = cylinders.fold(boxed, |best, c| if c.2 < best.2 { c } else { best });
+    (shape, pose)
 }
 
 /// The BVH's frame (a rotation in the element's frame) and the vertices in
@@ -238,6 +297,97 @@ fn principal_axes(m: &TriangleMesh) -> nalgebra::UnitQuaternion<f64> {
 mod tests {
     use super::*;
     use nalgebra::{Point3, UnitQuaternion, Vector3};
+
+    /// The enclosing primitive holds every vertex of a tilted tessellated
+    /// peg, a tilted box and a scattered surface, and for the peg it is a
+    /// cylinder barely wider than the facets' corners.
+    #[test]
+    fn the_enclosing_primitive_holds_every_vertex() {
+        use parry3d_f64::query::PointQuery;
+        let turn = UnitQuaternion::from_euler_angles(0.3, 0.5, -0.4);
+        let at = Vector3::new(0.5, -0.2, 0.8);
+        let place = |p: Vector3<f64>| Point3::from(turn * p + at);
+        let n = 48;
+        let (r, len) = (0.015, 0.07);
+        let mut peg = TriangleMesh {
+            vertices: Vec::new(),
+            triangles: Vec::new(),
+        };
+        for k in 0..n {
+            let a = std::f64::consts::TAU * k as f64 / n as f64;
+            for z in [0.0, len] {
+                peg.vertices
+                    .push(place(Vector3::new(r * a.cos(), r * a.sin(), z)));
+            }
+        }
+        for k in 0..n as u32 {
+            let (a, b) = (2 * k, 2 * ((k + 1) % n as u32));
+            peg.triangles.push([a, b, b + 1]);
+            peg.triangles.push([a, b + 1, a + 1]);
+        }
+        let cube = TriangleMesh {
+            vertices: (0..8)
+                .map(|k| {
+                    let h = |bit: usize, s: f64| if k & (1 << bit) == 0 { -s } else { s };
+                    place(Vector3::new(h(0, 0.01), h(1, 0.03), h(2, 0.02)))
+                })
+                .collect(),
+            triangles: vec![
+                [0, 1, 2],
+                [1, 3, 2],
+                [4, 6, 5],
+                [5, 6, 7],
+                [0, 4, 1],
+                [1, 4, 5],
+            ],
+        };
+        let mut state = 7u64;
+        let mut next = || {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        let scattered = TriangleMesh {
+            vertices: (0..60)
+                .map(|_| place(Vector3::new(next(), 0.3 * next(), 2.0 * next())))
+                .collect(),
+            triangles: (0..20).map(|k| [3 * k, 3 * k + 1, 3 * k + 2]).collect(),
+        };
+        let pose = Pose::from_parts(
+            Vector::new(0.2, -0.1, 0.3),
+            parry3d_f64::math::Rotation::from_rotation_y(0.7),
+        );
+        for (name, m) in [("peg", &peg), ("box", &cube), ("scattered", &scattered)] {
+            let shape = MeshShape::new(m).expect("a valid mesh");
+            let (c, pc) = shape.proxy(&pose);
+            for v in &m.vertices {
+                let p = pose * Vector::new(v.x, v.y, v.z);
+                let inside = match c {
+                    Convex::Cuboid(s) => s.contains_point(&pc, p),
+                    Convex::Cylinder(s) => s.contains_point(&pc, p),
+                    other => panic!("{name}: unexpected enclosing primitive {other:?}"),
+                };
+                assert!(
+                    inside,
+                    "{name}: vertex {v:?} outside its enclosing primitive"
+                );
+            }
+        }
+        let shape = MeshShape::new(&peg).expect("a valid mesh");
+        let (c, _) = shape.proxy(&Pose::IDENTITY);
+        match c {
+            Convex::Cylinder(s) => {
+                assert!(s.radius >= r && s.radius < r * 1.001, "radius {}", s.radius);
+                assert!(
+                    (s.half_height - len / 2.0).abs() < 1e-9,
+                    "half height {}",
+                    s.half_height
+                );
+            }
+            other => panic!("the peg's enclosing primitive is {other:?}"),
+        }
+    }
 
     /// A long box's surface, turned: one principal axis is its long side,
     /// however the box is triangulated (both diagonals of each face here)

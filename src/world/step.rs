@@ -27,13 +27,26 @@
 
 use nalgebra::{Isometry3, Point3};
 use parry3d_f64::bounding_volume::BoundingVolume;
-use parry3d_f64::math::Vector;
+use parry3d_f64::math::{Pose, Vector};
+use parry3d_f64::query::gjk::VoronoiSimplex;
 
 use super::{BroadPhase, World, representable};
 use crate::collision::{
-    Approach, BoxBounds, QueryScratch, RigidPart, STEP_SKIPS_AFTER_BUDGET, ScratchParts, Shape,
-    WARM_FAR_PER_RADIUS, WarmStart, distance_split, mesh_convex_step, mesh_mesh_step,
+    Approach, BoxBounds, MeshShape, QueryScratch, RigidPart, STEP_SKIPS_AFTER_BUDGET, ScratchParts,
+    Shape, WARM_FAR_PER_RADIUS, WarmStart, distance_split, mesh_convex_step, mesh_mesh_step,
 };
+
+/// A part mesh's enclosing primitive answers a step bound alone when it
+/// proves at least this fraction of the step still asked for (else the
+/// triangle pairs are looked at too, and the better bound stands).
+const PROXY_ENOUGH: f64 = 0.5;
+/// An enclosing primitive within this fraction of the triangles' bound is
+/// trusted for the pair's next [`PROXY_RUNS`] step bounds (it is
+/// proud of the facets by little there); one further below is set aside
+/// for as many (a gear's tip cylinder beside another gear).
+const PROXY_CLOSE: f64 = 0.8;
+/// See [`PROXY_CLOSE`].
+const PROXY_RUNS: u32 = 8;
 
 /// The motion of one edge per unit of its parameter, as step bounds need
 /// it (see [`crate::validity::Checker::set_motion`]).
@@ -67,11 +80,17 @@ impl EdgeMotion {
     /// margin, and absorbs the rounding of the axis and of `n`).
     #[inline]
     fn rate_along(&self, i: usize, n: Vector, rho: f64) -> f64 {
+        self.rate_along_at(self.rates[i], n, rho)
+    }
+
+    /// [`Self::rate_along`] for a shape whose isotropic rate is `rate`.
+    #[inline]
+    fn rate_along_at(&self, rate: f64, n: Vector, rho: f64) -> f64 {
         let turn = match self.axis {
             Some(u) => self.angle * rho * n.cross(u).length(),
             None => self.angle * rho,
         };
-        (self.shift.dot(n) + turn).max(0.0) + self.rates[i] * 1e-9 + f64::MIN_POSITIVE
+        (self.shift.dot(n) + turn).max(0.0) + rate * 1e-9 + f64::MIN_POSITIVE
     }
 }
 
@@ -158,6 +177,8 @@ impl World {
             let w = &self.shapes[j];
             let limit = (margin + best * rates[i]).min(reach);
             let cache = &mut warm[i * n_world + j];
+            // A bound the part mesh's enclosing primitive proved.
+            let mut floor = 0.0f64;
             cache.far = far;
             // A pair with a mesh: triangle by triangle, each with its own
             // planes, within a budget (past it, the distance query below).
@@ -181,7 +202,16 @@ impl World {
                     let (pa, pb) = (&poses[i], &w.pose);
                     let t = match (a, b) {
                         (Shape::Mesh(p), Shape::Mesh(m)) => {
-                            mesh_mesh_step(p, pa, m, pb, &approach, cache)
+                            let (t, proven) = mesh_pair_step(
+                                (p, pa),
+                                (m, pb),
+                                &approach,
+                                (motion, pivot),
+                                simplex,
+                                cache,
+                            );
+                            floor = proven;
+                            t
                         }
                         (Shape::Mesh(m), Shape::Convex(c)) => {
                             mesh_convex_step(m, pa, c, pb, true, &approach, simplex, cache)
@@ -214,7 +244,7 @@ impl World {
             if d >= limit {
                 return best;
             }
-            let mut t = ((d - margin) / rates[i]).max(t_of(k));
+            let mut t = ((d - margin) / rates[i]).max(t_of(k)).max(floor);
             // GJK's axis (in the part shape's frame) separates a convex
             // pair with gap `d`: the plane through its support points does.
             let convex = matches!(
@@ -252,4 +282,81 @@ impl World {
         }
         best
     }
+}
+
+/// The step bound of a part mesh (`p` at `pa`) against a world mesh (`m`
+/// at `pb`), and a bound proven on the way (0: none) for the caller to
+/// keep if this one gives up. The mesh's enclosing primitive goes first,
+/// with its own motion bounds (it may reach beyond the vertices): when it
+/// proves [`PROXY_ENOUGH`] of the step asked for, or the margin's worth
+/// where it lately matched the triangles ([`PROXY_CLOSE`]), no triangle
+/// pair is looked at; a tessellated peg in its bore is answered by the
+/// cylinder around it. Otherwise the triangles decide
+/// ([`mesh_mesh_step`]), and the primitive is judged against them.
+fn mesh_pair_step(
+    (p, pa): (&MeshShape, &Pose),
+    (m, pb): (&MeshShape, &Pose),
+    approach: &Approach,
+    (motion, pivot): (&EdgeMotion, Vector),
+    simplex: &mut VoronoiSimplex,
+    cache: &mut WarmStart,
+) -> (Option<f64>, f64) {
+    if cache.proxy_skip > 0 {
+        cache.proxy_skip -= 1;
+        return (mesh_mesh_step(p, pa, m, pb, approach, cache), 0.0);
+    }
+    let (c, pc) = p.proxy(pa);
+    let reach = c.reach_from(&pc, pivot);
+    let rate = (motion.shift.length() + reach * motion.angle).max(approach.iso);
+    let rho = match motion.axis {
+        Some(u) => {
+            let q = pc.translation - pivot;
+            let own = c.reach_from(&Pose::IDENTITY, Vector::ZERO);
+            ((q - u * q.dot(u)).length() + own).min(reach)
+        }
+        None => reach,
+    };
+    let along = |n: Vector| motion.rate_along_at(rate, n, rho);
+    let mut w = WarmStart {
+        tri: [cache.proxy_tri, u32::MAX],
+        ..WarmStart::default()
+    };
+    let by_proxy = mesh_convex_step(
+        m,
+        pb,
+        c,
+        &pc,
+        false,
+        &Approach {
+            iso: rate,
+            along: &along,
+            ..*approach
+        },
+        simplex,
+        &mut w,
+    );
+    cache.proxy_tri = w.tri[0];
+    let (margin, asked) = (approach.margin, approach.cap);
+    match by_proxy {
+        Some(t) if t >= asked * PROXY_ENOUGH => return (Some(t), t),
+        // (A step short of the margin's worth would stall an edge the
+        // triangles may still pass.)
+        Some(t) if cache.proxy_trust > 0 && t * rate >= margin => {
+            cache.proxy_trust -= 1;
+            return (Some(t), t);
+        }
+        _ => {}
+    }
+    let floor = by_proxy.unwrap_or(0.0);
+    let exact = mesh_mesh_step(p, pa, m, pb, approach, cache);
+    // Close to the triangles' bound, or both short of the margin's worth
+    // (a blocked edge): trusted for a while; else set aside.
+    let matched =
+        by_proxy.is_some() && exact.is_some_and(|e| floor >= e * PROXY_CLOSE || e * rate <= margin);
+    if matched {
+        cache.proxy_trust = PROXY_RUNS;
+    } else {
+        cache.proxy_skip = PROXY_RUNS;
+    }
+    (exact.map(|t| t.max(floor)), floor)
 }
