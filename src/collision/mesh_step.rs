@@ -27,8 +27,16 @@ use super::{Convex, MeshShape, WarmStart, aabb_distance};
 /// equally near and no plane settles them (gear teeth against gear teeth)
 /// each needs a closer look, and visiting every one whose box could limit
 /// the step costs more than a best-first distance query. A count, so it is
-/// the same at every scale.
+/// the same at every scale; at least one per [`STEP_TRIANGLES_PER_GJK`]
+/// triangles of the meshes involved.
 pub const STEP_GJK_BUDGET: u32 = 64;
+
+/// Closer looks a mesh step bound may make, at least, per this many
+/// triangles of its meshes. Why: a finely tessellated peg has hundreds of
+/// pairs beside its bore's rim that no plane settles, and the distance
+/// query a spent budget falls back to visits every pair along the bore
+/// (a 192-gon's: 4-5 M instructions, a hundred closer looks' worth).
+pub const STEP_TRIANGLES_PER_GJK: u32 = 16;
 
 /// Triangles (or triangle pairs) one directional step bound may examine
 /// in all, however cheaply: a bound on its work, at least this and
@@ -147,7 +155,10 @@ impl Budget {
         Budget {
             triangles: Cell::new(0),
             gjk: Cell::new(0),
-            gjk_budget,
+            gjk_budget: gjk_budget.max(
+                (u32::try_from(triangles).unwrap_or(u32::MAX) / STEP_TRIANGLES_PER_GJK)
+                    .saturating_mul(scale),
+            ),
             triangle_budget: STEP_TRIANGLE_BUDGET.max(per_mesh).saturating_mul(scale),
         }
     }
