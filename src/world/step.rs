@@ -33,7 +33,8 @@ use parry3d_f64::query::gjk::VoronoiSimplex;
 use super::{BroadPhase, World, representable};
 use crate::collision::{
     Approach, BoxBounds, MeshShape, QueryScratch, RigidPart, STEP_SKIPS_AFTER_BUDGET, ScratchParts,
-    Shape, WARM_FAR_PER_RADIUS, WarmStart, distance_split, mesh_convex_step, mesh_mesh_step,
+    Shape, WARM_FAR_PER_RADIUS, WarmStart, distance_capped, distance_split, mesh_convex_step,
+    mesh_mesh_step,
 };
 
 /// A part mesh's enclosing primitive answers a step bound alone when it
@@ -201,10 +202,10 @@ impl World {
                     };
                     let (pa, pb) = (&poses[i], &w.pose);
                     let t = match (a, b) {
-                        (Shape::Mesh(p), Shape::Mesh(m)) => {
-                            let (t, proven) = mesh_pair_step(
+                        (Shape::Mesh(p), other) => {
+                            let (t, proven) = mesh_part_step(
                                 (p, pa),
-                                (m, pb),
+                                (other, pb),
                                 &approach,
                                 (motion, pivot),
                                 simplex,
@@ -212,9 +213,6 @@ impl World {
                             );
                             floor = proven;
                             t
-                        }
-                        (Shape::Mesh(m), Shape::Convex(c)) => {
-                            mesh_convex_step(m, pa, c, pb, true, &approach, simplex, cache)
                         }
                         (Shape::Convex(c), Shape::Mesh(m)) => {
                             mesh_convex_step(m, pb, c, pa, false, &approach, simplex, cache)
@@ -284,26 +282,31 @@ impl World {
     }
 }
 
-/// The step bound of a part mesh (`p` at `pa`) against a world mesh (`m`
-/// at `pb`), and a bound proven on the way (0: none) for the caller to
-/// keep if this one gives up. The mesh's enclosing primitive goes first,
-/// with its own motion bounds (it may reach beyond the vertices): when it
+/// The step bound of a part mesh (`p` at `pa`) against a world shape (at
+/// `pb`), and a bound proven on the way (0: none) for the caller to keep
+/// if this one gives up. The mesh's enclosing primitive goes first, with
+/// its own motion bounds (it may reach beyond the vertices): when it
 /// proves [`PROXY_ENOUGH`] of the step asked for, or the margin's worth
 /// where it lately matched the triangles ([`PROXY_CLOSE`]), no triangle
-/// pair is looked at; a tessellated peg in its bore is answered by the
-/// cylinder around it. Otherwise the triangles decide
-/// ([`mesh_mesh_step`]), and the primitive is judged against them.
-fn mesh_pair_step(
+/// is looked at; a tessellated peg in its bore, or in a hole of boxes, is
+/// answered by the cylinder around it. Otherwise the triangles decide
+/// ([`mesh_mesh_step`], [`mesh_convex_step`]), and the primitive is judged
+/// against them.
+fn mesh_part_step(
     (p, pa): (&MeshShape, &Pose),
-    (m, pb): (&MeshShape, &Pose),
+    (other, pb): (&Shape, &Pose),
     approach: &Approach,
     (motion, pivot): (&EdgeMotion, Vector),
     simplex: &mut VoronoiSimplex,
     cache: &mut WarmStart,
 ) -> (Option<f64>, f64) {
+    let exact = |cache: &mut WarmStart, simplex: &mut VoronoiSimplex| match other {
+        Shape::Mesh(m) => mesh_mesh_step(p, pa, m, pb, approach, cache),
+        Shape::Convex(c) => mesh_convex_step(p, pa, c, pb, true, approach, simplex, cache),
+    };
     if cache.proxy_skip > 0 {
         cache.proxy_skip -= 1;
-        return (mesh_mesh_step(p, pa, m, pb, approach, cache), 0.0);
+        return (exact(cache, simplex), 0.0);
     }
     let (c, pc) = p.proxy(pa);
     let reach = c.reach_from(&pc, pivot);
@@ -317,25 +320,41 @@ fn mesh_pair_step(
         None => reach,
     };
     let along = |n: Vector| motion.rate_along_at(rate, n, rho);
-    let mut w = WarmStart {
-        tri: [cache.proxy_tri, u32::MAX],
-        ..WarmStart::default()
+    let by_proxy = match other {
+        Shape::Mesh(m) => {
+            let mut w = WarmStart {
+                tri: [cache.proxy_tri, u32::MAX],
+                ..WarmStart::default()
+            };
+            let approach = Approach {
+                iso: rate,
+                along: &along,
+                ..*approach
+            };
+            let t = mesh_convex_step(m, pb, c, &pc, false, &approach, simplex, &mut w);
+            cache.proxy_tri = w.tri[0];
+            t
+        }
+        // Two primitives: their distance spent at the primitive's rate,
+        // and along GJK's separating axis.
+        Shape::Convex(_) => {
+            let (margin, asked) = (approach.margin, approach.cap);
+            let limit = margin + asked * rate;
+            let mut w = WarmStart::default();
+            let d = distance_capped(&Shape::Convex(*c), &pc, other, pb, limit, simplex, &mut w);
+            if d >= limit {
+                Some(asked)
+            } else {
+                let mut t = ((d - margin) / rate).max(0.0);
+                if d > margin
+                    && let Some(n) = (pc.rotation * w.axis).try_normalize()
+                {
+                    t = t.max((d - margin) / along(n));
+                }
+                Some(t.min(asked))
+            }
+        }
     };
-    let by_proxy = mesh_convex_step(
-        m,
-        pb,
-        c,
-        &pc,
-        false,
-        &Approach {
-            iso: rate,
-            along: &along,
-            ..*approach
-        },
-        simplex,
-        &mut w,
-    );
-    cache.proxy_tri = w.tri[0];
     let (margin, asked) = (approach.margin, approach.cap);
     match by_proxy {
         Some(t) if t >= asked * PROXY_ENOUGH => return (Some(t), t),
@@ -348,7 +367,7 @@ fn mesh_pair_step(
         _ => {}
     }
     let floor = by_proxy.unwrap_or(0.0);
-    let exact = mesh_mesh_step(p, pa, m, pb, approach, cache);
+    let exact = exact(cache, simplex);
     // Close to the triangles' bound, or both short of the margin's worth
     // (a blocked edge): trusted for a while; else set aside.
     let matched =
