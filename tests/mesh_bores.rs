@@ -276,3 +276,93 @@ fn the_report_of_a_lift_out_of_a_fine_mesh_bore_takes_a_few_queries() {
     // (the peg's flats lie inside its circle).
     assert!(report > gap * 0.98 && report <= gap, "reported {report} m");
 }
+
+/// An upside-down fork of meshes (two tines and the bridge joining them
+/// above) standing over a post with `gap` each side and above, the post
+/// a URDF box (`mesh_post`: a mesh box). The fork's enclosing box holds
+/// the post's top, so the triangles must decide.
+fn fork_over_post(gap: f64, mesh_post: bool) -> (World, RigidPart) {
+    let (post_x, post_y, post_z) = (0.01, 0.02, 0.2);
+    let shifted = |size: Vector3<f64>, at: Vector3<f64>| {
+        let mut m = tessellate::box_mesh(&size);
+        for v in &mut m.vertices {
+            v.coords += at;
+        }
+        m
+    };
+    let tine_x = post_x + gap + 0.005;
+    let mut fork = TriangleMesh {
+        vertices: Vec::new(),
+        triangles: Vec::new(),
+    };
+    for piece in [
+        shifted(
+            Vector3::new(0.01, 0.06, 0.1),
+            Vector3::new(tine_x, 0.0, post_z - 0.05),
+        ),
+        shifted(
+            Vector3::new(0.01, 0.06, 0.1),
+            Vector3::new(-tine_x, 0.0, post_z - 0.05),
+        ),
+        shifted(
+            Vector3::new(2.0 * tine_x + 0.01, 0.06, 0.01),
+            Vector3::new(0.0, 0.0, post_z + gap + 0.005),
+        ),
+    ] {
+        let base = fork.vertices.len() as u32;
+        fork.vertices.extend(piece.vertices);
+        fork.triangles
+            .extend(piece.triangles.iter().map(|t| t.map(|i| i + base)));
+    }
+    let urdf = r#"<robot name="fork"><link name="fork"><collision>
+        <geometry><mesh filename="fork.stl"/></geometry></collision></link></robot>"#;
+    let tree = RigidBodyTree::from_urdf_str(urdf, "fork.urdf").expect("fork loads");
+    let fork = Arc::new(fork);
+    let part = RigidPart::with_meshes(&tree, &tree.home(), &mut |_, _| Ok(fork.clone()))
+        .expect("part builds");
+    let world = if mesh_post {
+        mesh_world(shifted(
+            Vector3::new(2.0 * post_x, 2.0 * post_y, post_z),
+            Vector3::new(0.0, 0.0, post_z / 2.0),
+        ))
+    } else {
+        let urdf = format!(
+            r#"<robot name="post"><link name="post"><collision><origin xyz="0 0 {}"/>
+            <geometry><box size="{} {} {post_z}"/></geometry></collision></link></robot>"#,
+            post_z / 2.0,
+            2.0 * post_x,
+            2.0 * post_y
+        );
+        World::from_tree(RigidBodyTree::from_urdf_str(&urdf, "post.urdf").expect("parses"))
+            .expect("world builds")
+    };
+    (world, part)
+}
+
+/// A mesh part whose enclosing primitive holds world geometry (a fork over
+/// a post, the post a box or a mesh): every state of every proven edge
+/// keeps the floor, edges are still proven (the triangles decide where
+/// the primitive cannot), and the lift off the post is free.
+#[test]
+fn a_fork_over_a_post_is_judged_by_its_triangles() {
+    for (gap, mesh_post, seed) in [(0.002, false, 8), (0.0005, false, 9), (0.002, true, 10)] {
+        let (world, part) = fork_over_post(gap, mesh_post);
+        let proven = check_dense(&world, &part, gap - FLOOR, seed);
+        assert!(
+            proven >= 10,
+            "gap {gap}, mesh post {mesh_post}: only {proven} edges proven"
+        );
+        let (space, a) = start_of(&part, false);
+        let mut checker = Checker::new(&world, &part, &space, EdgeMode::Certified { floor: FLOOR });
+        assert!(
+            checker.is_valid(&a),
+            "gap {gap}: the fork starts clear of the post"
+        );
+        let mut b = a;
+        b.centre.z += 0.15;
+        assert!(
+            checker.edge_is_free(&a, &b),
+            "gap {gap}, mesh post {mesh_post}: the lift is free"
+        );
+    }
+}
