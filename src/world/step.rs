@@ -84,6 +84,17 @@ impl EdgeMotion {
         self.rate_along_at(self.rates[i], n, rho)
     }
 
+    /// A bound on the distance from the rotation axis (through the pivot)
+    /// of a shape's points: its origin at `q` from the pivot, its points
+    /// within `own` of its origin and `reach` of the pivot.
+    #[inline]
+    fn axis_distance(&self, q: Vector, own: f64, reach: f64) -> f64 {
+        match self.axis {
+            Some(u) => ((q - u * q.dot(u)).length() + own).min(reach),
+            None => reach,
+        }
+    }
+
     /// [`Self::rate_along`] for a shape whose isotropic rate is `rate`.
     #[inline]
     fn rate_along_at(&self, rate: f64, n: Vector, rho: f64) -> f64 {
@@ -139,12 +150,8 @@ impl World {
         let p = base * motion.pivot;
         let pivot = Vector::new(p.x, p.y, p.z);
         // Each shape's distance from the rotation axis line.
-        let rho = |i: usize| match motion.axis {
-            Some(u) => {
-                let q = poses[i].translation - pivot;
-                ((q - u * q.dot(u)).length() + motion.own[i]).min(motion.reach[i])
-            }
-            None => motion.reach[i],
+        let rho = |i: usize| {
+            motion.axis_distance(poses[i].translation - pivot, motion.own[i], motion.reach[i])
         };
         let key = |t: f64, i: usize, j: usize| {
             ((t.to_bits() as u128) << 64) | ((i as u128) << 32) | j as u128
@@ -311,14 +318,8 @@ fn mesh_part_step(
     let (c, pc) = p.proxy(pa);
     let reach = c.reach_from(&pc, pivot);
     let rate = (motion.shift.length() + reach * motion.angle).max(approach.iso);
-    let rho = match motion.axis {
-        Some(u) => {
-            let q = pc.translation - pivot;
-            let own = c.reach_from(&Pose::IDENTITY, Vector::ZERO);
-            ((q - u * q.dot(u)).length() + own).min(reach)
-        }
-        None => reach,
-    };
+    let own = c.reach_from(&Pose::IDENTITY, Vector::ZERO);
+    let rho = motion.axis_distance(pc.translation - pivot, own, reach);
     let along = |n: Vector| motion.rate_along_at(rate, n, rho);
     let by_proxy = match other {
         Shape::Mesh(m) => {
