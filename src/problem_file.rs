@@ -53,8 +53,8 @@ pub struct ProblemFile {
     pub dof: Option<Dof>,
     /// A registered planner name (see [`crate::planner::registry`]).
     pub planner: Option<String>,
-    /// Planner settings: `range` (state-space metric) and `goal-bias`
-    /// (probability) when the file gives them.
+    /// Planner settings: `range` (state-space metric), `goal-bias` and
+    /// `axis-samples` (probabilities) when the file gives them.
     pub planner_params: Params,
     /// `Some(true)`: certified, `Some(false)`: discrete.
     pub certified: Option<bool>,
@@ -123,6 +123,7 @@ struct Raw {
     planner: Option<String>,
     range: Option<f64>,
     goal_bias: Option<f64>,
+    axis_samples: Option<f64>,
     edges: Option<String>,
     floor: Option<f64>,
     resolution: Option<f64>,
@@ -279,6 +280,9 @@ impl ProblemFile {
         }
         if let Some(b) = raw.goal_bias {
             planner_params.insert("goal-bias".into(), b);
+        }
+        if let Some(a) = raw.axis_samples {
+            planner_params.insert("axis-samples".into(), a);
         }
         let name = raw.name.unwrap_or_else(|| {
             path.file_stem()

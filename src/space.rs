@@ -253,6 +253,29 @@ impl StateSpace {
         }
     }
 
+    /// A sample whose orientation is `reference`'s turned about one axis:
+    /// one of its own frame's three or the world's three, chosen uniformly,
+    /// by an angle uniform in [-π, π); the centre as in [`Self::sample`].
+    /// Uniform rotations almost never keep a part upright, or turned about
+    /// its own axis only, which is what a piano carried through doors or a
+    /// key turned in its slot must do: those turns are a set of measure
+    /// zero among all rotations, and here a sixth of the samples each.
+    /// With Euler rotations (some angles locked) it is [`Self::sample`].
+    pub fn sample_axis_turn<R: Rng + ?Sized>(&self, rng: &mut R, reference: &State) -> State {
+        let mut s = self.sample(rng);
+        if matches!(self.rotations, Rotations::Full) {
+            let axis = rng.random_range(0..6);
+            let angle = rng.random_range(-PI..PI);
+            let turn = UnitQuaternion::from_axis_angle(&Vector3::ith_axis(axis % 3), angle);
+            s.rotation = if axis < 3 {
+                reference.rotation * turn
+            } else {
+                turn * reference.rotation
+            };
+        }
+        s
+    }
+
     /// The largest distance between two states of the space, about: the
     /// bounds' diagonal (free axes) plus the radius times the largest
     /// rotation. Size-dependent defaults (planner ranges) scale with it.
@@ -416,6 +439,51 @@ mod tests {
             rotations,
             start,
         )
+    }
+
+    /// Axis-turn samples keep one of six axes where the reference has it
+    /// (the turn's own), use all six and angles of both signs, stay in
+    /// bounds, and leave Euler spaces to plain sampling.
+    #[test]
+    fn axis_turn_samples_turn_the_reference_about_one_axis() {
+        let sp = space(Rotations::Full);
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        let reference = State {
+            rotation: UnitQuaternion::from_euler_angles(0.4, -0.3, 1.1),
+            ..sp.sample(&mut rng)
+        };
+        let (mut own, mut world, mut negative) = ([0; 3], [0; 3], 0);
+        for _ in 0..3000 {
+            let s = sp.sample_axis_turn(&mut rng, &reference);
+            assert!(sp.in_bounds(&s));
+            // The turn between them, in the reference's frame and in the
+            // world's: one of the two is about a coordinate axis.
+            let local = reference.rotation.inverse() * s.rotation;
+            let global = s.rotation * reference.rotation.inverse();
+            let on_axis = |q: &UnitQuaternion<f64>| {
+                let v = q.quaternion().imag();
+                (0..3).find(|&k| (0..3).all(|j| j == k || v[j].abs() < 1e-12))
+            };
+            match (on_axis(&local), on_axis(&global)) {
+                (Some(k), _) => own[k] += 1,
+                (None, Some(k)) => world[k] += 1,
+                (None, None) => panic!("{:?} is not one turn about an axis", local),
+            }
+            negative += usize::from(local.scaled_axis().sum() < 0.0);
+        }
+        // Each of the six axes gets about a sixth (500) of the samples.
+        for n in own.iter().chain(&world) {
+            assert!((380..620).contains(n), "{own:?} {world:?}");
+        }
+        assert!((1200..1800).contains(&negative), "{negative}");
+        let euler = space(Rotations::Euler {
+            free: [false, false, true],
+        });
+        let (mut a, mut b) = (ChaCha8Rng::seed_from_u64(3), ChaCha8Rng::seed_from_u64(3));
+        assert_eq!(
+            euler.sample_axis_turn(&mut a, &reference),
+            euler.sample(&mut b)
+        );
     }
 
     /// The trigonometry-free bound never exceeds the angle, at any size

@@ -5,10 +5,11 @@
 //! deadline; each is deterministic for a seed and keeps locked axes locked.
 
 use nalgebra::{Isometry3, Vector3};
-use rrt_planner::collision::QueryScratch;
 use rrt_planner::planner::registry;
 use rrt_planner::setup::{GoalChoice, Models, Options, Setup, Solution};
 use rrt_planner::space::State;
+
+mod support;
 
 fn models(robot: &str, world: &str) -> Models {
     Models::load(robot.as_ref(), world.as_ref(), &[]).expect("models load")
@@ -33,22 +34,8 @@ fn corner_to_corner(planner: &str) -> Options {
     }
 }
 
-/// Independent of the planner's checker: every state of a subdivision
-/// 1 mm apart (point displacement) is free.
 fn assert_free(m: &Models, setup: &Setup<'_>, path: &[State], label: &str) {
-    let space = &setup.problem().space;
-    let mut scratch = QueryScratch::new();
-    for (e, w) in path.windows(2).enumerate() {
-        let n = (space.distance(&w[0], &w[1]) / 0.001).ceil().max(1.0) as usize;
-        for k in 0..=n {
-            let s = space.interpolate(&w[0], &w[1], k as f64 / n as f64);
-            assert!(
-                !m.world
-                    .in_collision(&m.part, &space.root_pose(&s), &mut scratch),
-                "{label}: edge {e} collides at {k}/{n}"
-            );
-        }
-    }
+    support::assert_densely_free(m, &setup.problem().space, path, label);
 }
 
 fn solve(setup: &Setup<'_>, seed: u64) -> Solution {

@@ -273,6 +273,13 @@ pub struct SearchArgs {
     /// Probability of steering towards the goal (rrt only) [default: 0.05].
     #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
     pub goal_bias: Option<f64>,
+    /// Share of the random targets whose orientation is the growing tree's
+    /// root's (the start's, or a goal root's) turned about one axis of its
+    /// own frame or of the world's, by a random angle: for parts that must
+    /// stay upright or turn about one axis through a narrow passage (a
+    /// piano through doors) [default: 0, uniform orientations].
+    #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
+    pub axis_samples: Option<f64>,
     /// Time limit of one run: search and post-processing (seconds).
     /// [default: 10]
     #[arg(long, value_name = "SECONDS", value_parser = parse_positive, allow_negative_numbers = true)]

@@ -174,6 +174,9 @@ pub fn options(
     if let Some(b) = s.goal_bias {
         o.planner_params.insert("goal-bias".into(), b);
     }
+    if let Some(a) = s.axis_samples {
+        o.planner_params.insert("axis-samples".into(), a);
+    }
     if let Some(t) = s.time_limit {
         o.time_limit = t;
     }
@@ -232,11 +235,13 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
         },
         SetupError::Planner(PlannerError::UnknownParam { param, .. }) => match param.as_str() {
             "goal-bias" => "--goal-bias",
+            "axis-samples" => "--axis-samples",
             "range" => "--range",
             _ => "--planner",
         },
         SetupError::Planner(PlannerError::BadParam { param, .. }) => match *param {
             "goal-bias" => "--goal-bias",
+            "axis-samples" => "--axis-samples",
             _ => "--range",
         },
         SetupError::Planner(_) => "--planner",

@@ -191,6 +191,14 @@ pub(crate) fn param(
     }
 }
 
+/// The `axis-samples` setting of `planner`: in [0, 1], 0 when absent.
+pub(crate) fn axis_samples(p: &Params, planner: &'static str) -> Result<f64, PlannerError> {
+    Ok(param(p, planner, "axis-samples", "between 0 and 1", |v| {
+        (0.0..=1.0).contains(&v)
+    })?
+    .unwrap_or(0.0))
+}
+
 /// The extension step: the given range, or by default a fraction of the
 /// space's extent (its largest distance, see
 /// [`crate::space::StateSpace::extent`]), in the spirit of OMPL's 0.2 of

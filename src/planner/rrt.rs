@@ -9,11 +9,11 @@ use super::{
     param, straight_out,
 };
 
-/// Registration: `rrt`, settings `range` and `goal-bias`.
+/// Registration: `rrt`, settings `range`, `goal-bias` and `axis-samples`.
 pub const ENTRY: Entry = Entry {
     name: "rrt",
     about: "classic single-tree RRT with goal bias",
-    params: &["range", "goal-bias"],
+    params: &["range", "goal-bias", "axis-samples"],
     build: |p| Ok(Box::new(Rrt::from_params(p)?)),
 };
 
@@ -32,6 +32,10 @@ pub struct Rrt {
     /// Probability, in [0, 1], that an iteration steers towards a goal sample
     /// instead of a uniform one.
     pub goal_bias: f64,
+    /// Share, in [0, 1], of the uniform targets whose orientation is the
+    /// start's turned about one axis
+    /// ([`crate::space::StateSpace::sample_axis_turn`]); 0 by default.
+    pub axis_samples: f64,
 }
 
 impl Default for Rrt {
@@ -39,13 +43,15 @@ impl Default for Rrt {
         Rrt {
             range: None,
             goal_bias: DEFAULT_GOAL_BIAS,
+            axis_samples: 0.0,
         }
     }
 }
 
 impl Rrt {
-    /// Settings from `range` (positive, finite) and `goal-bias` (in [0, 1]),
-    /// each defaulted when absent. Errs on a value out of range.
+    /// Settings from `range` (positive, finite), `goal-bias` and
+    /// `axis-samples` (in [0, 1]), each defaulted when absent. Errs on a
+    /// value out of range.
     pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
         let positive = |v: f64| v.is_finite() && v > 0.0;
         Ok(Rrt {
@@ -54,6 +60,7 @@ impl Rrt {
                 (0.0..=1.0).contains(&v)
             })?
             .unwrap_or(DEFAULT_GOAL_BIAS),
+            axis_samples: super::axis_samples(p, "rrt")?,
         })
     }
 }
@@ -116,6 +123,8 @@ impl Planner for Rrt {
                         None => continue,
                     }
                 }
+            } else if self.axis_samples > 0.0 && rng.random::<f64>() < self.axis_samples {
+                problem.space.sample_axis_turn(rng, &problem.start)
             } else {
                 problem.space.sample(rng)
             };

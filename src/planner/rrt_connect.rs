@@ -11,11 +11,11 @@ use super::{
 };
 use crate::space::State;
 
-/// Registration: `rrt-connect`, setting `range`.
+/// Registration: `rrt-connect`, settings `range` and `axis-samples`.
 pub const ENTRY: Entry = Entry {
     name: "rrt-connect",
     about: "bidirectional RRT with the CONNECT heuristic (the default)",
-    params: &["range"],
+    params: &["range", "axis-samples"],
     build: |p| Ok(Box::new(RrtConnect::from_params(p)?)),
 };
 
@@ -49,16 +49,23 @@ pub struct RrtConnect {
     /// Longest extension in the state-space metric; `None`: scaled to the
     /// problem ([`RANGE_FRACTION`] of the space's extent).
     pub range: Option<f64>,
+    /// Share, in [0, 1], of the random targets whose orientation is the
+    /// extending tree's root's turned about one axis
+    /// ([`crate::space::StateSpace::sample_axis_turn`]); 0 (the default):
+    /// uniform orientations only.
+    pub axis_samples: f64,
 }
 
 impl RrtConnect {
     /// Settings from `range` (positive, finite; absent: scaled to the
-    /// problem). Errs on a value out of range.
+    /// problem) and `axis-samples` (in [0, 1]; absent: 0). Errs on a value
+    /// out of range.
     pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
         Ok(RrtConnect {
             range: param(p, "rrt-connect", "range", "positive and finite", |v| {
                 v.is_finite() && v > 0.0
             })?,
+            axis_samples: super::axis_samples(p, "rrt-connect")?,
         })
     }
 }
@@ -141,7 +148,13 @@ impl Planner for RrtConnect {
                     break;
                 }
             }
-            let target = problem.space.sample(rng);
+            // (No draw at all when off: the default's searches stay as
+            // they were.)
+            let target = if self.axis_samples > 0.0 && rng.random::<f64>() < self.axis_samples {
+                problem.space.sample_axis_turn(rng, &trees[a].states[0])
+            } else {
+                problem.space.sample(rng)
+            };
             if ctx.record_samples {
                 samples.push(target.centre);
             }

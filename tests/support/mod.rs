@@ -1,7 +1,7 @@
 //! Helpers shared by the tests: seeded random poses, a closed-form
 //! triangle-triangle distance (independent of GJK), a minimal binary
-//! STL reader for the generated SM-465 meshes, a bored block, and where
-//! example-robot-data is installed.
+//! STL reader for the generated SM-465 meshes, a bored block, where
+//! example-robot-data is installed, and a dense re-check of paths.
 #![allow(dead_code)]
 
 use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
@@ -340,4 +340,26 @@ pub fn lifts_proven_densely(
         }
     }
     proven
+}
+
+/// Independent of the planner's checker: every state of a subdivision of
+/// `path` 1 mm apart (point displacement) is free.
+pub fn assert_densely_free(
+    m: &rrt_planner::setup::Models,
+    space: &rrt_planner::space::StateSpace,
+    path: &[rrt_planner::space::State],
+    label: &str,
+) {
+    let mut scratch = rrt_planner::collision::QueryScratch::new();
+    for (e, w) in path.windows(2).enumerate() {
+        let n = (space.distance(&w[0], &w[1]) / 0.001).ceil().max(1.0) as usize;
+        for k in 0..=n {
+            let s = space.interpolate(&w[0], &w[1], k as f64 / n as f64);
+            assert!(
+                !m.world
+                    .in_collision(&m.part, &space.root_pose(&s), &mut scratch),
+                "{label}: edge {e} collides at {k}/{n}"
+            );
+        }
+    }
 }
