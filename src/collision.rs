@@ -71,9 +71,9 @@ pub struct QueryScratch {
     pairs: Vec<u128>,
     /// Per (robot shape, world shape) pair, row-major.
     warm: Vec<WarmStart>,
-    /// Per pair, the separating axis of its last boolean test (zero: none);
-    /// apart from `warm` so that booleans never change distance answers.
-    hit_axes: Vec<Vector>,
+    /// Per pair, what its last boolean test found (see [`HitWarm`]); apart
+    /// from `warm` so that booleans never change distance answers.
+    hits: Vec<HitWarm>,
     simplex: Option<VoronoiSimplex>,
     near: NearLists,
 }
@@ -124,21 +124,62 @@ pub fn intersects(
     }
 }
 
-/// [`intersects`] with the pair's separating axis from its last test
-/// (primitive pairs only; see [`convex::intersects_warm`]).
+/// What a pair's last boolean test found, to look at first next time:
+/// for two primitives their separating axis (zero: none), with meshes the
+/// triangles that touched. Either only orders the work: the answer is the
+/// same whatever it holds.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct HitWarm {
+    /// Separating axis of two primitives, in the first one's frame.
+    pub axis: Vector,
+    /// Touching triangles, [`trimesh::NO_TRIANGLE`] when unknown: `[0]`
+    /// the part mesh's (against a primitive, or its pair's with a world
+    /// mesh), `[1]` the world mesh's of that pair, `[2]` the world mesh's
+    /// that a primitive (the part, or a part mesh's enclosing one) touched.
+    pub tris: [u32; 3],
+}
+
+impl Default for HitWarm {
+    fn default() -> Self {
+        HitWarm {
+            axis: Vector::ZERO,
+            tris: [trimesh::NO_TRIANGLE; 3],
+        }
+    }
+}
+
+/// [`intersects`] looking first where the pair's last test found its
+/// answer ([`HitWarm`]; for primitives see [`convex::intersects_warm`]).
+/// A part nudged along an edge, or a candidate beside the last one, mostly
+/// meets the world where it met it before: among a seated peg's
+/// thousand triangle pairs, the one that touched usually touches again.
 pub(crate) fn intersects_warm(
     a: &Shape,
     pa: &Pose,
     b: &Shape,
     pb: &Pose,
     simplex: &mut VoronoiSimplex,
-    axis: &mut Vector,
+    hit: &mut HitWarm,
 ) -> bool {
+    let tris = &mut hit.tris;
     match (a, b) {
         (Shape::Convex(a), Shape::Convex(b)) => {
-            convex::intersects_warm(a, pa, b, pb, simplex, axis)
+            convex::intersects_warm(a, pa, b, pb, simplex, &mut hit.axis)
         }
-        _ => intersects(a, pa, b, pb, simplex),
+        (Shape::Mesh(m), Shape::Convex(c)) => {
+            let (p, pp) = m.proxy(pa);
+            convex::intersects(p, &pp, c, pb, simplex)
+                && trimesh::mesh_convex_intersects_from(m, pa, c, pb, simplex, &mut tris[0])
+        }
+        (Shape::Convex(c), Shape::Mesh(m)) => {
+            trimesh::mesh_convex_intersects_from(m, pb, c, pa, simplex, &mut tris[2])
+        }
+        (Shape::Mesh(a), Shape::Mesh(b)) => {
+            let (c, pc) = a.proxy(pa);
+            let (first, pair) = tris.split_at_mut(2);
+            trimesh::mesh_convex_intersects_from(b, pb, c, &pc, simplex, &mut pair[0])
+                && trimesh::mesh_mesh_intersects_from(a, pa, b, pb, first)
+        }
     }
 }
 
@@ -275,7 +316,7 @@ pub(crate) struct NearParts<'a> {
     pub aabbs: &'a [Aabb],
     pub pairs: &'a mut Vec<u128>,
     pub warm: &'a mut Vec<WarmStart>,
-    pub hit_axes: &'a mut Vec<Vector>,
+    pub hits: &'a mut Vec<HitWarm>,
     pub simplex: &'a mut VoronoiSimplex,
     pub near: &'a mut NearLists,
 }
@@ -286,7 +327,7 @@ impl QueryScratch {
             aabbs: &self.aabbs,
             pairs: &mut self.pairs,
             warm: &mut self.warm,
-            hit_axes: &mut self.hit_axes,
+            hits: &mut self.hits,
             simplex: self.simplex.get_or_insert_with(VoronoiSimplex::new),
             near: &mut self.near,
         }

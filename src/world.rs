@@ -13,8 +13,9 @@ use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::collision::{
-    MeshSource, NearParts, QueryScratch, RigidPart, ScratchParts, Shape, WARM_FAR_PER_RADIUS,
-    WarmStart, aabb_distance, distance_split, intersects, intersects_warm, next_model_id,
+    HitWarm, MeshSource, NearParts, QueryScratch, RigidPart, ScratchParts, Shape,
+    WARM_FAR_PER_RADIUS, WarmStart, aabb_distance, distance_split, intersects, intersects_warm,
+    next_model_id,
 };
 use crate::error::{LoadError, ModelError};
 use crate::geometry::within_limit;
@@ -222,16 +223,16 @@ impl World {
         let grow = NEAR_GROW_REL * part.radius();
         let NearParts {
             aabbs,
-            hit_axes,
+            hits,
             simplex,
             near,
             ..
         } = scratch.near_parts();
         near.keep_for(self.id, part.id(), aabbs.len());
         let n_world = self.shapes.len();
-        if hit_axes.len() != aabbs.len() * n_world {
-            hit_axes.clear();
-            hit_axes.resize(aabbs.len() * n_world, Vector::ZERO);
+        if hits.len() != aabbs.len() * n_world {
+            hits.clear();
+            hits.resize(aabbs.len() * n_world, HitWarm::default());
         }
         let shapes = part.shapes();
         (0..shapes.len()).any(|i| {
@@ -243,8 +244,8 @@ impl World {
                 let w = &self.shapes[j as usize];
                 w.aabb.intersects(a) && {
                     let p = pose.get_or_insert_with(|| part.shape_pose(&b, i));
-                    let axis = &mut hit_axes[i * n_world + j as usize];
-                    intersects_warm(&shapes[i].shape, p, &w.shape, &w.pose, simplex, axis)
+                    let hit = &mut hits[i * n_world + j as usize];
+                    intersects_warm(&shapes[i].shape, p, &w.shape, &w.pose, simplex, hit)
                 }
             })
         })

@@ -4,6 +4,8 @@
 
 mod support;
 
+use rand::Rng;
+
 use std::sync::Arc;
 
 use nalgebra::{Isometry3, Point3, Vector3};
@@ -492,4 +494,47 @@ fn degenerate_triangles_are_measured_as_what_they_are() {
     assert!(world.in_collision(&ball, &Isometry3::translation(0.3, 0.05, 0.0), &mut s));
     assert!(world.in_collision(&ball, &Isometry3::translation(0.0, 2.05, 0.0), &mut s));
     assert!(!world.in_collision(&ball, &Isometry3::translation(0.0, 1.0, 0.0), &mut s));
+}
+
+/// Mesh booleans look first at the triangles that touched at the pair's
+/// last test (a remembered hint, never part of the answer): along walks
+/// of small moves with one scratch, and jumps now and then, the verdicts
+/// are those of a fresh scratch at every pose, for a mesh part in a mesh
+/// world, a mesh part among primitives and a primitive part in a mesh
+/// world. Both verdicts occur on each walk.
+#[test]
+fn remembered_touching_triangles_never_change_a_boolean() {
+    let cases = [
+        ("problems/bore-cad/peg.urdf", "problems/bore-cad/block.urdf"),
+        ("urdf/mesh/mainshaft_mesh.urdf", "urdf/case.urdf"),
+        ("urdf/mainshaft.urdf", "urdf/mesh/case_mesh.urdf"),
+    ];
+    let mut rng = support::rng(17);
+    for (robot, world) in cases {
+        let m = rrt_planner::setup::Models::load(robot.as_ref(), world.as_ref(), &[])
+            .expect("models load");
+        let (part, world) = (&m.part, &m.world);
+        let mut warm = QueryScratch::new();
+        let (mut t, mut a) = (Vector3::zeros(), Vector3::zeros());
+        let mut hits = 0;
+        for k in 0..300 {
+            if k % 25 == 0 {
+                (t, a) = (Vector3::zeros(), Vector3::zeros());
+            }
+            // Turns about the root frame's origin, up to a metre from the
+            // part: a tenth of the shift in radians moves it about as far.
+            let step = [1e-4, 5e-4, 1e-3][k % 3];
+            t += Vector3::from_fn(|_, _| rng.random_range(-step..step));
+            a += Vector3::from_fn(|_, _| rng.random_range(-step..step)) * 0.1;
+            let pose = Isometry3::from_parts(
+                nalgebra::Translation3::from(t),
+                nalgebra::UnitQuaternion::from_scaled_axis(a),
+            );
+            let hit = world.in_collision(part, &pose, &mut warm);
+            let fresh = world.in_collision(part, &pose, &mut QueryScratch::new());
+            assert_eq!(hit, fresh, "{robot} at step {k}");
+            hits += usize::from(hit);
+        }
+        assert!(hits > 15 && hits < 285, "{robot}: {hits} of 300 touch");
+    }
 }

@@ -18,7 +18,7 @@ use super::tri_pair;
 use super::{MeshShape, WarmStart, aabb_distance};
 
 /// No triangle is "unknown" in a warm start.
-const NO_TRIANGLE: u32 = u32::MAX;
+pub(crate) const NO_TRIANGLE: u32 = u32::MAX;
 
 /// Does any triangle of the mesh touch the convex shape?
 pub fn mesh_convex_intersects(
@@ -28,15 +28,41 @@ pub fn mesh_convex_intersects(
     pc: &Pose,
     simplex: &mut VoronoiSimplex,
 ) -> bool {
+    let mut none = NO_TRIANGLE;
+    mesh_convex_intersects_from(m, pm, c, pc, simplex, &mut none)
+}
+
+/// [`mesh_convex_intersects`], trying triangle `hint` first (any index;
+/// [`NO_TRIANGLE`]: none) and leaving there the one that touched.
+pub(crate) fn mesh_convex_intersects_from(
+    m: &MeshShape,
+    pm: &Pose,
+    c: &Convex,
+    pc: &Pose,
+    simplex: &mut VoronoiSimplex,
+    hint: &mut u32,
+) -> bool {
     // Everything in the mesh's frame: the triangles are used as stored.
     let pm = &m.placed(pm);
     let pos = pm.inv_mul(pc);
-    let bb = c.aabb(&pos);
     let placed = Placed::new(c, &pos);
-    with_one!(c, |g| m.bvh().intersect_aabb(&bb).any(|t| {
-        let tri = m.triangle(t);
-        !facet::plane_separates(&tri, &placed) && support_maps_intersect(&pos, &tri, g, simplex)
-    }))
+    with_one!(c, |g| {
+        let mut touches = |t: u32| {
+            let tri = m.triangle(t);
+            !facet::plane_separates(&tri, &placed) && support_maps_intersect(&pos, &tri, g, simplex)
+        };
+        if (*hint as usize) < m.num_triangles() && touches(*hint) {
+            return true;
+        }
+        let bb = c.aabb(&pos);
+        match m.bvh().intersect_aabb(&bb).find(|&t| touches(t)) {
+            Some(t) => {
+                *hint = t;
+                true
+            }
+            None => false,
+        }
+    })
 }
 
 /// Proven lower bound on the mesh-to-shape distance, capped like
@@ -122,19 +148,47 @@ pub fn mesh_convex_distance(
 /// (a 48-gon peg in its bore, 0.5 mm to spare): 1,576 triangle pairs
 /// tested and 1.45 M instructions before, 648 and 0.38 M now.
 pub fn mesh_mesh_intersects(a: &MeshShape, pa: &Pose, b: &MeshShape, pb: &Pose) -> bool {
+    mesh_mesh_intersects_from(a, pa, b, pb, &mut [NO_TRIANGLE; 2])
+}
+
+/// [`mesh_mesh_intersects`], trying the triangle pair `hint` first (any
+/// indices; [`NO_TRIANGLE`]: none) and leaving there the pair that touched.
+pub(crate) fn mesh_mesh_intersects_from(
+    a: &MeshShape,
+    pa: &Pose,
+    b: &MeshShape,
+    pb: &Pose,
+    hint: &mut [u32],
+) -> bool {
     let (pa, pb) = (&a.placed(pa), &b.placed(pb));
     let pos = pa.inv_mul(pb);
     let inv = pos.inverse();
+    let (hi, hj) = (hint[0], hint[1]);
+    if (hi as usize) < a.num_triangles()
+        && (hj as usize) < b.num_triangles()
+        && !tri_pair::apart(&placed(&inv, &a.triangle(hi)), &b.triangle(hj))
+    {
+        return true;
+    }
     let b_box = b.bvh_aabb(&pos);
-    a.bvh()
+    let found = a
+        .bvh()
         .leaves(|node| node.aabb().intersects(&b_box))
-        .any(|i| {
+        .find_map(|i| {
             let ta = placed(&inv, &a.triangle(i));
             let in_b = Aabb::from_points([ta.a, ta.b, ta.c]);
             b.bvh()
                 .intersect_aabb(&in_b)
-                .any(|j| !tri_pair::apart(&ta, &b.triangle(j)))
-        })
+                .find(|&j| !tri_pair::apart(&ta, &b.triangle(j)))
+                .map(|j| (i, j))
+        });
+    match found {
+        Some((i, j)) => {
+            (hint[0], hint[1]) = (i, j);
+            true
+        }
+        None => false,
+    }
 }
 
 /// Best-first mesh-mesh distance: each triangle of `a` near `b`'s box,
