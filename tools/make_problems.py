@@ -19,7 +19,7 @@ collision checking see the same solid.
 - clutter-room: a closed 12 x 8 x 3 m room with 60 seeded boxes and
   cylinders; a 2.4 m ladder from one corner to the far one.
 - mm-pin: a 1 mm dowel pin in a 16-sided blind hole 2 mm deep, 30 um
-  larger in radius.
+  larger in radius; mm-pin-deep the same in a hole 4 mm deep.
 - building: a 30 x 20 m storey (floor slab, roof, corridor, seven rooms,
   1.2 m doors), an upright piano from one room to another.
 - blind-peg: a 40 mm square peg in a blind hole 100 mm deep, 3 mm larger
@@ -31,8 +31,8 @@ collision checking see the same solid.
   the frame of a tilted assembly (as a CAD export leaves them): the peg a
   48-gon with its vertices on a 14.5 mm circle, the bore a 48-gon whose
   flats touch a 15 mm circle, 50 mm deep.
-- open/...: harder variants of these (a barbed key, a deeper pin hole, the
-  piano in six degrees of freedom through 1.0 m doors) that
+- open/...: harder variants of these (a barbed key, the piano in six
+  degrees of freedom through 1.0 m doors) that
   the default planner does not yet solve; see problems/open/README.md.
 """
 
@@ -554,6 +554,7 @@ if __name__ == "__main__":
     key("twist-key")
     room("clutter-room")
     pin("mm-pin")
+    pin("mm-pin-deep", gap=30e-6, depth=0.004)
     peg("blind-peg")
     building("building")
     ring("ur5-ring")
@@ -562,5 +563,4 @@ if __name__ == "__main__":
     # Harder variants the default planner does not yet solve within their
     # time limits (problems/open/README.md has the measurements).
     key("open/twist-key-barbed", D=0.060, B=0.125, L=0.300, barbs=2)
-    pin("open/mm-pin-deep", gap=30e-6, depth=0.004)
     building("open/building-6dof", door=1.0)
