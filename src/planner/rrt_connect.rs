@@ -151,7 +151,8 @@ impl Planner for RrtConnect {
             // (No draw at all when off: the default's searches stay as
             // they were.)
             let target = if self.axis_samples > 0.0 && rng.random::<f64>() < self.axis_samples {
-                problem.space.sample_axis_turn(rng, &trees[a].states[0])
+                let root = trees[a].states.first().unwrap_or(&problem.start);
+                problem.space.sample_axis_turn(rng, root)
             } else {
                 problem.space.sample(rng)
             };
