@@ -105,22 +105,8 @@ pub fn intersects(
 ) -> bool {
     match (a, b) {
         (Shape::Convex(a), Shape::Convex(b)) => convex::intersects(a, pa, b, pb, simplex),
-        (Shape::Mesh(m), Shape::Convex(c)) => {
-            let (p, pp) = m.proxy(pa);
-            convex::intersects(p, &pp, c, pb, simplex)
-                && trimesh::mesh_convex_intersects(m, pa, c, pb, simplex)
-        }
-        (Shape::Convex(c), Shape::Mesh(m)) => {
-            trimesh::mesh_convex_intersects(m, pb, c, pa, simplex)
-        }
-        (Shape::Mesh(a), Shape::Mesh(b)) => {
-            // Clear of one mesh's enclosing primitive is clear of the mesh:
-            // a tessellated peg in its bore is decided by the primitive
-            // against the bore's triangles, not by its triangles' pairs.
-            let (c, pc) = a.proxy(pa);
-            trimesh::mesh_convex_intersects(b, pb, c, &pc, simplex)
-                && trimesh::mesh_mesh_intersects(a, pa, b, pb)
-        }
+        // With meshes: as with a cache that remembers nothing.
+        _ => intersects_warm(a, pa, b, pb, simplex, &mut HitWarm::default()),
     }
 }
 
@@ -175,6 +161,9 @@ pub(crate) fn intersects_warm(
             trimesh::mesh_convex_intersects_from(m, pb, c, pa, simplex, &mut tris[2])
         }
         (Shape::Mesh(a), Shape::Mesh(b)) => {
+            // Clear of one mesh's enclosing primitive is clear of the mesh:
+            // a tessellated peg in its bore is decided by the primitive
+            // against the bore's triangles, not by its triangles' pairs.
             let (c, pc) = a.proxy(pa);
             let (first, pair) = tris.split_at_mut(2);
             trimesh::mesh_convex_intersects_from(b, pb, c, &pc, simplex, &mut pair[0])

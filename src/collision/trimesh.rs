@@ -20,20 +20,9 @@ use super::{MeshShape, WarmStart, aabb_distance};
 /// No triangle is "unknown" in a warm start.
 pub(crate) const NO_TRIANGLE: u32 = u32::MAX;
 
-/// Does any triangle of the mesh touch the convex shape?
-pub fn mesh_convex_intersects(
-    m: &MeshShape,
-    pm: &Pose,
-    c: &Convex,
-    pc: &Pose,
-    simplex: &mut VoronoiSimplex,
-) -> bool {
-    let mut none = NO_TRIANGLE;
-    mesh_convex_intersects_from(m, pm, c, pc, simplex, &mut none)
-}
-
-/// [`mesh_convex_intersects`], trying triangle `hint` first (any index;
-/// [`NO_TRIANGLE`]: none) and leaving there the one that touched.
+/// Does any triangle of the mesh touch the convex shape? Triangle `hint`
+/// is tried first (any index; [`NO_TRIANGLE`]: none), and the one that
+/// touched is left there.
 pub(crate) fn mesh_convex_intersects_from(
     m: &MeshShape,
     pm: &Pose,
@@ -147,12 +136,9 @@ pub fn mesh_convex_distance(
 /// nearly every box meet nearly every other. Measured on bore-cad's start
 /// (a 48-gon peg in its bore, 0.5 mm to spare): 1,576 triangle pairs
 /// tested and 1.45 M instructions before, 648 and 0.38 M now.
-pub fn mesh_mesh_intersects(a: &MeshShape, pa: &Pose, b: &MeshShape, pb: &Pose) -> bool {
-    mesh_mesh_intersects_from(a, pa, b, pb, &mut [NO_TRIANGLE; 2])
-}
-
-/// [`mesh_mesh_intersects`], trying the triangle pair `hint` first (any
-/// indices; [`NO_TRIANGLE`]: none) and leaving there the pair that touched.
+///
+/// The triangle pair `hint` is tried first (any indices; [`NO_TRIANGLE`]:
+/// none), and the pair that touched is left there.
 pub(crate) fn mesh_mesh_intersects_from(
     a: &MeshShape,
     pa: &Pose,
