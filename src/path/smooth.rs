@@ -39,7 +39,11 @@ pub fn smooth(
                 let c2 = super::unit(space.interpolate(&v, &n, h));
                 let new =
                     space.distance(&p, &c1) + space.distance(&c1, &c2) + space.distance(&c2, &n);
-                (old - new > MIN_GAIN * total && checker.edge_is_free(&c1, &c2)).then_some((c1, c2))
+                // Collision queries at a few states of the cut first: a cut
+                // across an obstacle's edge (a peg's corner at its bore's
+                // rim) fails there for a fraction of a certification.
+                (old - new > MIN_GAIN * total && super::all_free(checker, &[c1, c2]))
+                    .then_some((c1, c2))
             });
             if let Some((c1, c2)) = cut {
                 path.splice(k..=k, [c1, c2]);
