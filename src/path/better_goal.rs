@@ -96,11 +96,18 @@ pub fn improve_goal<R: Rng>(
     // straight out of its hole from the start) nothing can beat it, and
     // the chain of ever better ends below, each a full certification, is
     // skipped.
-    if let Some(&c) = candidates.iter().min_by(|a, b| a.0.total_cmp(&b.0))
-        && (c.2 == c.3 || (space.in_bounds(&c.3) && super::all_free(checker, &[c.2, c.3])))
+    if let Some((i, &c)) = candidates
+        .iter()
+        .enumerate()
+        .min_by(|a, b| a.1.0.total_cmp(&b.1.0))
     {
-        best = Some(c);
-        candidates.clear();
+        if c.2 == c.3 || (space.in_bounds(&c.3) && super::all_free(checker, &[c.2, c.3])) {
+            best = Some(c);
+            candidates.clear();
+        } else {
+            // Not tried again below: the same edge, the same answer.
+            candidates.swap_remove(i);
+        }
     }
     candidates.sort_by(|a, b| b.1.cmp(&a.1).then(a.0.total_cmp(&b.0)));
     let (mut checks, mut tried_here, mut here) = (0, 0, None);
