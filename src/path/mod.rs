@@ -294,18 +294,24 @@ fn first_blocked(checker: &mut Checker<'_>, states: &[State], hint: usize) -> Op
     let hint = hint.min(edges - 1);
     let space = checker.space();
     // No collision at the middle, quarter and three-quarter states of an
-    // edge: a necessary condition for `Free`, not a proof.
+    // edge (and the eighths beside meshes): a necessary condition for
+    // `Free`, not a proof.
     let plausible = |checker: &mut Checker<'_>, k: usize, t: f64| {
         checker.is_valid(&space.interpolate(&states[k], &states[k + 1], t))
     };
-    const AT: [f64; 3] = [0.5, 0.25, 0.75];
-    if !AT.iter().all(|&t| plausible(checker, hint, t))
+    // Beside meshes, where a certified step costs some twenty collision
+    // queries (among primitives a few), the eighths too: callgrind, the
+    // same paths, bore-cad -26 to -31 %, bore-fine -15 %, while on the
+    // SM-465's primitives they cost about 1 %.
+    const AT: [f64; 7] = [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875];
+    let at = &AT[..if checker.has_meshes() { 7 } else { 3 }];
+    if !at.iter().all(|&t| plausible(checker, hint, t))
         || !checker.edge_is_free(&states[hint], &states[hint + 1])
     {
         return Some(hint);
     }
     let rest = || (0..edges).filter(|&k| k != hint);
-    for t in AT {
+    for &t in at {
         if let Some(k) = rest().find(|&k| !plausible(checker, k, t)) {
             return Some(k);
         }

@@ -111,6 +111,8 @@ pub struct Checker<'a> {
     motion: EdgeMotion,
     /// Queries this checker has made so far.
     pub counts: QueryCounts,
+    /// Whether a mesh is among the part's or the world's shapes.
+    meshes: bool,
 }
 
 impl EdgeMode {
@@ -159,7 +161,11 @@ impl<'a> Checker<'a> {
             .iter()
             .map(|s| s.shape.reach_from(&Pose::IDENTITY, Vector::ZERO))
             .collect();
+        let is_mesh = |s: &Shape| matches!(s, Shape::Mesh(_));
+        let meshes = part.shapes().iter().any(|s| is_mesh(&s.shape))
+            || world.shapes().iter().any(|s| is_mesh(&s.shape));
         Checker {
+            meshes,
             world,
             part,
             space,
@@ -286,6 +292,13 @@ impl<'a> Checker<'a> {
         m.rates.clear();
         m.rates
             .extend(m.reach.iter().map(|r| (norm + r * angle).max(least)));
+    }
+
+    /// Whether a mesh is among the part's or the world's shapes. (A
+    /// certified step beside a mesh costs some twenty collision queries, one
+    /// among primitives a few: how many cheap pre-checks pay depends on it.)
+    pub fn has_meshes(&self) -> bool {
+        self.meshes
     }
 
     /// Checks the edge from `a` (assumed valid) to `b`.
