@@ -604,3 +604,29 @@ fn a_finely_tessellated_cad_peg_leaves_its_bore_in_few_queries() {
     assert!(queries <= 100, "{queries} distance queries");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// The suite's CAD-export bores (48- and 192-gon meshes, tilted): a peg
+/// lifted straight out is post-processed in a dozen certified steps. Goal
+/// improvement and corner cutting try candidate edges across the bore's
+/// rim, nearly all of which collide: collision queries along them find
+/// that for a fraction of a mesh step bound (before, without the eighths
+/// beside meshes and the corner cuts' pre-checks: 20 to 24).
+#[test]
+fn cad_bores_are_post_processed_in_few_certified_steps() {
+    for name in ["bore-cad", "bore-fine"] {
+        let file = format!("{}/problems/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        for seed in 1..=3 {
+            let v = plan_json(&["--problem", &file], seed);
+            assert_eq!(v["verified"].as_bool(), Some(true), "{name} seed {seed}");
+            let rotation = v["post"]["quality"]["rotation_rad"]
+                .as_f64()
+                .expect("rotation");
+            assert!(rotation < 0.05, "{name} seed {seed}: turned {rotation} rad");
+            let post = v["post_queries"]["distance"].as_u64().expect("queries");
+            assert!(
+                post <= 14,
+                "{name} seed {seed}: {post} distance queries after planning"
+            );
+        }
+    }
+}
