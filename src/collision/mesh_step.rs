@@ -359,11 +359,11 @@ pub(crate) fn mesh_mesh_step(
             (d.min(limit), u)
         })
     };
+    let carry = super::trimesh::Carrier::new(&pos);
     // A part triangle in the world mesh's frame, with its unit normal.
     let placed = |i: u32| {
-        let t = part.triangle(i);
-        let n = part.normal(i).map(|n| pos.rotation * n);
-        (Triangle::new(pos * t.a, pos * t.b, pos * t.c), n)
+        let n = part.normal(i).map(|n| carry.vector(n));
+        (carry.triangle(&part.triangle(i)), n)
     };
     let part_bound = |i: u32, best: f64| -> Option<(f64, u32)> {
         let tp = placed(i);
@@ -391,7 +391,6 @@ pub(crate) fn mesh_mesh_step(
             return Some(0.0);
         }
     }
-    let carry = super::trimesh::BoxCarrier::new(&pos);
     let found = part.bvh().find_best(
         best,
         |node, best| {

@@ -148,11 +148,11 @@ pub(crate) fn mesh_mesh_intersects_from(
 ) -> bool {
     let (pa, pb) = (&a.placed(pa), &b.placed(pb));
     let pos = pa.inv_mul(pb);
-    let inv = pos.inverse();
+    let inv = Carrier::new(&pos.inverse());
     let (hi, hj) = (hint[0], hint[1]);
     if (hi as usize) < a.num_triangles()
         && (hj as usize) < b.num_triangles()
-        && !tri_pair::apart(&placed(&inv, &a.triangle(hi)), &b.triangle(hj))
+        && !tri_pair::apart(&inv.triangle(&a.triangle(hi)), &b.triangle(hj))
     {
         return true;
     }
@@ -161,7 +161,7 @@ pub(crate) fn mesh_mesh_intersects_from(
         .bvh()
         .leaves(|node| node.aabb().intersects(&b_box))
         .find_map(|i| {
-            let ta = placed(&inv, &a.triangle(i));
+            let ta = inv.triangle(&a.triangle(i));
             let in_b = Aabb::from_points([ta.a, ta.b, ta.c]);
             b.bvh()
                 .intersect_aabb(&in_b)
@@ -202,16 +202,16 @@ fn mesh_mesh_nested(
         }
     }
     let b_box = b.bvh_aabb(&pos);
-    let inv = pos.inverse();
+    let inv = Carrier::new(&pos.inverse());
     // The best pair's axis, in `b`'s frame (from `a` towards `b`).
-    let axis = Cell::new(inv.rotation * warm.axis);
+    let axis = Cell::new(inv.vector(warm.axis));
     let pruned = Cell::new(f64::INFINITY);
     let found = a.bvh().find_best(
         best,
         |node, best| prune(aabb_distance(&node.aabb(), &b_box), best, &pruned),
         |i, best| {
-            let ta = placed(&inv, &a.triangle(i));
-            let na = a.normal(i).map(|n| inv.rotation * n);
+            let ta = inv.triangle(&a.triangle(i));
+            let na = a.normal(i).map(|n| inv.vector(n));
             let in_b = Aabb::from_points([ta.a, ta.b, ta.c]);
             b.bvh()
                 .find_best(
@@ -263,35 +263,48 @@ fn gap_along(a: &Triangle, b: &Triangle, n: Vector) -> f64 {
     tri_pair::gap_along(a, b, n)
 }
 
-/// Boxes carried by one pose into another frame (the box of the carried
-/// box, as [`Aabb::transform_by`]), with the pose's rotation and its
-/// absolute value as matrices once per query rather than per node pair.
-pub(super) struct BoxCarrier {
-    pos: Pose,
+/// A pose's rotation as a matrix (and its absolute value), made once per
+/// query: carrying a point by a matrix costs about a third of carrying it
+/// by the quaternion, and mesh pairs carry thousands of triangles and boxes
+/// per query. Boxes are carried as [`Aabb::transform_by`] carries them.
+pub(super) struct Carrier {
+    rot: Mat3,
     abs: Mat3,
+    shift: Vector,
 }
 
-impl BoxCarrier {
+impl Carrier {
     pub(super) fn new(pos: &Pose) -> Self {
         let rot = Mat3::from_quat(pos.rotation);
-        BoxCarrier {
-            pos: *pos,
+        Carrier {
+            rot,
             abs: Mat3::from_cols(rot.x_axis.abs(), rot.y_axis.abs(), rot.z_axis.abs()),
+            shift: pos.translation,
         }
     }
 
     #[inline]
     pub(super) fn carry(&self, b: &Aabb) -> Aabb {
-        let centre = self.pos * b.center();
+        let centre = self.point(b.center());
         let half = self.abs * b.half_extents();
         Aabb::new(centre - half, centre + half)
     }
-}
 
-/// Triangle `t` carried by `pos` (into the other mesh's frame).
-#[inline]
-fn placed(pos: &Pose, t: &Triangle) -> Triangle {
-    Triangle::new(*pos * t.a, *pos * t.b, *pos * t.c)
+    #[inline]
+    pub(super) fn point(&self, p: Vector) -> Vector {
+        self.rot * p + self.shift
+    }
+
+    #[inline]
+    pub(super) fn vector(&self, v: Vector) -> Vector {
+        self.rot * v
+    }
+
+    /// Triangle `t` carried (into the other mesh's frame).
+    #[inline]
+    pub(super) fn triangle(&self, t: &Triangle) -> Triangle {
+        Triangle::new(self.point(t.a), self.point(t.b), self.point(t.c))
+    }
 }
 
 /// Leaf pairs the joint walk of two BVHs may visit before handing over to
@@ -332,7 +345,7 @@ pub fn mesh_mesh_distance(
     let bound = Cell::new(best);
     let pruned = Cell::new(f64::INFINITY);
     let mut axis = warm.axis;
-    let carry = BoxCarrier::new(&pos);
+    let carry = Carrier::new(&pos);
     let pairs = a.bvh().leaf_pairs(b.bvh(), |na, nb| {
         let lb = aabb_distance(&na.aabb(), &carry.carry(&nb.aabb()));
         prune(lb, bound.get(), &pruned) < f64::MAX
@@ -342,12 +355,13 @@ pub fn mesh_mesh_distance(
             let (d, skipped) = mesh_mesh_nested(a, pa, b, pb, bound.get(), simplex, warm);
             return (d.min(bound.get()), skipped.min(pruned.get()));
         }
-        let (ta, tb) = (a.triangle(i), b.triangle(j));
-        if axis_gap(&pos, &ta, &tb, axis) >= bound.get() {
+        // Carried first: three matrix products, cheaper than the axis test
+        // through the pose's quaternion it then makes.
+        let (ta, tb) = (a.triangle(i), carry.triangle(&b.triangle(j)));
+        if gap_along(&ta, &tb, axis) >= bound.get() {
             continue;
         }
-        let tb = placed(&pos, &tb);
-        let nb = b.normal(j).map(|n| pos.rotation * n);
+        let nb = b.normal(j).map(|n| carry.vector(n));
         let pair = facet::triangle_pair_with(&ta, a.normal(i), &tb, nb, bound.get());
         let (d, u) = match pair {
             Bracket::Known(d, u) => (d, u),
