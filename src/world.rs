@@ -15,7 +15,7 @@ use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 use crate::collision::{
     HitWarm, MeshSource, NearParts, QueryScratch, RigidPart, ScratchParts, Shape,
     WARM_FAR_PER_RADIUS, WarmStart, aabb_distance, distance_split, intersects, intersects_warm,
-    next_model_id,
+    next_model_id, proxy_distance,
 };
 use crate::error::{LoadError, ModelError};
 use crate::geometry::within_limit;
@@ -285,6 +285,34 @@ impl World {
         cap: f64,
         scratch: &mut QueryScratch,
     ) -> f64 {
+        self.distance_with(part, base, cap, scratch, false)
+    }
+
+    /// A proven lower bound on [`Self::distance`] that may fall short of it
+    /// by up to a tenth: a part mesh whose enclosing primitive is many
+    /// times further than it stands proud of the surface is answered by
+    /// the primitive ([`crate::collision::PROXY_DISTANCE_SLACKS`]), without
+    /// the triangles. What planning asks while it grows its trees: a step
+    /// a tenth shorter costs less than the walk (sm465-mesh: whole runs
+    /// 195 -> 110 ms median); reports keep the exact distance.
+    pub fn distance_bound(
+        &self,
+        part: &RigidPart,
+        base: &Isometry3<f64>,
+        cap: f64,
+        scratch: &mut QueryScratch,
+    ) -> f64 {
+        self.distance_with(part, base, cap, scratch, true)
+    }
+
+    fn distance_with(
+        &self,
+        part: &RigidPart,
+        base: &Isometry3<f64>,
+        cap: f64,
+        scratch: &mut QueryScratch,
+        proxies: bool,
+    ) -> f64 {
         if !representable(base) {
             return 0.0;
         }
@@ -336,9 +364,20 @@ impl World {
             let w = &self.shapes[j];
             let cache = &mut warm[i * n_world + j];
             cache.far = far;
+            let pose = part.shape_pose(&b, i);
+            // A part mesh's enclosing primitive first: where its distance is
+            // many times what it stands proud of the surface, it answers for
+            // the mesh (a lower bound, at most a tenth short) for a fraction
+            // of the cost of the triangles' walk.
+            if proxies
+                && let Shape::Mesh(m) = &shapes[i].shape
+                && let Some(split) = proxy_distance(m, &pose, &w.shape, &w.pose, best, simplex)
+            {
+                return split;
+            }
             distance_split(
                 &shapes[i].shape,
-                &part.shape_pose(&b, i),
+                &pose,
                 &w.shape,
                 &w.pose,
                 best,

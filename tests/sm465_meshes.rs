@@ -107,6 +107,44 @@ fn mesh_distances_bracket_the_primitive_ones() {
     assert!(compared > 20, "{compared}");
 }
 
+/// The bound planning grows its trees with: never above the distance,
+/// at most a tenth below it (part meshes answered by their enclosing
+/// cylinders where those are far), and exact near contact, where the
+/// cylinders stand proud of the facets by a noticeable share of the gap.
+#[test]
+fn the_planning_bound_is_within_a_tenth_below_the_distance() {
+    let (mp, mw) = meshes();
+    let mut rng = support::rng(11);
+    let (mut answered, mut below) = (0, 0);
+    for k in 0..200 {
+        let mut pose = support::random_pose(&mut rng, 0.05);
+        pose.rotation =
+            nalgebra::UnitQuaternion::from_scaled_axis(pose.rotation.scaled_axis() * 0.05);
+        pose.translation.vector.z += 0.4 * (k as f64 / 200.0);
+        let d = mw.distance(&mp, &pose, 0.05, &mut QueryScratch::new());
+        let b = mw.distance_bound(&mp, &pose, 0.05, &mut QueryScratch::new());
+        // The exact query itself may stop up to MESH_PRUNE_SLACK short of
+        // the triangles' distance, the bound may not exceed that distance.
+        assert!(
+            b <= d / (1.0 - MESH_PRUNE_SLACK) + 1e-9,
+            "pose {k}: bound {b} above {d}"
+        );
+        assert!(
+            b >= 0.9 * d * (1.0 - MESH_PRUNE_SLACK) - 1e-9,
+            "pose {k}: bound {b} for {d}"
+        );
+        if d > 0.0 && d < 0.05 {
+            answered += 1;
+            below += usize::from(b < d);
+        }
+    }
+    // The cylinders answered for some of them (else the test shows nothing).
+    assert!(
+        answered > 20 && below > 0,
+        "{answered} answered, {below} below"
+    );
+}
+
 /// The whole pipeline on the STL model, read by the library's own mesh
 /// loader: a certified extraction, which is then also a certified path for
 /// the primitive model the meshes contain.

@@ -129,6 +129,11 @@ impl Convex {
         };
         (pose.translation - c).length() + own
     }
+
+    /// The placed shape's farthest point along `d` (any length).
+    pub fn support_point(&self, pose: &Pose, d: Vector) -> Vector {
+        with_one!(self, |g| g.support_point(pose, d))
+    }
 }
 
 /// [`intersects`] with the pair's separating axis from its last test

@@ -40,6 +40,9 @@ pub struct MeshShape {
     /// smaller of the BVH-frame box and the cylinders along its axes, with
     /// its pose in the BVH's frame: see [`Self::proxy`].
     proxy: (Convex, Pose),
+    /// How far the proxy stands proud of the surface: see
+    /// [`Self::proxy_slack`].
+    proxy_slack: f64,
 }
 
 impl MeshShape {
@@ -82,8 +85,10 @@ impl MeshShape {
             .map(|i| super::facet::normal(&mesh.triangle(i)))
             .collect();
         let proxy = enclosing_primitive(mesh.vertices(), &mesh.local_aabb());
+        let proxy_slack = slack_of(&proxy, mesh.vertices());
         Ok(MeshShape {
             proxy,
+            proxy_slack,
             mesh,
             frame,
             element_box,
@@ -118,6 +123,17 @@ impl MeshShape {
     /// teeth, only far from contact).
     pub fn proxy(&self, pose: &Pose) -> (&Convex, Pose) {
         (&self.proxy.0, self.placed(pose) * self.proxy.1)
+    }
+
+    /// How far (metres) the enclosing primitive ([`Self::proxy`]) stands
+    /// proud of the surface: the largest difference of their support
+    /// functions over [`SLACK_DIRECTIONS`] directions spread over the
+    /// sphere (a tessellated cylinder's is its sagitta, some hundredths of
+    /// a millimetre). An estimate that only decides how a query is
+    /// answered, never a bound: a concave surface's hollows do not show in
+    /// support functions.
+    pub fn proxy_slack(&self) -> f64 {
+        self.proxy_slack
     }
 
     /// Number of triangles.
@@ -182,6 +198,36 @@ impl MeshShape {
 /// The smallest by volume of the vertices' box and the cylinders along
 /// its three axes (each about the box's centre line, as wide as the
 /// farthest vertex from it), with its pose: all in the BVH's frame.
+/// Directions [`MeshShape::proxy_slack`] compares the support functions
+/// along (a Fibonacci lattice on the sphere, and the six axis directions).
+pub const SLACK_DIRECTIONS: usize = 128;
+
+fn slack_of(proxy: &(Convex, Pose), vertices: &[Vector]) -> f64 {
+    let golden = std::f64::consts::PI * (3.0 - 5.0f64.sqrt());
+    let lattice = (0..SLACK_DIRECTIONS).map(|k| {
+        let z = 1.0 - (2.0 * k as f64 + 1.0) / SLACK_DIRECTIONS as f64;
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        let a = golden * k as f64;
+        Vector::new(r * a.cos(), r * a.sin(), z)
+    });
+    let axes = (0..6).map(|k| {
+        let mut v = Vector::ZERO;
+        v[k / 2] = if k % 2 == 0 { 1.0 } else { -1.0 };
+        v
+    });
+    lattice
+        .chain(axes)
+        .map(|d| {
+            let outer = d.dot(proxy.0.support_point(&proxy.1, d));
+            let inner = vertices
+                .iter()
+                .map(|v| d.dot(*v))
+                .fold(f64::NEG_INFINITY, f64::max);
+            outer - inner
+        })
+        .fold(0.0, f64::max)
+}
+
 fn enclosing_primitive(vertices: &[Vector], b: &Aabb) -> (Convex, Pose) {
     use parry3d_f64::shape::{Cuboid, Cylinder};
     let (centre, half) = (b.center(), b.half_extents());

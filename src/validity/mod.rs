@@ -223,6 +223,17 @@ impl<'a> Checker<'a> {
         (d * (1.0 - GJK_RELATIVE_TOLERANCE), d >= cap)
     }
 
+    /// [`Self::clearance_capped`] by [`World::distance_bound`]: a proven
+    /// lower bound up to a tenth short beside part meshes, for growing
+    /// trees (never for what is reported).
+    pub fn clearance_bound_capped(&mut self, s: &State, cap: f64) -> (f64, bool) {
+        self.counts.distance += 1;
+        let d =
+            self.world
+                .distance_bound(self.part, &self.space.root_pose(s), cap, &mut self.scratch);
+        (d * (1.0 - GJK_RELATIVE_TOLERANCE), d >= cap)
+    }
+
     /// For the motion from `s` along the edge last given to
     /// [`Self::set_motion`], `a`–`b`: the largest fraction `dt` of the edge
     /// such that every shape of the part provably keeps at least `floor` of

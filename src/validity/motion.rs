@@ -143,9 +143,11 @@ impl CertifiedValidator {
                 } else {
                     // Every point moves at most `length` per unit of edge.
                     // (Asked above the need by the shrink factor: a capped
-                    // answer then proves the rest of the edge.)
+                    // answer then proves the rest of the edge.) Beside part
+                    // meshes the bound may be a tenth short: a shorter step,
+                    // for a query that skips the triangles.
                     let want = (cap * length + floor) / (1.0 - GJK_RELATIVE_TOLERANCE);
-                    let (d, capped) = c.clearance_capped(&s, want);
+                    let (d, capped) = c.clearance_bound_capped(&s, want);
                     ((d - floor) / length, capped, length, d, d - floor)
                 }
             };
