@@ -70,6 +70,15 @@ fn installed_mesh_mainshaft_keeps_its_gap_less_the_tolerance() {
     )));
 }
 
+/// Pose `k` of 200 around the installed one and on the way out (lifted
+/// up to 0.4 m, turned a little).
+fn on_the_way_out(rng: &mut impl rand::Rng, k: usize) -> Isometry3<f64> {
+    let mut pose = support::random_pose(rng, 0.05);
+    pose.rotation = nalgebra::UnitQuaternion::from_scaled_axis(pose.rotation.scaled_axis() * 0.05);
+    pose.translation.vector.z += 0.4 * (k as f64 / 200.0);
+    pose
+}
+
 #[test]
 fn mesh_distances_bracket_the_primitive_ones() {
     let (mp, mw) = meshes();
@@ -78,11 +87,7 @@ fn mesh_distances_bracket_the_primitive_ones() {
     let mut rng = support::rng(5);
     let mut compared = 0;
     for k in 0..200 {
-        // Poses around the installed one and on the way out.
-        let mut pose = support::random_pose(&mut rng, 0.05);
-        pose.rotation =
-            nalgebra::UnitQuaternion::from_scaled_axis(pose.rotation.scaled_axis() * 0.05);
-        pose.translation.vector.z += 0.4 * (k as f64 / 200.0);
+        let pose = on_the_way_out(&mut rng, k);
         // Cold scratch: after a random jump a cached axis gives a valid but
         // possibly loose bound.
         let dp = pw.distance(&pp, &pose, 0.05, &mut QueryScratch::new());
@@ -117,10 +122,7 @@ fn the_planning_bound_is_within_a_tenth_below_the_distance() {
     let mut rng = support::rng(11);
     let (mut answered, mut below) = (0, 0);
     for k in 0..200 {
-        let mut pose = support::random_pose(&mut rng, 0.05);
-        pose.rotation =
-            nalgebra::UnitQuaternion::from_scaled_axis(pose.rotation.scaled_axis() * 0.05);
-        pose.translation.vector.z += 0.4 * (k as f64 / 200.0);
+        let pose = on_the_way_out(&mut rng, k);
         let d = mw.distance(&mp, &pose, 0.05, &mut QueryScratch::new());
         let b = mw.distance_bound(&mp, &pose, 0.05, &mut QueryScratch::new());
         // The exact query itself may stop up to MESH_PRUNE_SLACK short of

@@ -128,10 +128,10 @@ impl MeshShape {
     /// How far (metres) the enclosing primitive ([`Self::proxy`]) stands
     /// proud of the surface: the largest difference of their support
     /// functions over [`SLACK_DIRECTIONS`] directions spread over the
-    /// sphere and the six axis directions (a tessellated cylinder's is its sagitta, some hundredths of
-    /// a millimetre). An estimate that only decides how a query is
-    /// answered, never a bound: a concave surface's hollows do not show in
-    /// support functions.
+    /// sphere and the six axis directions (a tessellated cylinder's is its
+    /// sagitta, some hundredths of a millimetre). An estimate that only
+    /// decides how a query is answered, never a bound: a concave surface's
+    /// hollows do not show in support functions.
     pub fn proxy_slack(&self) -> f64 {
         self.proxy_slack
     }
