@@ -252,8 +252,11 @@ pub(crate) fn proxy_distance(
         ),
         Shape::Mesh(w) => trimesh::mesh_convex_distance(w, pb, c, &pc, cap, simplex, warm),
     };
+    // Touching the primitive says nothing of the mesh (an obstacle in a
+    // fork's gap): the triangles decide.
     let least = d.min(skipped);
-    (least >= cap || least >= PROXY_DISTANCE_SLACKS * slack).then_some((d, skipped))
+    (least >= cap || (least > 0.0 && least >= PROXY_DISTANCE_SLACKS * slack))
+        .then_some((d, skipped))
 }
 
 /// What the previous query of one shape pair left for the next: its

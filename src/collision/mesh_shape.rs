@@ -85,7 +85,7 @@ impl MeshShape {
             .map(|i| super::facet::normal(&mesh.triangle(i)))
             .collect();
         let proxy = enclosing_primitive(mesh.vertices(), &mesh.local_aabb());
-        let proxy_slack = slack_of(&proxy, mesh.vertices());
+        let proxy_slack = slack_of(&proxy, &mesh);
         Ok(MeshShape {
             proxy,
             proxy_slack,
@@ -126,12 +126,13 @@ impl MeshShape {
     }
 
     /// How far (metres) the enclosing primitive ([`Self::proxy`]) stands
-    /// proud of the surface: the largest difference of their support
-    /// functions over [`SLACK_DIRECTIONS`] directions spread over the
-    /// sphere and the six axis directions (a tessellated cylinder's is its
-    /// sagitta, some hundredths of a millimetre). An estimate that only
-    /// decides how a query is answered, never a bound: a concave surface's
-    /// hollows do not show in support functions.
+    /// proud of the surface, over [`SLACK_DIRECTIONS`] directions spread
+    /// over the sphere and the six axis directions: the larger of the
+    /// difference of their support functions and the distance to the
+    /// surface from where the ray from the primitive's centre leaves it (a
+    /// tessellated cylinder's is its sagitta, some hundredths of a
+    /// millimetre; a fork's, half the gap between its tines). An estimate
+    /// that only decides how a query is answered, never a bound.
     pub fn proxy_slack(&self) -> f64 {
         self.proxy_slack
     }
@@ -202,7 +203,8 @@ impl MeshShape {
 /// along (a Fibonacci lattice on the sphere, and the six axis directions).
 pub const SLACK_DIRECTIONS: usize = 128;
 
-fn slack_of(proxy: &(Convex, Pose), vertices: &[Vector]) -> f64 {
+fn slack_of(proxy: &(Convex, Pose), mesh: &TriMesh) -> f64 {
+    use parry3d_f64::query::PointQuery;
     let golden = std::f64::consts::PI * (3.0 - 5.0f64.sqrt());
     let lattice = (0..SLACK_DIRECTIONS).map(|k| {
         let z = 1.0 - (2.0 * k as f64 + 1.0) / SLACK_DIRECTIONS as f64;
@@ -215,17 +217,51 @@ fn slack_of(proxy: &(Convex, Pose), vertices: &[Vector]) -> f64 {
         v[k / 2] = if k % 2 == 0 { 1.0 } else { -1.0 };
         v
     });
-    lattice
-        .chain(axes)
-        .map(|d| {
-            let outer = d.dot(proxy.0.support_point(&proxy.1, d));
-            let inner = vertices
-                .iter()
-                .map(|v| d.dot(*v))
-                .fold(f64::NEG_INFINITY, f64::max);
-            outer - inner
-        })
-        .fold(0.0, f64::max)
+    let (shape, pose) = proxy;
+    let vertices = mesh.vertices();
+    let mut slack = 0.0f64;
+    for d in lattice.chain(axes) {
+        // Along `d`, by the support functions: how far the primitive
+        // reaches beyond the surface (a convex surface's whole slack).
+        let outer = d.dot(shape.support_point(pose, d));
+        let inner = vertices
+            .iter()
+            .map(|v| d.dot(*v))
+            .fold(f64::NEG_INFINITY, f64::max);
+        slack = slack.max(outer - inner);
+        // Where the ray from the primitive's centre along `d` leaves it,
+        // how far the surface is: a hollow (a fork's gap, a cup's mouth)
+        // leaves the primitive's face far from the surface, which the
+        // support functions cannot see.
+        let Some(exit) = exit_point(shape, d) else {
+            return f64::INFINITY;
+        };
+        let p = *pose * exit;
+        let on = mesh.project_local_point(p, false).point;
+        slack = slack.max((p - on).length());
+    }
+    slack
+}
+
+/// Where the ray from a box's or a cylinder's centre along unit `d` (in
+/// its frame) leaves it; `None` for other primitives.
+fn exit_point(shape: &Convex, d: Vector) -> Option<Vector> {
+    let along = |extent: f64, component: f64| {
+        if component.abs() > 0.0 {
+            extent / component.abs()
+        } else {
+            f64::INFINITY
+        }
+    };
+    let t = match shape {
+        Convex::Cuboid(c) => (0..3)
+            .map(|k| along(c.half_extents[k], d[k]))
+            .fold(f64::INFINITY, f64::min),
+        // Parry's cylinders run along local y.
+        Convex::Cylinder(c) => along(c.radius, d.x.hypot(d.z)).min(along(c.half_height, d.y)),
+        Convex::Ball(_) | Convex::Capsule(_) => return None,
+    };
+    t.is_finite().then_some(d * t)
 }
 
 fn enclosing_primitive(vertices: &[Vector], b: &Aabb) -> (Convex, Pose) {
@@ -343,6 +379,47 @@ fn principal_axes(m: &TriangleMesh) -> nalgebra::UnitQuaternion<f64> {
 mod tests {
     use super::*;
     use nalgebra::{Point3, UnitQuaternion, Vector3};
+
+    /// A tessellated peg's cylinder stands proud of its facets by their
+    /// sagitta; a fork's box spans the gap between its tines, and its slack
+    /// says so (the box's face across the gap lies far from any triangle),
+    /// which the support functions alone would not.
+    #[test]
+    fn the_proxy_slack_is_a_pegs_sagitta_and_a_forks_gap() {
+        use crate::tessellate::{Fit, box_mesh, cylinder_mesh};
+        let (r, n) = (0.015, 48);
+        let peg = MeshShape::new(&cylinder_mesh(r, 0.07, n, Fit::Inscribed)).expect("peg");
+        let sagitta = r * (1.0 - (std::f64::consts::PI / n as f64).cos());
+        assert!(
+            peg.proxy_slack() <= sagitta * 1.01 + 1e-12,
+            "{}",
+            peg.proxy_slack()
+        );
+        assert!(peg.proxy_slack() >= sagitta * 0.5, "{}", peg.proxy_slack());
+        let mut fork = TriangleMesh {
+            vertices: Vec::new(),
+            triangles: Vec::new(),
+        };
+        // Two 10 mm tines 40 mm apart (centres), joined at the top.
+        for (size, at) in [
+            (Vector3::new(0.01, 0.06, 0.1), Vector3::new(0.02, 0.0, 0.0)),
+            (Vector3::new(0.01, 0.06, 0.1), Vector3::new(-0.02, 0.0, 0.0)),
+            (
+                Vector3::new(0.05, 0.06, 0.01),
+                Vector3::new(0.0, 0.0, 0.055),
+            ),
+        ] {
+            let mut m = box_mesh(&size);
+            m.vertices.iter_mut().for_each(|v| v.coords += at);
+            let base = fork.vertices.len() as u32;
+            fork.vertices.extend(m.vertices);
+            fork.triangles
+                .extend(m.triangles.iter().map(|t| t.map(|i| i + base)));
+        }
+        let fork = MeshShape::new(&fork).expect("fork");
+        // The gap's half width (15 mm) at the least.
+        assert!(fork.proxy_slack() >= 0.0149, "{}", fork.proxy_slack());
+    }
 
     /// The enclosing primitive holds every vertex of a tilted tessellated
     /// peg, a tilted box and a scattered surface, and for the peg it is a
