@@ -277,6 +277,40 @@ fn the_report_of_a_lift_out_of_a_fine_mesh_bore_takes_a_few_queries() {
     assert!(report > gap * 0.98 && report <= gap, "reported {report} m");
 }
 
+/// A 48-gon peg lifted out of its tilted bore with 2 mm to spare around
+/// it, from a seat 1.5 mm off the axis (0.5 mm from the wall, the path's
+/// smallest clearance): up along the axis while moving 1 mm back towards
+/// it, then on up and out, back on the axis. The second edge starts a
+/// millimetre above the smallest and keeps it: a room the clearance
+/// report's step bound proves in one go, where the displacement rule
+/// alone queried every ten states of its 600 (about 60 queries).
+#[test]
+fn the_report_skips_an_edge_that_stays_clear_of_the_smallest() {
+    let tilt = nalgebra::Isometry3::new(Vector3::new(0.3, 0.1, -0.2), Vector3::new(0.4, -0.3, 0.2));
+    let (world, part) = tilted(
+        bored_block_n(0.015, 0.05, 0.04, 48),
+        tessellate::cylinder_mesh(0.013, 0.07, 48, Fit::Inscribed),
+        tilt,
+    );
+    let (space, a) = start_of(&part, true);
+    let at = |x: f64, z: f64| State {
+        centre: a.centre + tilt.rotation * Vector3::new(x, 0.0, z),
+        ..a
+    };
+    let (a, b, c) = (at(-0.0015, 0.0), at(-0.0005, 0.02), at(0.0, 0.08));
+    let mut checker = Checker::new(&world, &part, &space, EdgeMode::Certified { floor: FLOOR });
+    assert!(checker.edge_is_free(&a, &b) && checker.edge_is_free(&b, &c));
+    let before = checker.counts.distance;
+    let report = rrt_planner::path::min_clearance_along(&mut checker, &[a, b, c], 1e-4);
+    let queries = checker.counts.distance - before;
+    assert!(queries <= 10, "{queries} distance queries for the report");
+    let seated = checker.clearance(&a, 1.0);
+    assert!(
+        seated > 0.00045 && seated < 0.00055 && (report - seated).abs() < seated * 0.01,
+        "reported {report} m, seated {seated} m"
+    );
+}
+
 /// An upside-down fork of meshes (two tines and the bridge joining them
 /// above) standing over a post with `gap` each side and above, the post
 /// a URDF box (`mesh_post`: a mesh box). The fork's enclosing box holds

@@ -174,16 +174,23 @@ pub fn min_clearance_spaced(checker: &mut Checker<'_>, states: &[State], spacing
 }
 
 /// [`min_clearance_spaced`] of the states [`resample`] makes of `path`
-/// at `spacing` (the same states, without building them), with a second
-/// way to skip: from a state whose clearance is near the smallest so far,
-/// the per-shape and per-plane motion bound of certified edges
-/// ([`Checker::step_capped`]) proves how far along its edge every shape
-/// keeps at least (a hair below) that smallest clearance, and the states
-/// up to there are skipped. Sliding along a wall does not count against
-/// the gap to it, so a peg lifted along the walls of its hole costs a
-/// query or two per edge, not one per state (a constant clearance is where
-/// the displacement rule of [`min_clearance_spaced`] skips nothing). The
-/// answer is a lower bound on every one of those states' clearance.
+/// at `spacing` (the same states, without building them), with two more
+/// ways to skip:
+/// - the waypoints are queried first: a path comes closest at its corners
+///   as often as not, and a low smallest-so-far early lets the
+///   displacement rule skip more on the way to them;
+/// - from any state, the per-shape and per-plane motion bound of certified
+///   edges ([`Checker::step_capped`]) proves how far along its edge every
+///   shape keeps at least (a hair below) the smallest so far, and the
+///   states up to there are skipped. Sliding along a wall does not count
+///   against the gap to it, so a peg lifted along the walls of its hole
+///   costs a query or two per edge, not one per state (a constant
+///   clearance is where the displacement rule of [`min_clearance_spaced`]
+///   skips nothing). Tried at an edge's first state, and again wherever
+///   the clearance is back above the query's cap after a try that skipped
+///   no further than the displacement rule.
+///
+/// The answer is a lower bound on every one of those states' clearance.
 pub fn min_clearance_along(checker: &mut Checker<'_>, path: &[State], spacing: f64) -> f64 {
     min_clearance_along_from(checker, path, spacing, None)
 }
@@ -206,32 +213,48 @@ pub fn min_clearance_along_from(
     if last == 0 {
         return first.unwrap_or_else(|| checker.clearance(&path[0], f64::INFINITY));
     }
+    let cap_of = |best: f64| best + MAX_SKIP as f64 * spacing;
+    // Each waypoint's (clearance, capped), the first one's known.
+    let mut corners = Vec::with_capacity(path.len());
+    for (i, w) in path.iter().enumerate() {
+        let (d, capped) = match first {
+            Some(d) if i == 0 => (d, false),
+            _ => checker.clearance_capped(w, cap_of(best)),
+        };
+        if !capped {
+            best = best.min(d);
+        }
+        corners.push((d, capped));
+    }
     for (e, w) in path.windows(2).enumerate() {
         let n = (space.distance(&w[0], &w[1]) / spacing).ceil().max(1.0) as usize;
-        // Each edge's states k/n for k < n; the path's last state closes it.
+        // Each edge's states k/n for k < n; the path's last state closes it
+        // (both waypoints, queried above).
         let end = if e + 1 == last { n } else { n - 1 };
         let (mut moving, mut paying) = (false, true);
         let mut k = 0;
         while k <= end {
-            let t = k as f64 / n as f64;
-            let s = space.interpolate(&w[0], &w[1], t);
-            let cap = best + MAX_SKIP as f64 * spacing;
-            let (d, capped) = match first {
-                Some(d) if e == 0 && k == 0 => (d, false),
-                _ => checker.clearance_capped(&s, cap),
+            let (s, (d, capped)) = if k == 0 {
+                (w[0], corners[e])
+            } else if k == n {
+                (w[1], corners[e + 1])
+            } else {
+                let s = space.interpolate(&w[0], &w[1], k as f64 / n as f64);
+                let (d, capped) = checker.clearance_capped(&s, cap_of(best));
+                if !capped {
+                    best = best.min(d);
+                }
+                (s, (d, capped))
             };
-            if !capped {
-                best = best.min(d);
-            }
             let mut skip = if best.is_finite() && spacing > 0.0 {
                 (((d - best) / spacing).floor().max(0.0) as usize).min(MAX_SKIP)
             } else {
                 0
             };
-            // Only near the smallest so far (elsewhere the displacement
-            // rule skips as far), and on an edge where it has not yet
-            // failed to skip further.
-            if (skip == 0 || capped) && paying && best.is_finite() && best > 0.0 && k < end {
+            // Where room came back (a capped answer), a bound that failed
+            // before may pay again.
+            paying |= capped;
+            if paying && best.is_finite() && best > 0.0 && k < end {
                 if !moving {
                     checker.set_motion(&w[0], &w[1]);
                     moving = true;
@@ -242,6 +265,7 @@ pub fn min_clearance_along_from(
                 // One try stands for the rest of the edge's states: mesh
                 // pairs may look at many more triangles for it.
                 let budget = 16 * crate::collision::STEP_GJK_BUDGET;
+                let t = k as f64 / n as f64;
                 let (dt, _) = checker.step_capped_within(&s, floor, 1.0 - t, budget);
                 let more = ((dt * n as f64).floor() as usize).min(end - k);
                 if more > skip {
