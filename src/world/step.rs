@@ -48,6 +48,9 @@ const PROXY_ENOUGH: f64 = 0.5;
 const PROXY_CLOSE: f64 = 0.8;
 /// See [`PROXY_CLOSE`].
 const PROXY_RUNS: u32 = 8;
+/// An enclosing primitive's step bound stands alone when the part moves
+/// at least this many times the primitive's slack over it.
+const PROXY_STEP_SLACKS: f64 = 10.0;
 
 /// The motion of one edge per unit of its parameter, as step bounds need
 /// it (see [`crate::validity::Checker::set_motion`]).
@@ -190,13 +193,19 @@ impl World {
             cache.far = far;
             // A pair with a mesh: triangle by triangle, each with its own
             // planes, within a budget (past it, the distance query below).
+            // Past a spent budget the pair's triangles sit out a few
+            // bounds; a part mesh's enclosing primitive is still asked.
+            let triangles = cache.skip == 0;
             let directional = match (&shapes[i].shape, &w.shape) {
                 (Shape::Convex(_), Shape::Convex(_)) => None,
-                _ if cache.skip > 0 => {
+                (Shape::Convex(_), Shape::Mesh(_)) if !triangles => {
                     cache.skip -= 1;
                     None
                 }
                 (a, b) => {
+                    if !triangles {
+                        cache.skip -= 1;
+                    }
                     let rho_i = rho(i);
                     let along = |n: Vector| motion.rate_along(i, n, rho_i);
                     let approach = Approach {
@@ -215,6 +224,7 @@ impl World {
                                 (other, pb),
                                 &approach,
                                 (motion, pivot),
+                                triangles,
                                 simplex,
                                 cache,
                             );
@@ -226,7 +236,7 @@ impl World {
                         }
                         (Shape::Convex(_), Shape::Convex(_)) => None,
                     };
-                    if t.is_none() {
+                    if t.is_none() && triangles {
                         cache.skip = STEP_SKIPS_AFTER_BUDGET;
                     }
                     t
@@ -293,17 +303,21 @@ impl World {
 /// `pb`), and a bound proven on the way (0: none) for the caller to keep
 /// if this one gives up. The mesh's enclosing primitive goes first, with
 /// its own motion bounds (it may reach beyond the vertices): when it
-/// proves [`PROXY_ENOUGH`] of the step asked for, or the margin's worth
-/// where it lately matched the triangles ([`PROXY_CLOSE`]), no triangle
-/// is looked at; a tessellated peg in its bore, or in a hole of boxes, is
-/// answered by the cylinder around it. Otherwise the triangles decide
-/// ([`mesh_mesh_step`], [`mesh_convex_step`]), and the primitive is judged
-/// against them.
+/// proves [`PROXY_ENOUGH`] of the step asked for, a step over which the
+/// part moves [`PROXY_STEP_SLACKS`] times the primitive's slack, or the
+/// margin's worth where it lately matched the triangles ([`PROXY_CLOSE`]),
+/// no triangle is looked at; a tessellated peg in its bore, or in a hole
+/// of boxes, is answered by the cylinder around it. Otherwise the
+/// triangles decide ([`mesh_mesh_step`], [`mesh_convex_step`]) unless
+/// `triangles` is false (they sit out after a spent budget: the bound is
+/// then `None`, the primitive's proof still returned), and the primitive
+/// is judged against them where they answered.
 fn mesh_part_step(
     (p, pa): (&MeshShape, &Pose),
     (other, pb): (&Shape, &Pose),
     approach: &Approach,
     (motion, pivot): (&EdgeMotion, Vector),
+    triangles: bool,
     simplex: &mut VoronoiSimplex,
     cache: &mut WarmStart,
 ) -> (Option<f64>, f64) {
@@ -313,7 +327,7 @@ fn mesh_part_step(
     };
     if cache.proxy_skip > 0 {
         cache.proxy_skip -= 1;
-        return (exact(cache, simplex), 0.0);
+        return (triangles.then(|| exact(cache, simplex)).flatten(), 0.0);
     }
     let (c, pc) = p.proxy(pa);
     let reach = c.reach_from(&pc, pivot);
@@ -359,6 +373,12 @@ fn mesh_part_step(
     let (margin, asked) = (approach.margin, approach.cap);
     match by_proxy {
         Some(t) if t >= asked * PROXY_ENOUGH => return (Some(t), t),
+        // A step over which the part moves many times the primitive's
+        // slack: the triangles' own planes could add about the slack's
+        // worth to it, not worth their walk.
+        Some(t) if t * rate >= PROXY_STEP_SLACKS * p.proxy_slack() && t * rate >= margin => {
+            return (Some(t), t);
+        }
         // (A step short of the margin's worth would stall an edge the
         // triangles may still pass.)
         Some(t) if cache.proxy_trust > 0 && t * rate >= margin => {
@@ -368,15 +388,19 @@ fn mesh_part_step(
         _ => {}
     }
     let floor = by_proxy.unwrap_or(0.0);
+    if !triangles {
+        return (None, floor);
+    }
     let exact = exact(cache, simplex);
     // Close to the triangles' bound, or both short of the margin's worth
-    // (a blocked edge): trusted for a while; else set aside.
-    let matched =
-        by_proxy.is_some() && exact.is_some_and(|e| floor >= e * PROXY_CLOSE || e * rate <= margin);
-    if matched {
-        cache.proxy_trust = PROXY_RUNS;
-    } else {
-        cache.proxy_skip = PROXY_RUNS;
+    // (a blocked edge): trusted for a while; else set aside. Triangles
+    // that gave up (their budget spent) say nothing of the primitive.
+    match (by_proxy, exact) {
+        (Some(_), Some(e)) if floor >= e * PROXY_CLOSE || e * rate <= margin => {
+            cache.proxy_trust = PROXY_RUNS;
+        }
+        (Some(_), None) => {}
+        _ => cache.proxy_skip = PROXY_RUNS,
     }
     (exact.map(|t| t.max(floor)), floor)
 }
