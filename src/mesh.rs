@@ -14,6 +14,95 @@ pub struct TriangleMesh {
     pub triangles: Vec<[u32; 3]>,
 }
 
+impl TriangleMesh {
+    /// The same triangles with the vertices at identical positions (bit
+    /// for bit) merged into one, in the order they first appear. STL
+    /// stores three corners per triangle, so a closed surface arrives with
+    /// about six copies of each vertex, and every pass over the vertices
+    /// (the enclosing primitive, its slack, a part's reach from a pivot
+    /// on every edge) costs six times what it must.
+    pub fn welded(self) -> Self {
+        let n = self.vertices.len();
+        let key = |i: usize| self.vertices[i].coords.map(f64::to_bits);
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_unstable_by_key(|&i| {
+            let k = key(i);
+            (k.x, k.y, k.z, i)
+        });
+        // Each vertex's first copy (the least index with its position).
+        let mut first = vec![0usize; n];
+        let mut g = 0;
+        while g < n {
+            let mut end = g + 1;
+            while end < n && key(order[end]) == key(order[g]) {
+                end += 1;
+            }
+            for &i in &order[g..end] {
+                first[i] = order[g];
+            }
+            g = end;
+        }
+        let mut new_index = vec![u32::MAX; n];
+        let mut vertices = Vec::new();
+        for i in 0..n {
+            if first[i] == i {
+                new_index[i] = vertices.len() as u32;
+                vertices.push(self.vertices[i]);
+            }
+        }
+        let triangles = self
+            .triangles
+            .iter()
+            .map(|t| t.map(|i| new_index[first[i as usize]]))
+            .collect();
+        TriangleMesh {
+            vertices,
+            triangles,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A box as STL stores it: 12 triangles, 36 corners.
+    fn stl_cube() -> TriangleMesh {
+        let indexed = crate::tessellate::box_mesh(&nalgebra::Vector3::new(1.0, 2.0, 3.0));
+        let mut m = TriangleMesh {
+            vertices: Vec::new(),
+            triangles: Vec::new(),
+        };
+        for t in &indexed.triangles {
+            let i = m.vertices.len() as u32;
+            m.vertices.extend(t.map(|k| indexed.vertices[k as usize]));
+            m.triangles.push([i, i + 1, i + 2]);
+        }
+        m
+    }
+
+    #[test]
+    fn welding_keeps_every_triangle_and_merges_the_copies() {
+        let m = stl_cube();
+        let w = m.clone().welded();
+        assert_eq!((m.vertices.len(), w.vertices.len()), (36, 8));
+        assert_eq!(w.triangles.len(), 12);
+        for (a, b) in m.triangles.iter().zip(&w.triangles) {
+            assert_eq!(
+                a.map(|i| m.vertices[i as usize]),
+                b.map(|i| w.vertices[i as usize]),
+                "same corners, same winding"
+            );
+        }
+        // The first vertex stays first (moments are taken about it).
+        assert_eq!(w.vertices[0], m.vertices[0]);
+        // Positions a rounding apart stay apart.
+        let mut near = stl_cube();
+        near.vertices[1].x += 1e-12;
+        assert_eq!(near.welded().vertices.len(), 9);
+    }
+}
+
 mod collada;
 mod library;
 mod load;

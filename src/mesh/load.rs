@@ -96,7 +96,7 @@ pub fn load_mesh(file: &Path, scale: &Vector3<f64>) -> Result<TriangleMesh, Mesh
             Parsed::Mesh(e) => e,
         })?;
     check(&raw, file)?;
-    let mesh = scaled(raw, scale);
+    let mesh = scaled(raw, scale).welded();
     // A finite vertex times a finite scale can still overflow.
     if let Some(index) = mesh
         .vertices
