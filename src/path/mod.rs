@@ -190,6 +190,10 @@ pub fn min_clearance_spaced(checker: &mut Checker<'_>, states: &[State], spacing
 ///   the clearance is back above the query's cap after a try that skipped
 ///   no further than the displacement rule.
 ///
+/// Beside part meshes each state is first bounded cheaply
+/// ([`Checker::clearance_bound_capped`]); the exact distance is measured
+/// only where that bound could be a new smallest.
+///
 /// The answer is a lower bound on every one of those states' clearance.
 pub fn min_clearance_along(checker: &mut Checker<'_>, path: &[State], spacing: f64) -> f64 {
     min_clearance_along_from(checker, path, spacing, None)
@@ -214,12 +218,28 @@ pub fn min_clearance_along_from(
         return first.unwrap_or_else(|| checker.clearance(&path[0], f64::INFINITY));
     }
     let cap_of = |best: f64| best + MAX_SKIP as f64 * spacing;
+    // Beside part meshes a cheap lower bound goes first: where it cannot
+    // be a new smallest (a tessellated peg's foot above its bore's rim,
+    // hundreds of triangle pairs all about as near), it serves for the
+    // skips, and only states that may lower the smallest pay for the exact
+    // distance.
+    let bounded = checker.part_has_meshes();
+    let query = |checker: &mut Checker<'_>, s: &State, best: f64| {
+        let cap = cap_of(best);
+        if bounded {
+            let (lb, capped) = checker.clearance_bound_capped(s, cap);
+            if capped || lb >= best {
+                return (lb, capped);
+            }
+        }
+        checker.clearance_capped(s, cap)
+    };
     // Each waypoint's (clearance, capped), the first one's known.
     let mut corners = Vec::with_capacity(path.len());
     for (i, w) in path.iter().enumerate() {
         let (d, capped) = match first {
             Some(d) if i == 0 => (d, false),
-            _ => checker.clearance_capped(w, cap_of(best)),
+            _ => query(checker, w, best),
         };
         if !capped {
             best = best.min(d);
@@ -240,7 +260,7 @@ pub fn min_clearance_along_from(
                 (w[1], corners[e + 1])
             } else {
                 let s = space.interpolate(&w[0], &w[1], k as f64 / n as f64);
-                let (d, capped) = checker.clearance_capped(&s, cap_of(best));
+                let (d, capped) = query(checker, &s, best);
                 if !capped {
                     best = best.min(d);
                 }

@@ -113,6 +113,8 @@ pub struct Checker<'a> {
     pub counts: QueryCounts,
     /// Whether a mesh is among the part's or the world's shapes.
     meshes: bool,
+    /// Whether a mesh is among the part's shapes.
+    part_meshes: bool,
 }
 
 impl EdgeMode {
@@ -162,10 +164,11 @@ impl<'a> Checker<'a> {
             .map(|s| s.shape.reach_from(&Pose::IDENTITY, Vector::ZERO))
             .collect();
         let is_mesh = |s: &Shape| matches!(s, Shape::Mesh(_));
-        let meshes = part.shapes().iter().any(|s| is_mesh(&s.shape))
-            || world.shapes().iter().any(|s| is_mesh(&s.shape));
+        let part_meshes = part.shapes().iter().any(|s| is_mesh(&s.shape));
+        let meshes = part_meshes || world.shapes().iter().any(|s| is_mesh(&s.shape));
         Checker {
             meshes,
+            part_meshes,
             world,
             part,
             space,
@@ -310,6 +313,12 @@ impl<'a> Checker<'a> {
     /// among primitives a few: how many cheap pre-checks pay depends on it.)
     pub fn has_meshes(&self) -> bool {
         self.meshes
+    }
+
+    /// Whether a mesh is among the part's shapes: only then may
+    /// [`Self::clearance_bound_capped`] answer without the exact distance.
+    pub fn part_has_meshes(&self) -> bool {
+        self.part_meshes
     }
 
     /// Checks the edge from `a` (assumed valid) to `b`.
