@@ -23,22 +23,24 @@ impl TriangleMesh {
     /// on every edge) costs six times what it must.
     pub fn welded(self) -> Self {
         let n = self.vertices.len();
-        let key = |i: usize| self.vertices[i].coords.map(f64::to_bits);
-        let mut order: Vec<usize> = (0..n).collect();
-        order.sort_unstable_by_key(|&i| {
-            let k = key(i);
-            (k.x, k.y, k.z, i)
-        });
+        // (position bits, index), sorted: copies side by side, the first
+        // copy first.
+        let mut order: Vec<([u64; 3], usize)> = self
+            .vertices
+            .iter()
+            .enumerate()
+            .map(|(i, v)| ([v.x.to_bits(), v.y.to_bits(), v.z.to_bits()], i))
+            .collect();
+        order.sort_unstable();
         // Each vertex's first copy (the least index with its position).
         let mut first = vec![0usize; n];
         let mut g = 0;
         while g < n {
-            let mut end = g + 1;
-            while end < n && key(order[end]) == key(order[g]) {
+            let (key, lead) = order[g];
+            let mut end = g;
+            while end < n && order[end].0 == key {
+                first[order[end].1] = lead;
                 end += 1;
-            }
-            for &i in &order[g..end] {
-                first[i] = order[g];
             }
             g = end;
         }
