@@ -41,8 +41,10 @@ pub struct MeshShape {
     /// its pose in the BVH's frame: see [`Self::proxy`].
     proxy: (Convex, Pose),
     /// How far the proxy stands proud of the surface: see
-    /// [`Self::proxy_slack`].
-    proxy_slack: f64,
+    /// [`Self::proxy_slack`]. Measured when first asked: only a part's
+    /// meshes are answered by their proxies, and for a world's the
+    /// measurement (a point query per direction) would be wasted.
+    proxy_slack: std::sync::OnceLock<f64>,
 }
 
 impl MeshShape {
@@ -85,10 +87,9 @@ impl MeshShape {
             .map(|i| super::facet::normal(&mesh.triangle(i)))
             .collect();
         let proxy = enclosing_primitive(mesh.vertices(), &mesh.local_aabb());
-        let proxy_slack = slack_of(&proxy, &mesh);
         Ok(MeshShape {
             proxy,
-            proxy_slack,
+            proxy_slack: std::sync::OnceLock::new(),
             mesh,
             frame,
             element_box,
@@ -134,7 +135,9 @@ impl MeshShape {
     /// millimetre; a fork's, half the gap between its tines). An estimate
     /// that only decides how a query is answered, never a bound.
     pub fn proxy_slack(&self) -> f64 {
-        self.proxy_slack
+        *self
+            .proxy_slack
+            .get_or_init(|| slack_of(&self.proxy, &self.mesh))
     }
 
     /// Number of triangles.
