@@ -227,8 +227,8 @@ pub(crate) fn distance_split(
 /// the mesh's (for convex meshes; loose proxies are rarely asked).
 pub const PROXY_DISTANCE_SLACKS: f64 = 10.0;
 
-/// The distance between part mesh `m`'s enclosing primitive and `b`, when
-/// it is capped or at least [`PROXY_DISTANCE_SLACKS`] slacks; `None`: ask
+/// The distance between part mesh `m`'s enclosing primitive and `b` (up
+/// to `cap`), when it is capped or at least `slacks` slacks; `None`: ask
 /// the mesh. (Measured on sm465-mesh: whole runs 195 -> 92 ms median, the
 /// mesh pair walks answered by the cylinder they are tessellated from.)
 pub(crate) fn proxy_distance(
@@ -236,7 +236,7 @@ pub(crate) fn proxy_distance(
     pm: &Pose,
     b: &Shape,
     pb: &Pose,
-    cap: f64,
+    (cap, slacks): (f64, f64),
     simplex: &mut VoronoiSimplex,
     warm: &mut WarmStart,
 ) -> Option<trimesh::Split> {
@@ -255,8 +255,7 @@ pub(crate) fn proxy_distance(
     // Touching the primitive says nothing of the mesh (an obstacle in a
     // fork's gap): the triangles decide.
     let least = d.min(skipped);
-    (least >= cap || (least > 0.0 && least >= PROXY_DISTANCE_SLACKS * slack))
-        .then_some((d, skipped))
+    (least >= cap || (least > 0.0 && least >= slacks * slack)).then_some((d, skipped))
 }
 
 /// What the previous query of one shape pair left for the next: its

@@ -13,10 +13,19 @@ use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::partitioning::{Bvh, BvhBuildStrategy};
 
 use crate::collision::{
-    HitWarm, MeshSource, NearParts, QueryScratch, RigidPart, ScratchParts, Shape,
-    WARM_FAR_PER_RADIUS, WarmStart, aabb_distance, distance_split, intersects, intersects_warm,
-    next_model_id, proxy_distance,
+    HitWarm, MeshSource, NearParts, PROXY_DISTANCE_SLACKS, QueryScratch, RigidPart, ScratchParts,
+    Shape, WARM_FAR_PER_RADIUS, WarmStart, aabb_distance, distance_split, intersects,
+    intersects_warm, next_model_id, proxy_distance,
 };
+
+/// [`World::distance`] answers a part mesh by its enclosing primitive
+/// when that is at least this many times its slack away: within a
+/// hundredth of the triangles' distance (for a convex mesh the surface is
+/// within the slack of the primitive's), the tolerance the triangle walk
+/// itself keeps ([`crate::collision::MESH_PRUNE_SLACK`]), and a finely
+/// tessellated peg seated in its bore (hundreds of triangle pairs about
+/// as near) costs one primitive's walk of the bore.
+pub const EXACT_PROXY_SLACKS: f64 = 100.0;
 use crate::error::{LoadError, ModelError};
 use crate::geometry::within_limit;
 use crate::math::aabb_from_parry;
@@ -285,7 +294,7 @@ impl World {
         cap: f64,
         scratch: &mut QueryScratch,
     ) -> f64 {
-        self.distance_with(part, base, cap, scratch, false)
+        self.distance_with(part, base, cap, scratch, EXACT_PROXY_SLACKS)
     }
 
     /// A proven lower bound on [`Self::distance`] that may fall short of it
@@ -302,7 +311,7 @@ impl World {
         cap: f64,
         scratch: &mut QueryScratch,
     ) -> f64 {
-        self.distance_with(part, base, cap, scratch, true)
+        self.distance_with(part, base, cap, scratch, PROXY_DISTANCE_SLACKS)
     }
 
     fn distance_with(
@@ -311,7 +320,7 @@ impl World {
         base: &Isometry3<f64>,
         cap: f64,
         scratch: &mut QueryScratch,
-        proxies: bool,
+        slacks: f64,
     ) -> f64 {
         if !representable(base) {
             return 0.0;
@@ -341,7 +350,7 @@ impl World {
             warm.clear();
             warm.resize(aabbs.len() * n_world, WarmStart::default());
         }
-        if proxies && proxy_warm.len() != aabbs.len() * n_world {
+        if proxy_warm.len() != aabbs.len() * n_world {
             proxy_warm.clear();
             proxy_warm.resize(aabbs.len() * n_world, WarmStart::default());
         }
@@ -374,10 +383,11 @@ impl World {
             // many times what it stands proud of the surface, it answers for
             // the mesh (a lower bound, at most a tenth short) for a fraction
             // of the cost of the triangles' walk.
-            if proxies && let Shape::Mesh(m) = &shapes[i].shape {
+            if let Shape::Mesh(m) = &shapes[i].shape {
                 let pw = &mut proxy_warm[i * n_world + j];
                 pw.far = far;
-                if let Some(split) = proxy_distance(m, &pose, &w.shape, &w.pose, best, simplex, pw)
+                if let Some(split) =
+                    proxy_distance(m, &pose, &w.shape, &w.pose, (best, slacks), simplex, pw)
                 {
                     return split;
                 }

@@ -92,9 +92,16 @@ fn mesh_distances_bracket_the_primitive_ones() {
         // possibly loose bound.
         let dp = pw.distance(&pp, &pose, 0.05, &mut QueryScratch::new());
         let dm = mw.distance(&mp, &pose, 0.05, &mut QueryScratch::new());
-        // The meshes contain the primitives: never further apart, and at
-        // most the tolerance of two round surfaces nearer.
-        assert!(dm <= dp + 1e-6, "pose {k}: mesh {dm} > primitive {dp}");
+        // The meshes stand within the tessellation tolerance of the
+        // primitives, either side: polygon vertices up to TOLERANCE outside
+        // the circle, flats up to about as much inside (and the case's top
+        // bar 1.5 um inside its box, measured). The triangles' walk, up to
+        // a hundredth short, used to hide the outward side; an enclosing
+        // cylinder within a hundredth of the distance answers now.
+        assert!(
+            dm <= dp + 2.0 * TOLERANCE,
+            "pose {k}: mesh {dm} > primitive {dp}"
+        );
         if dp < 0.05 {
             assert!(
                 dm >= (dp - 2.0 * TOLERANCE) * (1.0 - MESH_PRUNE_SLACK) - 1e-6
