@@ -213,7 +213,7 @@ const MAX_STRAIGHT_DIRECTIONS: usize = 48;
 /// ([`Checker::nearby_frames`]: the part's own, its shapes', the nearby
 /// obstacles'), for a peg in a tilted hole leaves along its own axis, not
 /// a world axis; only those that move free position coordinates, each
-/// once, at most [`MAX_STRAIGHT_DIRECTIONS`].
+/// once, at most `MAX_STRAIGHT_DIRECTIONS`.
 pub fn straight_directions(checker: &Checker<'_>, p: &State) -> Vec<Vector3<f64>> {
     let free = checker.space().free_position();
     let mut dirs: Vec<Vector3<f64>> = Vec::with_capacity(12);

@@ -315,10 +315,10 @@ impl StateSpace {
     /// π/2) and by φ⁴/180 of it for small φ, so it settles almost every
     /// comparison that would otherwise need the atan2 (the plain φ ≥ sin φ
     /// is 36 % low at π/2). Rounding: the dot product of two quaternions
-    /// normalised to within a few ulps is cos φ within [`COS_ROUNDING`],
+    /// normalised to within a few ulps is cos φ within `COS_ROUNDING`,
     /// so sin² is taken four times that low (near φ = 0 this loses 1.3e-7
     /// rad of bound, harmless: it only decides which candidates get the
-    /// exact angle); then the factor 1 − 1e-12 and [`ANGLE_ROUNDING`]
+    /// exact angle); then the factor 1 − 1e-12 and `ANGLE_ROUNDING`
     /// cover the rounding of atan2 and of the angle's own quaternion
     /// product, an absolute error of a few ulps of 1 however small the
     /// angle.

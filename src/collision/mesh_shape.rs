@@ -12,7 +12,7 @@ use crate::mesh::TriangleMesh;
 
 /// A triangle mesh with its BVH: built once per model and shared (behind
 /// an `Arc`) by every query and thread. The triangles are stored in the
-/// BVH's own frame ([`Self::frame`]), which is the surface's principal
+/// BVH's own frame (`Self::frame`), which is the surface's principal
 /// axes when they box it tighter than the geometry element's frame: a CAD
 /// export of a tilted part keeps its vertices in the assembly's frame, and
 /// boxes along the assembly's axes around tilted walls hold many more
@@ -127,7 +127,7 @@ impl MeshShape {
     }
 
     /// How far (metres) the enclosing primitive ([`Self::proxy`]) stands
-    /// proud of the surface, over [`SLACK_DIRECTIONS`] directions spread
+    /// proud of the surface, over `SLACK_DIRECTIONS` directions spread
     /// over the sphere and the six axis directions: the larger of the
     /// difference of their support functions and the distance to the
     /// surface from where the ray from the primitive's centre leaves it (a

@@ -27,7 +27,7 @@ use super::{Convex, MeshShape, WarmStart, aabb_distance};
 /// equally near and no plane settles them (gear teeth against gear teeth)
 /// each needs a closer look, and visiting every one whose box could limit
 /// the step costs more than a best-first distance query. A count, so it is
-/// the same at every scale; at least one per [`STEP_TRIANGLES_PER_GJK`]
+/// the same at every scale; at least one per `STEP_TRIANGLES_PER_GJK`
 /// triangles of the meshes involved.
 pub const STEP_GJK_BUDGET: u32 = 64;
 
@@ -40,7 +40,7 @@ pub const STEP_TRIANGLES_PER_GJK: u32 = 16;
 
 /// Triangles (or triangle pairs) one directional step bound may examine
 /// in all, however cheaply: a bound on its work, at least this and
-/// [`STEP_TRIANGLES_PER_TRIANGLE`] per triangle of the meshes involved (a
+/// `STEP_TRIANGLES_PER_TRIANGLE` per triangle of the meshes involved (a
 /// finely tessellated peg in its bore has that many pairs within reach,
 /// and a distance query there visits as many). It grows with the closer
 /// looks allowed (a caller whose step stands for many queries allows more

@@ -17,7 +17,7 @@ const MAX_EDGE_CHECKS: usize = 48;
 /// A shorter path to the same region goal, or `None` when no candidate
 /// shortens it (or the goal is a single state, whose end cannot move).
 ///
-/// How: the path is cut at [`POINTS`] points spread evenly along its
+/// How: the path is cut at `POINTS` points spread evenly along its
 /// metric length (every waypoint among them). From each point `p` three
 /// kinds of new ends are proposed:
 /// - `p` itself, when it already satisfies the goal (the path is cut there);
@@ -32,7 +32,7 @@ const MAX_EDGE_CHECKS: usize = 48;
 ///
 /// A candidate costs the path up to `p` plus the metric distance from `p`
 /// to the new end. Points are visited from the path's end backwards (at
-/// most two candidates each, cheapest first, [`MAX_EDGE_CHECKS`] edge
+/// most two candidates each, cheapest first, `MAX_EDGE_CHECKS` edge
 /// checks in all); a candidate whose edge from `p` is `Free` and which
 /// beats the cheapest path so far becomes the new end.
 pub fn improve_goal<R: Rng>(

@@ -80,7 +80,7 @@ pub fn write_csv(out: &mut dyn Write, space: &StateSpace, states: &[State]) -> s
 
 /// Reads a path file written by [`write_csv`] (or by hand, in the same
 /// format) into states of `space`. Blank lines are skipped; quaternions
-/// within [`QUATERNION_NORM_TOLERANCE`] of unit length are normalised.
+/// within `QUATERNION_NORM_TOLERANCE` of unit length are normalised.
 pub fn read_csv(file: &Path, space: &StateSpace) -> Result<Vec<State>, PathFileError> {
     let text = std::fs::read_to_string(file).map_err(|source| PathFileError::Read {
         path: file.to_path_buf(),

@@ -44,7 +44,7 @@ const MIN_EXCESS: f64 = 1e-3;
 const MIN_PASS_GAIN: f64 = 1e-5;
 
 /// Lowers the path's rotation waypoint by waypoint (see the module notes);
-/// stops after [`PASSES`] passes, a pass that gains little, or `deadline`.
+/// stops after `PASSES` passes, a pass that gains little, or `deadline`.
 pub fn deflate<R: Rng>(
     checker: &mut Checker<'_>,
     mut path: Vec<State>,

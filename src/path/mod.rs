@@ -151,7 +151,7 @@ const MAX_SKIP: usize = 16;
 /// lower it and are not queried. The answer is still a lower bound on
 /// every state's clearance (it can only be the same as or above
 /// [`min_clearance`]'s, which also bounds the skipped states' shrunk GJK
-/// answers). Each query asks for up to [`MAX_SKIP`] spacings above the
+/// answers). Each query asks for up to `MAX_SKIP` spacings above the
 /// smallest so far.
 pub fn min_clearance_spaced(checker: &mut Checker<'_>, states: &[State], spacing: f64) -> f64 {
     let mut best = f64::INFINITY;

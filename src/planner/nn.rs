@@ -2,7 +2,7 @@
 //! part's centre and, with full rotations, the absolute values of its
 //! quaternion's components. The metric |Δc| + r·θ is at least the centre
 //! distance plus a rotation bound in the absolute components (see
-//! [`rotation_weight`]), so pruning a subtree by the sum of its regions'
+//! `rotation_weight`), so pruning a subtree by the sum of its regions'
 //! distances in the two key spaces is exact. (Centre keys alone prune little where
 //! the rotation term dominates: random orientations put r·θ near r·π/2,
 //! beyond most trees' centre spread.)
@@ -41,7 +41,7 @@ struct StaticTree {
 /// Index over the states of one search tree (node ids are their indices).
 #[derive(Debug, Clone)]
 pub struct NearestIndex {
-    /// Scale of the rotation keys (see [`rotation_weight`]); 0 indexes the
+    /// Scale of the rotation keys (see `rotation_weight`); 0 indexes the
     /// centre only.
     rot_weight: f64,
     /// Trees up to this size are scanned ([`SCAN_MAX`]; tests lower it to
