@@ -338,17 +338,22 @@ fn first_blocked(checker: &mut Checker<'_>, states: &[State], hint: usize) -> Op
     let hint = hint.min(edges - 1);
     let space = checker.space();
     // No collision at the middle, quarter and three-quarter states of an
-    // edge (and the eighths beside meshes): a necessary condition for
-    // `Free`, not a proof.
+    // edge (and the eighths, a sixteenth and a thirty-second beside
+    // meshes): a necessary condition for `Free`, not a proof.
     let plausible = |checker: &mut Checker<'_>, k: usize, t: f64| {
         checker.is_valid(&space.interpolate(&states[k], &states[k + 1], t))
     };
     // Beside meshes, where a certified step costs some twenty collision
     // queries (among primitives a few), the eighths too: callgrind, the
     // same paths, bore-cad -26 to -31 %, bore-fine -15 %, while on the
-    // SM-465's primitives they cost about 1 %.
-    const AT: [f64; 7] = [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875];
-    let at = &AT[..if checker.has_meshes() { 7 } else { 3 }];
+    // SM-465's primitives they cost about 1 %. Then near the start, last
+    // (only edges that passed the rest pay for them): a new end tried from
+    // a point on the path leaves it sideways and meets a bore's rim within
+    // a few hundredths of the edge, where the step bound beside the
+    // contact spends its whole budget (a 384-gon: 4 ms for one edge);
+    // bore-cad -16 %, 96-gons -27 %, 384-gons -29 %, sm465-mesh level.
+    const AT: [f64; 9] = [0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875, 0.0625, 0.03125];
+    let at = &AT[..if checker.has_meshes() { 9 } else { 3 }];
     if !at.iter().all(|&t| plausible(checker, hint, t))
         || !checker.edge_is_free(&states[hint], &states[hint + 1])
     {
