@@ -606,11 +606,13 @@ fn a_finely_tessellated_cad_peg_leaves_its_bore_in_few_queries() {
 }
 
 /// The suite's CAD-export bores (48- and 192-gon meshes, tilted): a peg
-/// lifted straight out is post-processed in a dozen certified steps. Goal
+/// lifted straight out is post-processed in a few certified steps. Goal
 /// improvement and corner cutting try candidate edges across the bore's
 /// rim, nearly all of which collide: collision queries along them find
-/// that for a fraction of a mesh step bound (before, without the eighths
-/// beside meshes and the corner cuts' pre-checks: 20 to 24).
+/// that for a fraction of a mesh step bound (without the eighths beside
+/// meshes and the corner cuts' pre-checks: 20 to 24; without the
+/// sixteenth and thirty-second: 9 to 10, a candidate that meets the rim
+/// just after leaving the path certified until blocked).
 #[test]
 fn cad_bores_are_post_processed_in_few_certified_steps() {
     for name in ["bore-cad", "bore-fine"] {
@@ -624,7 +626,7 @@ fn cad_bores_are_post_processed_in_few_certified_steps() {
             assert!(rotation < 0.05, "{name} seed {seed}: turned {rotation} rad");
             let post = v["post_queries"]["distance"].as_u64().expect("queries");
             assert!(
-                post <= 14,
+                post <= 8,
                 "{name} seed {seed}: {post} distance queries after planning"
             );
         }
