@@ -286,7 +286,9 @@ impl World {
     /// Smallest distance between the part and the world (0 when touching),
     /// or `cap` if it is at least `cap`. Pairs are visited in order of their
     /// box distance, which bounds the true distance from below, so most of
-    /// them are never handed to GJK.
+    /// them are never handed to GJK. A part mesh may be answered by its
+    /// enclosing primitive ([`EXACT_PROXY_SLACKS`]): within a hundredth,
+    /// as the triangles' walk is.
     pub fn distance(
         &self,
         part: &RigidPart,
@@ -303,7 +305,7 @@ impl World {
     /// the primitive ([`crate::collision::PROXY_DISTANCE_SLACKS`]), without
     /// the triangles. What planning asks while it grows its trees: a step
     /// a tenth shorter costs less than the walk (sm465-mesh: whole runs
-    /// 195 -> 92 ms median); reports keep the exact distance.
+    /// 195 -> 92 ms median); reports keep [`Self::distance`]'s hundredth.
     pub fn distance_bound(
         &self,
         part: &RigidPart,

@@ -228,7 +228,7 @@ impl<'a> Checker<'a> {
 
     /// [`Self::clearance_capped`] by [`World::distance_bound`]: a proven
     /// lower bound up to a tenth short beside part meshes, for growing
-    /// trees (never for what is reported).
+    /// trees, and for the clearance report's skips (never for a value reported).
     pub fn clearance_bound_capped(&mut self, s: &State, cap: f64) -> (f64, bool) {
         self.counts.distance += 1;
         let d =
