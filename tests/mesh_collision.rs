@@ -209,6 +209,54 @@ fn mesh_versus_mesh_agrees_with_closed_form_triangle_pairs() {
     assert!(hits > 50 && misses > 50, "{hits} hits, {misses} misses");
 }
 
+/// A part inside a large closed world, and two interlocked rings: every
+/// triangle of one mesh lies within the other's box, where the distance
+/// walk goes cluster by cluster (`MeshShape::clusters`). Both ways round,
+/// seeded and cold, against every triangle pair.
+#[test]
+fn meshes_inside_each_others_boxes_agree_with_closed_form_triangle_pairs() {
+    let mut rng = rng(23);
+    let mut simplex = VoronoiSimplex::new();
+    let room = tessellate::sphere_mesh(1.0, 24, 12, Fit::Inscribed);
+    let peg = tessellate::cylinder_mesh(0.08, 0.5, 24, Fit::Circumscribed);
+    // A ring: a torus-like band, a short wide tube's side wall alone.
+    let band = |r: f64| {
+        let mut m = tessellate::cylinder_mesh(r, 0.05, 32, Fit::Circumscribed);
+        m.triangles.retain(|t| {
+            let zs = t.map(|i| m.vertices[i as usize].z);
+            !(zs.iter().all(|z| (*z - zs[0]).abs() < 1e-12))
+        });
+        m
+    };
+    let (ring_a, ring_b) = (band(0.3), band(0.25));
+    for (a, b, reach) in [(&peg, &room, 0.5), (&ring_a, &ring_b, 0.3)] {
+        let (sa, sb) = (mesh(a), mesh(b));
+        let mut warm = WarmStart::default();
+        let mut checked = 0;
+        for k in 0..30 {
+            let pa = random_pose(&mut rng, reach);
+            let pb = Isometry3::identity();
+            let brute = brute_mesh_mesh(&placed(a, &pa), &placed(b, &pb));
+            if brute == 0.0 {
+                continue;
+            }
+            checked += 1;
+            let (ppa, ppb) = (to_parry(&pa), to_parry(&pb));
+            for w in [&mut warm, &mut WarmStart::default()] {
+                let d = distance_capped(&sa, &ppa, &sb, &ppb, 10.0, &mut simplex, w);
+                assert!(d <= brute + ABS, "pose {k}: {d} above the truth {brute}");
+                assert!(
+                    d >= brute * (1.0 - SLACK) - 1e-6,
+                    "pose {k}: {d} vs {brute}"
+                );
+                let e = distance_capped(&sb, &ppb, &sa, &ppa, 10.0, &mut simplex, w);
+                assert!(e <= brute + ABS && e >= brute * (1.0 - SLACK) - 1e-6);
+            }
+        }
+        assert!(checked >= 10, "only {checked} free poses");
+    }
+}
+
 /// A URDF with one link per (name, geometry, xyz): meshes by filename.
 fn urdf(links: &[(&str, &str, [f64; 3])]) -> String {
     let mut s = String::from("<robot name=\"t\"><link name=\"root\"/>");

@@ -1,7 +1,7 @@
 //! A triangle mesh as a collision shape: parry's `TriMesh` with its BVH,
 //! checked and built once per model.
 
-use parry3d_f64::bounding_volume::Aabb;
+use parry3d_f64::bounding_volume::{Aabb, BoundingVolume};
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::partitioning::Bvh;
 use parry3d_f64::shape::{TriMesh, Triangle};
@@ -45,6 +45,21 @@ pub struct MeshShape {
     /// meshes are answered by their proxies, and for a world's the
     /// measurement (a point query per direction) would be wasted.
     proxy_slack: std::sync::OnceLock<f64>,
+    /// Spatially compact groups of at most [`CLUSTER`] triangles, each with
+    /// its box (BVH frame), and the triangles group by group: see
+    /// [`Self::clusters`].
+    clusters: std::sync::OnceLock<(Vec<Cluster>, Vec<u32>)>,
+}
+
+/// The most triangles of one cluster ([`MeshShape::clusters`]).
+pub(super) const CLUSTER: usize = 8;
+
+/// A group of triangles: `cluster_triangles[start..start + len]`.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Cluster {
+    pub aabb: Aabb,
+    start: u32,
+    len: u32,
 }
 
 impl MeshShape {
@@ -88,6 +103,7 @@ impl MeshShape {
             .collect();
         let proxy = enclosing_primitive(mesh.vertices(), &mesh.local_aabb());
         Ok(MeshShape {
+            clusters: std::sync::OnceLock::new(),
             proxy,
             proxy_slack: std::sync::OnceLock::new(),
             mesh,
@@ -166,6 +182,21 @@ impl MeshShape {
         self.mesh.bvh()
     }
 
+    /// The triangles in spatially compact groups (split at the median of
+    /// their centroids' widest spread until at most [`CLUSTER`] are left),
+    /// each with its box, made when first asked (only a part's meshes are
+    /// walked this way; a world's never): a mesh walked against another mesh one group at
+    /// a time searches the other's BVH once per group, not per triangle.
+    pub(super) fn clusters(&self) -> &[Cluster] {
+        &self.clusters.get_or_init(|| clusters_of(&self.mesh)).0
+    }
+
+    /// The triangles of cluster `c` (one of [`Self::clusters`]).
+    pub(super) fn cluster_triangles(&self, c: &Cluster) -> &[u32] {
+        let order = &self.clusters.get_or_init(|| clusters_of(&self.mesh)).1;
+        &order[c.start as usize..(c.start + c.len) as usize]
+    }
+
     /// Box of the placed mesh (`pose` the element's): the rotated boxes of
     /// the vertices in the BVH's and the element's frames, cut down to the
     /// box of the bounding sphere (each contains every vertex, so their
@@ -197,6 +228,54 @@ impl MeshShape {
             .map(|v| (pose * *v - c).length())
             .fold(0.0, f64::max)
     }
+}
+
+/// [`MeshShape::clusters`]: the groups and their triangles in order.
+fn clusters_of(mesh: &TriMesh) -> (Vec<Cluster>, Vec<u32>) {
+    let mut items: Vec<(u32, Vector)> = (0..mesh.num_triangles() as u32)
+        .map(|i| {
+            let t = mesh.triangle(i);
+            (i, (t.a + t.b + t.c) / 3.0)
+        })
+        .collect();
+    let mut clusters = Vec::with_capacity(items.len() / CLUSTER + 1);
+    let mut todo = vec![(0usize, items.len())];
+    while let Some((lo, hi)) = todo.pop() {
+        let part = &mut items[lo..hi];
+        if part.len() <= CLUSTER {
+            let aabb = part.iter().fold(Aabb::new_invalid(), |b, (i, _)| {
+                let t = mesh.triangle(*i);
+                b.merged(&Aabb::from_points([t.a, t.b, t.c]))
+            });
+            clusters.push(Cluster {
+                aabb,
+                start: lo as u32,
+                len: part.len() as u32,
+            });
+            continue;
+        }
+        let (min, max) = part.iter().fold(
+            (
+                Vector::splat(f64::INFINITY),
+                Vector::splat(f64::NEG_INFINITY),
+            ),
+            |(a, b), (_, c)| (a.min(*c), b.max(*c)),
+        );
+        let spread = max - min;
+        let k = if spread.x >= spread.y && spread.x >= spread.z {
+            0
+        } else if spread.y >= spread.z {
+            1
+        } else {
+            2
+        };
+        let mid = part.len() / 2;
+        // Ties by index: the same mesh gives the same groups.
+        part.select_nth_unstable_by(mid, |p, q| p.1[k].total_cmp(&q.1[k]).then(p.0.cmp(&q.0)));
+        todo.push((lo + mid, hi));
+        todo.push((lo, lo + mid));
+    }
+    (clusters, items.into_iter().map(|(i, _)| i).collect())
 }
 
 /// The smallest by volume of the vertices' box and the cylinders along
@@ -382,6 +461,29 @@ fn principal_axes(m: &TriangleMesh) -> nalgebra::UnitQuaternion<f64> {
 mod tests {
     use super::*;
     use nalgebra::{Point3, UnitQuaternion, Vector3};
+
+    #[test]
+    fn clusters_hold_every_triangle_once_within_their_boxes() {
+        for m in [
+            crate::tessellate::sphere_mesh(0.3, 24, 12, crate::tessellate::Fit::Inscribed),
+            crate::tessellate::box_mesh(&Vector3::new(0.2, 0.1, 0.3)),
+        ] {
+            let shape = MeshShape::new(&m).unwrap();
+            let mut seen = vec![0; shape.num_triangles()];
+            for c in shape.clusters() {
+                let tris = shape.cluster_triangles(c);
+                assert!(!tris.is_empty() && tris.len() <= CLUSTER);
+                for &t in tris {
+                    seen[t as usize] += 1;
+                    let tri = shape.triangle(t);
+                    for v in [tri.a, tri.b, tri.c] {
+                        assert!(c.aabb.contains_local_point(v));
+                    }
+                }
+            }
+            assert!(seen.iter().all(|&n| n == 1));
+        }
+    }
 
     /// A tessellated peg's cylinder stands proud of its facets by their
     /// sagitta; a fork's box spans the gap between its tines, and its slack

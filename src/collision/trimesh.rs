@@ -14,6 +14,7 @@ use parry3d_f64::shape::{SupportMap, Triangle};
 
 use super::convex::{Convex, support_maps_distance, support_maps_intersect, with_one};
 use super::facet::{self, Bracket, Placed};
+use super::mesh_shape::{CLUSTER, Cluster};
 use super::tri_pair;
 use super::{MeshShape, WarmStart, aabb_distance};
 
@@ -157,16 +158,26 @@ pub(crate) fn mesh_mesh_intersects_from(
         return true;
     }
     let b_box = b.bvh_aabb(&pos);
+    // A cluster at a time (see `MeshShape::clusters`): one search of `b`'s
+    // BVH per cluster, each triangle met tried against the cluster's by
+    // their boxes first.
+    let mut group = Vec::with_capacity(CLUSTER);
     let found = a
-        .bvh()
-        .leaves(|node| node.aabb().intersects(&b_box))
-        .find_map(|i| {
-            let ta = inv.triangle(&a.triangle(i));
-            let in_b = Aabb::from_points([ta.a, ta.b, ta.c]);
-            b.bvh()
-                .intersect_aabb(&in_b)
-                .find(|&j| !tri_pair::apart(&ta, &b.triangle(j)))
-                .map(|j| (i, j))
+        .clusters()
+        .iter()
+        .filter(|c| c.aabb.intersects(&b_box))
+        .find_map(|c| {
+            let group_box = carry_cluster(a, c, &inv, &mut group);
+            b.bvh().intersect_aabb(&group_box).find_map(|j| {
+                let tb = b.triangle(j);
+                let tb_box = Aabb::from_points([tb.a, tb.b, tb.c]);
+                group
+                    .iter()
+                    .find(|(_, ta, _, ta_box)| {
+                        ta_box.intersects(&tb_box) && !tri_pair::apart(ta, &tb)
+                    })
+                    .map(|(i, ..)| (*i, j))
+            })
         });
     match found {
         Some((i, j)) => {
@@ -177,10 +188,16 @@ pub(crate) fn mesh_mesh_intersects_from(
     }
 }
 
-/// Best-first mesh-mesh distance: each triangle of `a` near `b`'s box,
-/// nearest first, searches `b`'s BVH best-first (the triangle carried into
-/// `b`'s frame once, so `b`'s triangles and their cached normals are used
-/// as stored). Seeded with the pair in `warm`. The poses are the BVHs'
+/// Best-first mesh-mesh distance: each cluster of `a`'s triangles
+/// ([`MeshShape::clusters`]) near `b`'s box, nearest first, searches `b`'s
+/// BVH best-first with its triangles carried into `b`'s frame (so `b`'s
+/// triangles and their cached normals are used as stored), each of `b`'s
+/// triangles met tried against the cluster's by their boxes first. Why
+/// clusters, not single triangles: a part inside a large world's box (a
+/// piano in an apartment) or interlocked with another part (the alpha
+/// puzzle) has every triangle near the other mesh's box, and one search
+/// per triangle went down the other's BVH thousands of times a query.
+/// Seeded with the pair in `warm`. The poses are the BVHs'
 /// ([`MeshShape::placed`]).
 fn mesh_mesh_nested(
     a: &MeshShape,
@@ -206,43 +223,64 @@ fn mesh_mesh_nested(
     // The best pair's axis, in `b`'s frame (from `a` towards `b`).
     let axis = Cell::new(inv.vector(warm.axis));
     let pruned = Cell::new(f64::INFINITY);
-    let found = a.bvh().find_best(
-        best,
-        |node, best| prune(aabb_distance(&node.aabb(), &b_box), best, &pruned),
-        |i, best| {
-            let ta = inv.triangle(&a.triangle(i));
-            let na = a.normal(i).map(|n| inv.vector(n));
-            let in_b = Aabb::from_points([ta.a, ta.b, ta.c]);
-            b.bvh()
-                .find_best(
-                    best,
-                    |node, best| prune(aabb_distance(&node.aabb(), &in_b), best, &pruned),
-                    |j, best| {
-                        let tb = b.triangle(j);
-                        if gap_along(&ta, &tb, axis.get()) >= best {
-                            return None;
-                        }
-                        let pair = facet::triangle_pair_with(&ta, na, &tb, b.normal(j), best);
-                        let (d, u) = match pair {
-                            Bracket::Known(d, u) => (d, u),
-                            Bracket::AtLeast(l) if l >= best => {
-                                return None;
-                            }
-                            Bracket::AtLeast(_) => tri_pair::distance(&ta, &tb),
-                        };
-                        if d < best {
-                            axis.set(u);
-                        }
-                        Some((d, (i, u)))
-                    },
-                )
-                .map(|(j, (d, (i, axis)))| (d, (i, j, axis)))
-        },
-    );
-    if let Some((_, (d, (i, j, axis)))) = found
-        && d < best
-    {
-        best = d;
+    let mut order: Vec<(f64, usize)> = a
+        .clusters()
+        .iter()
+        .enumerate()
+        .filter_map(|(k, c)| {
+            let lb = aabb_distance(&c.aabb, &b_box);
+            (prune(lb, best, &pruned) < f64::MAX).then_some((lb, k))
+        })
+        .collect();
+    order.sort_unstable_by(|p, q| p.0.total_cmp(&q.0).then(p.1.cmp(&q.1)));
+    let mut found: Option<(f64, u32, u32, Vector)> = None;
+    let mut group = Vec::with_capacity(CLUSTER);
+    for (lb, k) in order {
+        if prune(lb, best, &pruned) == f64::MAX {
+            continue;
+        }
+        let group_box = carry_cluster(a, &a.clusters()[k], &inv, &mut group);
+        let hit = b.bvh().find_best(
+            best,
+            |node, best| prune(aabb_distance(&node.aabb(), &group_box), best, &pruned),
+            |j, best| {
+                let tb = b.triangle(j);
+                let tb_box = Aabb::from_points([tb.a, tb.b, tb.c]);
+                let mut limit = best;
+                let mut hit = None;
+                for (i, ta, na, tbox) in &group {
+                    // The slack too, as for a node: near-parallel faces
+                    // (a peg in its bore) put many pairs within it.
+                    if prune(aabb_distance(tbox, &tb_box), limit, &pruned) == f64::MAX
+                        || gap_along(ta, &tb, axis.get()) >= limit
+                    {
+                        continue;
+                    }
+                    let (d, u) = match facet::triangle_pair_with(ta, *na, &tb, b.normal(j), limit) {
+                        Bracket::Known(d, u) => (d, u),
+                        Bracket::AtLeast(l) if l >= limit => continue,
+                        Bracket::AtLeast(_) => tri_pair::distance(ta, &tb),
+                    };
+                    if d < limit {
+                        limit = d;
+                        axis.set(u);
+                        hit = Some((d, (*i, u)));
+                    }
+                }
+                hit
+            },
+        );
+        if let Some((j, (d, (i, u)))) = hit
+            && d < best
+        {
+            best = d;
+            found = Some((d, i, j, u));
+            if d <= 0.0 {
+                break;
+            }
+        }
+    }
+    if let Some((d, i, j, axis)) = found {
         *warm = WarmStart {
             axis: pos.rotation * axis,
             last: d,
@@ -251,6 +289,24 @@ fn mesh_mesh_nested(
         };
     }
     (best, pruned.get())
+}
+
+/// A triangle of a cluster carried into the other mesh's frame: index,
+/// triangle, unit normal (`None`: degenerate), box.
+type Carried = (u32, Triangle, Option<Vector>, Aabb);
+
+/// `group` filled with cluster `c` of `a` carried by `inv`; returns the
+/// box of them all.
+fn carry_cluster(a: &MeshShape, c: &Cluster, inv: &Carrier, group: &mut Vec<Carried>) -> Aabb {
+    group.clear();
+    let mut group_box = Aabb::new_invalid();
+    for &i in a.cluster_triangles(c) {
+        let t = inv.triangle(&a.triangle(i));
+        let b = Aabb::from_points([t.a, t.b, t.c]);
+        group_box = group_box.merged(&b);
+        group.push((i, t, a.normal(i).map(|n| inv.vector(n)), b));
+    }
+    group_box
 }
 
 /// Along unit `n` (zero: none), `b`'s least extent less `a`'s greatest: the
