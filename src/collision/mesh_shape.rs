@@ -54,7 +54,8 @@ pub struct MeshShape {
 /// The most triangles of one cluster ([`MeshShape::clusters`]).
 pub(super) const CLUSTER: usize = 8;
 
-/// A group of triangles: `cluster_triangles[start..start + len]`.
+/// A group of triangles (see [`MeshShape::cluster_triangles`]) and their
+/// box in the BVH's frame.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Cluster {
     pub aabb: Aabb,
@@ -184,9 +185,9 @@ impl MeshShape {
 
     /// The triangles in spatially compact groups (split at the median of
     /// their centroids' widest spread until at most [`CLUSTER`] are left),
-    /// each with its box, made when first asked (only a part's meshes are
-    /// walked this way; a world's never): a mesh walked against another mesh one group at
-    /// a time searches the other's BVH once per group, not per triangle.
+    /// each with its box: a mesh walked against another one group at a
+    /// time searches the other's BVH once per group, not per triangle.
+    /// Made when first asked: only a part's meshes are walked this way.
     pub(super) fn clusters(&self) -> &[Cluster] {
         &self.clusters.get_or_init(|| clusters_of(&self.mesh)).0
     }
