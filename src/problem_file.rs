@@ -53,8 +53,9 @@ pub struct ProblemFile {
     pub dof: Option<Dof>,
     /// A registered planner name (see [`crate::planner::registry`]).
     pub planner: Option<String>,
-    /// Planner settings: `range` (state-space metric), `goal-bias` and
-    /// `axis-samples` (probabilities) when the file gives them.
+    /// Planner settings: `range` (state-space metric), `goal-bias`,
+    /// `axis-samples` and `bridge-samples` (probabilities) when the file
+    /// gives them.
     pub planner_params: Params,
     /// `Some(true)`: certified, `Some(false)`: discrete.
     pub certified: Option<bool>,
@@ -124,6 +125,7 @@ struct Raw {
     range: Option<f64>,
     goal_bias: Option<f64>,
     axis_samples: Option<f64>,
+    bridge_samples: Option<f64>,
     edges: Option<String>,
     floor: Option<f64>,
     resolution: Option<f64>,
@@ -283,6 +285,9 @@ impl ProblemFile {
         }
         if let Some(a) = raw.axis_samples {
             planner_params.insert("axis-samples".into(), a);
+        }
+        if let Some(b) = raw.bridge_samples {
+            planner_params.insert("bridge-samples".into(), b);
         }
         let name = raw.name.unwrap_or_else(|| {
             path.file_stem()

@@ -388,6 +388,16 @@ impl StateSpace {
         }
     }
 
+    /// A random state near `s`: on the way from `s` to a uniform sample,
+    /// at a distance uniform in [0, `spread`] (in the metric) or at that
+    /// sample when it is nearer. So it keeps the locked axes and, by the
+    /// uniform sample, leaves `s` in any direction the space allows.
+    pub fn sample_near<R: Rng + ?Sized>(&self, rng: &mut R, s: &State, spread: f64) -> State {
+        let far = self.sample(rng);
+        let step = rng.random_range(0.0..=spread.max(0.0));
+        self.steer(s, &far, step)
+    }
+
     /// Moves at most `step` (in the metric) from `a` towards `b`.
     pub fn steer(&self, a: &State, b: &State, step: f64) -> State {
         let d = self.distance(a, b);

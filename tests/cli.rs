@@ -148,6 +148,22 @@ fn bad_flags_exit_2_with_one_line_naming_the_flag() {
         .assert()
         .code(2)
         .stderr(predicate::str::contains("--dof"));
+    // Shares of one draw: each in [0, 1], and together at most 1.
+    for shares in [["2", "0"], ["0.6", "0.5"]] {
+        let out = bin()
+            .args(["--robot", ROBOT, "--world", WORLD, "--bridge-samples"])
+            .arg(shares[0])
+            .arg("--axis-samples")
+            .arg(shares[1])
+            .assert()
+            .code(2)
+            .get_output()
+            .stderr
+            .clone();
+        let text = String::from_utf8(out).expect("utf8");
+        assert_eq!(text.trim_end().lines().count(), 1, "{text}");
+        assert!(text.contains("--bridge-samples"), "{text}");
+    }
 }
 
 #[test]

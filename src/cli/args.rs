@@ -280,6 +280,15 @@ pub struct SearchArgs {
     /// piano through doors) [default: 0, uniform orientations].
     #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
     pub axis_samples: Option<f64>,
+    /// Share of the random targets drawn by the bridge test: the free
+    /// midpoint of two nearby states that both collide, so the targets
+    /// fall in the gaps between obstacles, where narrow passages are (a
+    /// few boolean checks each; a uniform target after 32 misses). The
+    /// two ends are at most four --range steps apart. For short gaps
+    /// uniform targets rarely hit (a slot in a wall); it and
+    /// --axis-samples sum to at most 1 [default: 0].
+    #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
+    pub bridge_samples: Option<f64>,
     /// Time limit of one run: search and post-processing (seconds).
     /// [default: 10]
     #[arg(long, value_name = "SECONDS", value_parser = parse_positive, allow_negative_numbers = true)]

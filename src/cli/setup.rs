@@ -177,6 +177,9 @@ pub fn options(
     if let Some(a) = s.axis_samples {
         o.planner_params.insert("axis-samples".into(), a);
     }
+    if let Some(b) = s.bridge_samples {
+        o.planner_params.insert("bridge-samples".into(), b);
+    }
     if let Some(t) = s.time_limit {
         o.time_limit = t;
     }
@@ -236,12 +239,14 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
         SetupError::Planner(PlannerError::UnknownParam { param, .. }) => match param.as_str() {
             "goal-bias" => "--goal-bias",
             "axis-samples" => "--axis-samples",
+            "bridge-samples" => "--bridge-samples",
             "range" => "--range",
             _ => "--planner",
         },
         SetupError::Planner(PlannerError::BadParam { param, .. }) => match *param {
             "goal-bias" => "--goal-bias",
             "axis-samples" => "--axis-samples",
+            "bridge-samples" => "--bridge-samples",
             _ => "--range",
         },
         SetupError::Planner(_) => "--planner",

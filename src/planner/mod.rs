@@ -10,6 +10,8 @@ pub mod rrt;
 /// Bidirectional RRT-Connect, the default planner.
 pub mod rrt_connect;
 mod straight;
+/// Where random targets come from: uniform, one-axis turns, bridge tests.
+pub mod targets;
 
 use crate::geometry::show;
 use std::collections::BTreeMap;
@@ -189,14 +191,6 @@ pub(crate) fn param(
             expected,
         }),
     }
-}
-
-/// The `axis-samples` setting of `planner`: in [0, 1], 0 when absent.
-pub(crate) fn axis_samples(p: &Params, planner: &'static str) -> Result<f64, PlannerError> {
-    Ok(param(p, planner, "axis-samples", "between 0 and 1", |v| {
-        (0.0..=1.0).contains(&v)
-    })?
-    .unwrap_or(0.0))
 }
 
 /// The extension step: the given range, or by default a fraction of the

@@ -4,16 +4,18 @@
 
 use rand::Rng;
 
+use super::targets::Targets;
 use super::{
     Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, escape, extend, join,
     param, straight_out,
 };
 
-/// Registration: `rrt`, settings `range`, `goal-bias` and `axis-samples`.
+/// Registration: `rrt`, settings `range`, `goal-bias`, `axis-samples` and
+/// `bridge-samples`.
 pub const ENTRY: Entry = Entry {
     name: "rrt",
     about: "classic single-tree RRT with goal bias",
-    params: &["range", "goal-bias", "axis-samples"],
+    params: &["range", "goal-bias", "axis-samples", "bridge-samples"],
     build: |p| Ok(Box::new(Rrt::from_params(p)?)),
 };
 
@@ -32,10 +34,11 @@ pub struct Rrt {
     /// Probability, in [0, 1], that an iteration steers towards a goal sample
     /// instead of a uniform one.
     pub goal_bias: f64,
-    /// Share, in [0, 1], of the uniform targets whose orientation is the
-    /// start's turned about one axis
-    /// ([`crate::space::StateSpace::sample_axis_turn`]); 0 by default.
-    pub axis_samples: f64,
+    /// The mix of the targets that are not goal-biased: shares of the
+    /// start turned about one axis
+    /// ([`crate::space::StateSpace::sample_axis_turn`]) and of bridge-test
+    /// states ([`super::targets`]); both 0 by default (uniform targets).
+    pub targets: Targets,
 }
 
 impl Default for Rrt {
@@ -43,14 +46,15 @@ impl Default for Rrt {
         Rrt {
             range: None,
             goal_bias: DEFAULT_GOAL_BIAS,
-            axis_samples: 0.0,
+            targets: Targets::default(),
         }
     }
 }
 
 impl Rrt {
-    /// Settings from `range` (positive, finite), `goal-bias` and
-    /// `axis-samples` (in [0, 1]), each defaulted when absent. Errs on a
+    /// Settings from `range` (positive, finite), `goal-bias`,
+    /// `axis-samples` and `bridge-samples` (in [0, 1]; the last two sum to
+    /// at most 1), each defaulted when absent. Errs on a
     /// value out of range.
     pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
         let positive = |v: f64| v.is_finite() && v > 0.0;
@@ -60,7 +64,7 @@ impl Rrt {
                 (0.0..=1.0).contains(&v)
             })?
             .unwrap_or(DEFAULT_GOAL_BIAS),
-            axis_samples: super::axis_samples(p, "rrt")?,
+            targets: Targets::from_params(p, "rrt")?,
         })
     }
 }
@@ -123,10 +127,9 @@ impl Planner for Rrt {
                         None => continue,
                     }
                 }
-            } else if self.axis_samples > 0.0 && rng.random::<f64>() < self.axis_samples {
-                problem.space.sample_axis_turn(rng, &problem.start)
             } else {
-                problem.space.sample(rng)
+                self.targets
+                    .draw(problem, checker, rng, &problem.start, range)
             };
             if ctx.record_samples {
                 samples.push(target.centre);

@@ -5,17 +5,19 @@
 
 use rand::Rng;
 
+use super::targets::Targets;
 use super::{
     Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, escape, extend,
     join, param, probe_out, straight_out,
 };
 use crate::space::State;
 
-/// Registration: `rrt-connect`, settings `range` and `axis-samples`.
+/// Registration: `rrt-connect`, settings `range`, `axis-samples` and
+/// `bridge-samples`.
 pub const ENTRY: Entry = Entry {
     name: "rrt-connect",
     about: "bidirectional RRT with the CONNECT heuristic (the default)",
-    params: &["range", "axis-samples"],
+    params: &["range", "axis-samples", "bridge-samples"],
     build: |p| Ok(Box::new(RrtConnect::from_params(p)?)),
 };
 
@@ -49,23 +51,23 @@ pub struct RrtConnect {
     /// Longest extension in the state-space metric; `None`: scaled to the
     /// problem ([`RANGE_FRACTION`] of the space's extent).
     pub range: Option<f64>,
-    /// Share, in [0, 1], of the random targets whose orientation is the
-    /// extending tree's root's turned about one axis
-    /// ([`crate::space::StateSpace::sample_axis_turn`]); 0 (the default):
-    /// uniform orientations only.
-    pub axis_samples: f64,
+    /// The mix of random targets: shares of the extending tree's root
+    /// turned about one axis
+    /// ([`crate::space::StateSpace::sample_axis_turn`]) and of bridge-test
+    /// states ([`super::targets`]); both 0 by default (uniform targets).
+    pub targets: Targets,
 }
 
 impl RrtConnect {
     /// Settings from `range` (positive, finite; absent: scaled to the
-    /// problem) and `axis-samples` (in [0, 1]; absent: 0). Errs on a value
-    /// out of range.
+    /// problem), `axis-samples` and `bridge-samples` (in [0, 1], summing to
+    /// at most 1; absent: 0). Errs on a value out of range.
     pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
         Ok(RrtConnect {
             range: param(p, "rrt-connect", "range", "positive and finite", |v| {
                 v.is_finite() && v > 0.0
             })?,
-            axis_samples: super::axis_samples(p, "rrt-connect")?,
+            targets: Targets::from_params(p, "rrt-connect")?,
         })
     }
 }
@@ -148,14 +150,8 @@ impl Planner for RrtConnect {
                     break;
                 }
             }
-            // (No draw at all when off: the default's searches stay as
-            // they were.)
-            let target = if self.axis_samples > 0.0 && rng.random::<f64>() < self.axis_samples {
-                let root = trees[a].states.first().unwrap_or(&problem.start);
-                problem.space.sample_axis_turn(rng, root)
-            } else {
-                problem.space.sample(rng)
-            };
+            let root = trees[a].states.first().unwrap_or(&problem.start);
+            let target = self.targets.draw(problem, checker, rng, root, range);
             if ctx.record_samples {
                 samples.push(target.centre);
             }

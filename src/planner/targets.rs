@@ -1,0 +1,123 @@
+//! Where a search's random targets come from: uniform states, a root's
+//! turns about one axis, and bridge-test states in narrow passages.
+//!
+//! The bridge test (Hsu, Jiang, Reif & Sun, 2003): draw a state; if it is
+//! in collision, draw a second one near it; if that is in collision too and
+//! the state halfway between is free, the midpoint lies in a gap between
+//! two obstacles (or two walls of one), which is where a narrow passage
+//! is. Uniform targets land in such a gap with a probability of the order
+//! of its volume, so the trees grow into it by chance only; bridge targets
+//! land there far more often, at the price of a few boolean checks (the
+//! cheapest query) per target.
+
+use rand::Rng;
+
+use super::{Params, PlannerError, param};
+use crate::problem::Problem;
+use crate::space::State;
+use crate::validity::Checker;
+
+/// Tries at a bridge per target before a uniform target is taken. Most
+/// tries end at the first check (a free first end) in an open space, so a
+/// miss costs about this many boolean checks. (8 tries did worse than 32
+/// on Twistycool, 3.5 s against 2.6 s median.)
+pub const BRIDGE_TRIES: usize = 32;
+
+/// A bridge's ends are at most this many extension steps apart (the second
+/// end's distance from the first is uniform up to it). In steps because
+/// the range scales with the problem. Measured on OMPL.app's Twistycool
+/// (20 seeds, share 0.3): 0.5 and 1 step helped least, 2 to 100 about
+/// alike, 4 best (planning median 7.3 s uniform, 2.6 s at 4 steps).
+pub const BRIDGE_SPREAD: f64 = 4.0;
+
+/// The mix of target kinds one planner draws.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Targets {
+    /// Share, in [0, 1], of one-axis turns of the growing tree's root.
+    pub axis: f64,
+    /// Share, in [0, 1], of bridge-test states.
+    pub bridge: f64,
+}
+
+impl Targets {
+    /// The `axis-samples` and `bridge-samples` settings of `planner`, each
+    /// in [0, 1] with a sum at most 1; 0 when absent.
+    pub fn from_params(p: &Params, planner: &'static str) -> Result<Self, PlannerError> {
+        let share = |name| {
+            Ok::<_, PlannerError>(
+                param(p, planner, name, "between 0 and 1", |v| {
+                    (0.0..=1.0).contains(&v)
+                })?
+                .unwrap_or(0.0),
+            )
+        };
+        let t = Targets {
+            axis: share("axis-samples")?,
+            bridge: share("bridge-samples")?,
+        };
+        if t.axis + t.bridge > 1.0 {
+            return Err(PlannerError::BadParam {
+                planner,
+                param: "bridge-samples",
+                value: t.bridge,
+                expected: "at most 1 - axis-samples (shares of one draw)",
+            });
+        }
+        Ok(t)
+    }
+
+    /// One random target for a tree whose root is `root`, steps of `range`.
+    /// With both shares 0 it draws exactly what a uniform sample draws, so
+    /// the default's searches do not change with this code.
+    pub fn draw<R: Rng + ?Sized>(
+        &self,
+        problem: &Problem,
+        checker: &mut Checker<'_>,
+        rng: &mut R,
+        root: &State,
+        range: f64,
+    ) -> State {
+        let space = &problem.space;
+        if self.axis == 0.0 && self.bridge == 0.0 {
+            return space.sample(rng);
+        }
+        let u = rng.random::<f64>();
+        if u < self.axis {
+            space.sample_axis_turn(rng, root)
+        } else if u < self.axis + self.bridge {
+            bridge(problem, checker, rng, range * BRIDGE_SPREAD)
+                .unwrap_or_else(|| space.sample(rng))
+        } else {
+            space.sample(rng)
+        }
+    }
+}
+
+/// A bridge-test state: the free midpoint of two in-bounds states in
+/// collision at most `spread` apart in the metric; `None` after
+/// [`BRIDGE_TRIES`] misses.
+pub fn bridge<R: Rng + ?Sized>(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    rng: &mut R,
+    spread: f64,
+) -> Option<State> {
+    let space = &problem.space;
+    for _ in 0..BRIDGE_TRIES {
+        let a = space.sample(rng);
+        if checker.is_valid(&a) {
+            continue;
+        }
+        let b = space.sample_near(rng, &a, spread);
+        // Out of bounds is not an obstacle: a bridge to beyond the bounds
+        // would only find the bounds' faces.
+        if !space.in_bounds(&b) || checker.is_valid(&b) {
+            continue;
+        }
+        let m = space.interpolate(&a, &b, 0.5);
+        if checker.is_valid(&m) {
+            return Some(m);
+        }
+    }
+    None
+}
