@@ -31,7 +31,8 @@ collision checking see the same solid.
   the frame of a tilted assembly (as a CAD export leaves them): the peg a
   48-gon with its vertices on a 14.5 mm circle, the bore a 48-gon whose
   flats touch a 15 mm circle, 50 mm deep.
-- open/...: harder variants of these (a barbed key, the piano in six
+- open/...: harder variants of these (a barbed key, a cube through a
+  window, the piano in six
   degrees of freedom through 1.0 m doors) that
   the default planner does not yet solve; see problems/open/README.md.
 """
@@ -547,6 +548,34 @@ def bore(out, radius=0.015, gap=0.0005, depth=0.050, half=0.040, n=48):
             )
 
 
+# ---------------------------------------------------------------------------
+# open: a cube through a window
+
+
+def window(out, side=0.100, hole=0.115, wall=0.010):
+    """A wall across x = 0 (thickness `wall`, 2 m square) with a square
+    hole of side `hole` at its centre, and a cube of side `side` < hole.
+    Held face-on, the cube passes with (hole - side) / 2 to spare each
+    side; turned much about any axis it no longer fits. The wall is larger
+    than the problem's bounds, so the hole is the only way through."""
+    w = Urdf(
+        "window_wall",
+        """
+A wall %s thick across x = 0, y and z in [-1, 1], with a %s square hole
+at its centre (four boxes around it)."""
+        % (num(wall), num(hole)),
+        {"wall": (0.6, 0.6, 0.62, 1)},
+    )
+    rest = 1.0 - hole / 2
+    for sgn, nm in ((-1, "neg"), (1, "pos")):
+        w.box("wall_%s_z" % nm, (wall, 2, rest), (0, 0, sgn * (hole / 2 + rest / 2)), material="wall")
+        w.box("wall_%s_y" % nm, (wall, rest, hole), (0, sgn * (hole / 2 + rest / 2), 0), material="wall")
+    w.write(out, "wall.urdf")
+    c = Urdf("cube", "A %s cube (the moving part)." % num(side), {"cube": (0.8, 0.6, 0.1, 1)})
+    c.box("cube_box", (side, side, side), (0, 0, 0), material="cube")
+    c.write(out, "cube.urdf")
+
+
 if __name__ == "__main__":
     if len(sys.argv) > 1:
         ROOT = sys.argv[1]
@@ -564,3 +593,4 @@ if __name__ == "__main__":
     # time limits (problems/open/README.md has the measurements).
     key("open/twist-key-barbed", D=0.060, B=0.125, L=0.300, barbs=2)
     building("open/building-6dof", door=1.0)
+    window("open/cube-window")
