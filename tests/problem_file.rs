@@ -114,6 +114,19 @@ fn bad_files_name_the_file_and_the_field() {
     }
 }
 
+/// The stderr of a run of the problem file `file` that must exit 2.
+fn refused(file: &Path) -> String {
+    let out = bin()
+        .arg("--problem")
+        .arg(file)
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    String::from_utf8_lossy(&out).into_owned()
+}
+
 #[test]
 fn flags_override_the_file_and_a_bad_file_exits_2() {
     // The file's goal is `extracted`; the flag's pose wins.
@@ -130,16 +143,28 @@ fn flags_override_the_file_and_a_bad_file_exits_2() {
     let dir = tempfile::tempdir().unwrap();
     let bad = dir.path().join("bad.toml");
     std::fs::write(&bad, "robot = 3\n").unwrap();
-    let out = bin()
-        .args(["--problem", bad.to_str().unwrap()])
-        .assert()
-        .code(2)
-        .get_output()
-        .stderr
-        .clone();
-    let msg = String::from_utf8_lossy(&out);
+    let msg = refused(&bad);
     assert!(
         msg.contains("bad.toml") && msg.trim_end().lines().count() == 1,
+        "{msg}"
+    );
+    // A well-formed file with a setting the problem refuses: the setting
+    // may be the file's or a flag's, so the report names both.
+    let odd = dir.path().join("odd.toml");
+    let sm465 = std::fs::canonicalize("urdf").expect("urdf/");
+    std::fs::write(
+        &odd,
+        format!(
+            "robot = \"{0}/mainshaft.urdf\"\nworld = \"{0}/case.urdf\"\nbridge_samples = 1.5\n",
+            sm465.display()
+        ),
+    )
+    .unwrap();
+    let msg = refused(&odd);
+    assert!(
+        msg.contains("--bridge-samples or ")
+            && msg.contains("odd.toml")
+            && msg.trim_end().lines().count() == 1,
         "{msg}"
     );
 }

@@ -162,13 +162,13 @@ fn bench_problem(
             }
             let goal = goal_name(&options.goal);
             let setting_up = Instant::now();
-            let s = Setup::new(models, options).map_err(CliError::from_setup)?;
+            let s = Setup::new(models, options).map_err(|e| CliError::from_setup_in(e, file))?;
             let load_s = pb.load_s + setting_up.elapsed().as_secs_f64();
             rows.push((problem.to_string(), goal.clone(), planner.clone()));
             for seed in 1..=a.runs {
                 let sol = s
                     .solve(seed, &mut |_, _| {})
-                    .map_err(CliError::from_setup)?;
+                    .map_err(|e| CliError::from_setup_in(e, file))?;
                 let mut run = record(&s, &sol, problem, planner, goal.clone());
                 run.load_s = load_s;
                 run.write_s = write_seconds(&s, &sol)?;

@@ -40,9 +40,21 @@ pub enum CliError {
 impl CliError {
     /// A library error, with the flag it came from where there is one.
     pub fn from_setup(e: rrt_planner::setup::SetupError) -> CliError {
-        match setup::flag_of(&e) {
-            Some(flag) => CliError::Input(format!("{flag}: {e}")),
-            None => CliError::Input(e.to_string()),
+        Self::from_setup_in(e, None)
+    }
+
+    /// [`Self::from_setup`] for a run set up from a problem file as well
+    /// as flags: the setting may be the file's, so both are named.
+    pub fn from_setup_in(
+        e: rrt_planner::setup::SetupError,
+        file: Option<&rrt_planner::problem_file::ProblemFile>,
+    ) -> CliError {
+        match (setup::flag_of(&e), file) {
+            (Some(flag), Some(f)) => {
+                CliError::Input(format!("{flag} or {}: {e}", f.source.display()))
+            }
+            (Some(flag), None) => CliError::Input(format!("{flag}: {e}")),
+            (None, _) => CliError::Input(e.to_string()),
         }
     }
 

@@ -218,7 +218,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     options.record_samples = a.plot.is_some();
     options.path_resolution = a.path_resolution;
     let time_limit = options.time_limit;
-    let setup = Setup::new(&models, options).map_err(CliError::from_setup)?;
+    let setup = Setup::new(&models, options).map_err(|e| CliError::from_setup_in(e, file))?;
     let seed = a.seed.unwrap_or_else(|| {
         std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)
@@ -228,7 +228,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     let spinner = Spinner::new(a.quiet);
     let solution = setup
         .solve(seed, &mut |it, nodes| spinner.tick(it, nodes))
-        .map_err(CliError::from_setup)?;
+        .map_err(|e| CliError::from_setup_in(e, file))?;
     spinner.finish();
     let problem = setup.problem();
     let outcome = &solution.outcome;
