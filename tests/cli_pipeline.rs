@@ -223,6 +223,20 @@ fn flags_that_do_not_apply_are_errors() {
     }
 }
 
+/// The CSV part of bench's output: its header's fields and its rows' (a
+/// quoted goal's commas split it too).
+fn bench_csv(text: &str) -> (Vec<&str>, Vec<Vec<&str>>) {
+    let mut lines = text
+        .lines()
+        .skip_while(|l| !l.starts_with("problem,planner,"));
+    let header = lines.next().expect("csv header").split(',').collect();
+    let rows = lines
+        .filter(|l| !l.is_empty())
+        .map(|l| l.split(',').collect())
+        .collect();
+    (header, rows)
+}
+
 #[test]
 fn bench_runs_the_planner_and_goal_it_is_given() {
     let out = bin()
@@ -235,13 +249,7 @@ fn bench_runs_the_planner_and_goal_it_is_given() {
         .stdout
         .clone();
     let text = String::from_utf8_lossy(&out);
-    let csv: Vec<Vec<&str>> = text
-        .lines()
-        .skip_while(|l| !l.starts_with("problem,planner,"))
-        .skip(1)
-        .filter(|l| !l.is_empty())
-        .map(|l| l.split(',').collect())
-        .collect();
+    let (header, csv) = bench_csv(&text);
     assert_eq!(csv.len(), 2, "{text}");
     assert!(
         csv.iter().all(|r| r[1] == "rrt" && r[2].contains("pose")),
@@ -253,12 +261,6 @@ fn bench_runs_the_planner_and_goal_it_is_given() {
         text.contains("load ms") && text.contains("whole ms"),
         "{text}"
     );
-    let header: Vec<&str> = text
-        .lines()
-        .find(|l| l.starts_with("problem,planner,"))
-        .expect("csv header")
-        .split(',')
-        .collect();
     let column = |name: &str| header.iter().position(|h| *h == name).expect(name);
     let (total, load, write, whole) = (
         column("total_s"),
@@ -336,4 +338,38 @@ fn an_empty_world_is_free_space() {
         .stderr
         .clone();
     assert!(one_line(&out).contains("already satisfies the goal"));
+}
+
+#[test]
+fn bench_runs_from_its_first_seed_the_plans_those_seeds_give() {
+    let out = bin()
+        .args(["bench", "--problem", "problems/sm465.toml", "--runs", "2"])
+        .args(["--first-seed", "7", "--planner", "rrt-connect"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8_lossy(&out);
+    let (header, rows) = bench_csv(&text);
+    let column = |r: &Vec<&str>, name: &str| -> String {
+        let i = header.iter().position(|h| *h == name).expect(name);
+        r[i].to_string()
+    };
+    let seeds: Vec<String> = rows.iter().map(|r| column(r, "seed")).collect();
+    assert_eq!(seeds, ["7", "8"], "{text}");
+    let plan = bin()
+        .args(["--problem", "problems/sm465.toml", "--seed", "7", "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .stdout
+        .clone();
+    let v: serde_json::Value = serde_json::from_slice(&plan).expect("json");
+    let centre: f64 = column(&rows[0], "length_m").parse().expect("a number");
+    assert_eq!(
+        Some(centre),
+        v["simplified"]["quality"]["centre_m"].as_f64(),
+        "{text}"
+    );
 }

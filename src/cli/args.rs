@@ -436,10 +436,19 @@ pub struct BenchArgs {
     pub package_paths: Vec<PathBuf>,
     #[command(flatten)]
     pub search: SearchArgs,
-    /// Seeded runs per planner and goal (seeds 1..=N); run with seed N is
-    /// the plan `--seed N` gives.
+    /// Seeded runs per planner and goal (seeds --first-seed onwards, 1..=N
+    /// by default); run with seed N is the plan `--seed N` gives.
     #[arg(long, value_name = "N", default_value = "50", value_parser = clap::value_parser!(u64).range(1..), allow_negative_numbers = true)]
     pub runs: u64,
+    /// Seed of the first run (so a long benchmark can be split, or extended
+    /// with new seeds) [default: 1].
+    #[arg(
+        long,
+        value_name = "SEED",
+        default_value = "1",
+        allow_negative_numbers = true
+    )]
+    pub first_seed: u64,
     /// More planners to compare (repeatable), besides --planner [default:
     /// every planner].
     #[arg(long = "bench-planner", value_name = "PLANNER", value_parser = parse_planner)]

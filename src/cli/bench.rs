@@ -165,7 +165,8 @@ fn bench_problem(
             let s = Setup::new(models, options).map_err(|e| CliError::from_setup_in(e, file))?;
             let load_s = pb.load_s + setting_up.elapsed().as_secs_f64();
             rows.push((problem.to_string(), goal.clone(), planner.clone()));
-            for seed in 1..=a.runs {
+            // (Saturating: seeds near u64::MAX run fewer times, never wrap.)
+            for seed in a.first_seed..=a.first_seed.saturating_add(a.runs - 1) {
                 let sol = s
                     .solve(seed, &mut |_, _| {})
                     .map_err(|e| CliError::from_setup_in(e, file))?;
