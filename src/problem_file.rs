@@ -54,8 +54,8 @@ pub struct ProblemFile {
     /// A registered planner name (see [`crate::planner::registry`]).
     pub planner: Option<String>,
     /// Planner settings: `range` (state-space metric), `goal-bias`,
-    /// `axis-samples` and `bridge-samples` (probabilities) when the file
-    /// gives them.
+    /// `axis-samples`, `bridge-samples` and `bridge-trees` (probabilities)
+    /// when the file gives them.
     pub planner_params: Params,
     /// `Some(true)`: certified, `Some(false)`: discrete.
     pub certified: Option<bool>,
@@ -126,6 +126,7 @@ struct Raw {
     goal_bias: Option<f64>,
     axis_samples: Option<f64>,
     bridge_samples: Option<f64>,
+    bridge_trees: Option<f64>,
     edges: Option<String>,
     floor: Option<f64>,
     resolution: Option<f64>,
@@ -288,6 +289,9 @@ impl ProblemFile {
         }
         if let Some(b) = raw.bridge_samples {
             planner_params.insert("bridge-samples".into(), b);
+        }
+        if let Some(b) = raw.bridge_trees {
+            planner_params.insert("bridge-trees".into(), b);
         }
         let name = raw.name.unwrap_or_else(|| {
             path.file_stem()

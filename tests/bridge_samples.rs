@@ -9,49 +9,24 @@
 //! independently, the same path for the same seed; out-of-range shares
 //! are refused.
 
-use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use rrt_planner::planner::targets::{BRIDGE_SPREAD, bridge};
-use rrt_planner::setup::{GoalChoice, Models, Options, Setup};
+use rrt_planner::setup::{Models, Options, Setup};
 
 mod support;
 
 fn models() -> Models {
-    Models::load(
-        "tests/urdf/cube_100.urdf".as_ref(),
-        "tests/urdf/window_wall.urdf".as_ref(),
-        &[],
-    )
-    .expect("models load")
+    support::cube_and_wall("tests/urdf/window_wall.urdf")
 }
 
-/// From the left of the wall to the right of it, turned differently at
-/// each end.
 fn options(planner: &str, share: f64) -> Options {
-    let mut opts = Options {
-        start: Isometry3::from_parts(
-            Translation3::new(-0.3, 0.2, 0.1),
-            UnitQuaternion::from_euler_angles(0.3, 0.2, 0.1),
-        ),
-        goal: GoalChoice::Pose {
-            pose: Isometry3::from_parts(
-                Translation3::new(0.3, -0.2, -0.1),
-                UnitQuaternion::from_euler_angles(0.0, 0.5, 0.4),
-            ),
-            position: None,
-            angle: None,
-        },
-        bounds: Some((Vector3::new(-0.5, -0.5, -0.5), Vector3::new(0.5, 0.5, 0.5))),
-        planner: planner.into(),
-        max_iterations: Some(ITERATIONS),
-        ..Options::default()
-    };
+    let mut opts = support::through_the_window(planner);
     if share > 0.0 {
         opts.planner_params.insert("bridge-samples".into(), share);
     }
     opts
 }
 
-const ITERATIONS: u64 = 50_000;
+const ITERATIONS: u64 = 50_000; // support::through_the_window's cap
 
 #[test]
 fn bridge_states_are_free_and_crowd_the_wall() {

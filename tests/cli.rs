@@ -164,6 +164,23 @@ fn bad_flags_exit_2_with_one_line_naming_the_flag() {
         assert_eq!(text.trim_end().lines().count(), 1, "{text}");
         assert!(text.contains("--bridge-samples"), "{text}");
     }
+    // Local trees: a share, and rrt-connect's alone.
+    for args in [
+        ["--bridge-trees", "2", "--planner", "rrt-connect"],
+        ["--bridge-trees", "0.1", "--planner", "rrt"],
+    ] {
+        let out = bin()
+            .args(["--robot", ROBOT, "--world", WORLD])
+            .args(args)
+            .assert()
+            .code(2)
+            .get_output()
+            .stderr
+            .clone();
+        let text = String::from_utf8(out).expect("utf8");
+        assert_eq!(text.trim_end().lines().count(), 1, "{text}");
+        assert!(text.contains("--bridge-trees"), "{text}");
+    }
 }
 
 #[test]

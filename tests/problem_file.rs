@@ -150,23 +150,28 @@ fn flags_override_the_file_and_a_bad_file_exits_2() {
     );
     // A well-formed file with a setting the problem refuses: the setting
     // may be the file's or a flag's, so the report names both.
-    let odd = dir.path().join("odd.toml");
     let sm465 = std::fs::canonicalize("urdf").expect("urdf/");
-    std::fs::write(
-        &odd,
-        format!(
-            "robot = \"{0}/mainshaft.urdf\"\nworld = \"{0}/case.urdf\"\nbridge_samples = 1.5\n",
-            sm465.display()
-        ),
-    )
-    .unwrap();
-    let msg = refused(&odd);
-    assert!(
-        msg.contains("--bridge-samples or ")
-            && msg.contains("odd.toml")
-            && msg.trim_end().lines().count() == 1,
-        "{msg}"
-    );
+    for (key, flag) in [
+        ("bridge_samples", "--bridge-samples"),
+        ("bridge_trees", "--bridge-trees"),
+    ] {
+        let odd = dir.path().join("odd.toml");
+        std::fs::write(
+            &odd,
+            format!(
+                "robot = \"{0}/mainshaft.urdf\"\nworld = \"{0}/case.urdf\"\n{key} = 1.5\n",
+                sm465.display()
+            ),
+        )
+        .unwrap();
+        let msg = refused(&odd);
+        assert!(
+            msg.contains(&format!("{flag} or "))
+                && msg.contains("odd.toml")
+                && msg.trim_end().lines().count() == 1,
+            "{msg}"
+        );
+    }
 }
 
 #[test]

@@ -289,6 +289,14 @@ pub struct SearchArgs {
     /// --axis-samples sum to at most 1 [default: 0].
     #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
     pub bridge_samples: Option<f64>,
+    /// Share of the rounds (rrt-connect) that seek a bridge-test state to
+    /// root a local tree at: up to 8 such trees grow from inside the gaps
+    /// between obstacles, one per round, and each tries to CONNECT to the
+    /// start and goal trees; a path is found once one has met both. For a
+    /// part through a tight gate (a cube through a window), which is easy to
+    /// leave and hard to enter [default: 0, no local trees].
+    #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
+    pub bridge_trees: Option<f64>,
     /// Time limit of one run: search and post-processing (seconds).
     /// [default: 10]
     #[arg(long, value_name = "SECONDS", value_parser = parse_positive, allow_negative_numbers = true)]

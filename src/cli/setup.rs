@@ -180,6 +180,9 @@ pub fn options(
     if let Some(b) = s.bridge_samples {
         o.planner_params.insert("bridge-samples".into(), b);
     }
+    if let Some(b) = s.bridge_trees {
+        o.planner_params.insert("bridge-trees".into(), b);
+    }
     if let Some(t) = s.time_limit {
         o.time_limit = t;
     }
@@ -240,6 +243,7 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
             "goal-bias" => "--goal-bias",
             "axis-samples" => "--axis-samples",
             "bridge-samples" => "--bridge-samples",
+            "bridge-trees" => "--bridge-trees",
             "range" => "--range",
             _ => "--planner",
         },
@@ -247,6 +251,7 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
             "goal-bias" => "--goal-bias",
             "axis-samples" => "--axis-samples",
             "bridge-samples" => "--bridge-samples",
+            "bridge-trees" => "--bridge-trees",
             _ => "--range",
         },
         SetupError::Planner(_) => "--planner",

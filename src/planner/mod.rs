@@ -1,6 +1,8 @@
 //! Planners: they see only the problem (state space, start, goal) and the
 //! checker (state validity, edge validation), through the [`Planner`] trait.
 
+/// Local trees rooted in narrow passages (RRT-Connect's `bridge-trees`).
+pub mod local;
 /// Nearest-neighbour index of a search tree.
 pub mod nn;
 /// Several searches of one run on several threads, one deterministic winner.
@@ -296,7 +298,8 @@ pub struct Outcome {
     pub path: Option<Vec<State>>,
     /// Search statistics (filled in by [`run`]).
     pub stats: Stats,
-    /// The trees (RRT: one; RRT-Connect: start tree first).
+    /// The trees (RRT: one; RRT-Connect: the start tree, the goal tree,
+    /// then any local trees).
     pub trees: Vec<Tree>,
     /// Centres of the random samples, when recorded.
     pub samples: Vec<Vector3<f64>>,

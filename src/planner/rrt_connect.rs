@@ -5,6 +5,7 @@
 
 use rand::Rng;
 
+use super::local::LocalTrees;
 use super::targets::Targets;
 use super::{
     Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, escape, extend,
@@ -17,7 +18,7 @@ use crate::space::State;
 pub const ENTRY: Entry = Entry {
     name: "rrt-connect",
     about: "bidirectional RRT with the CONNECT heuristic (the default)",
-    params: &["range", "axis-samples", "bridge-samples"],
+    params: &["range", "axis-samples", "bridge-samples", "bridge-trees"],
     build: |p| Ok(Box::new(RrtConnect::from_params(p)?)),
 };
 
@@ -56,6 +57,9 @@ pub struct RrtConnect {
     /// ([`crate::space::StateSpace::sample_axis_turn`]) and of bridge-test
     /// states ([`super::targets`]); both 0 by default (uniform targets).
     pub targets: Targets,
+    /// Chance per round, in [0, 1], of seeking a bridge-test state to root
+    /// a local tree at ([`super::local`]); 0 by default (no local trees).
+    pub bridge_trees: f64,
 }
 
 impl RrtConnect {
@@ -68,6 +72,10 @@ impl RrtConnect {
                 v.is_finite() && v > 0.0
             })?,
             targets: Targets::from_params(p, "rrt-connect")?,
+            bridge_trees: param(p, "rrt-connect", "bridge-trees", "between 0 and 1", |v| {
+                (0.0..=1.0).contains(&v)
+            })?
+            .unwrap_or(0.0),
         })
     }
 }
@@ -87,6 +95,7 @@ impl Planner for RrtConnect {
             Tree::with_root(&problem.space, problem.start),
             Tree::new(&problem.space),
         ];
+        let mut locals = LocalTrees::new(self.bridge_trees);
         let mut roots = 0;
         let mut samples = Vec::new();
         let mut iterations = 0;
@@ -172,6 +181,11 @@ impl Planner for RrtConnect {
                     break;
                 }
             }
+            if let Some(path) = locals.step(problem, checker, rng, &trees, &target, range, &budget)
+            {
+                solution = Some(path);
+                break;
+            }
             a = next_to_extend(a, trees[0].len(), trees[1].len());
         }
         Outcome {
@@ -180,7 +194,7 @@ impl Planner for RrtConnect {
                 iterations,
                 ..Stats::default()
             },
-            trees: trees.into(),
+            trees: trees.into_iter().chain(locals.trees()).collect(),
             samples,
         }
     }

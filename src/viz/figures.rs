@@ -45,7 +45,6 @@ fn tree_picture(
     let mut lines = Vec::new();
     let mut markers = Vec::new();
     let mut legend = solids.legend(" at start");
-    let two = search.trees.len() == 2;
     for (t, tree) in search.trees.iter().enumerate() {
         let colour = TREE_COLOURS[t % TREE_COLOURS.len()];
         for (i, parent) in tree.parents.iter().enumerate() {
@@ -62,11 +61,13 @@ fn tree_picture(
                 width: 1,
             });
         }
-        let label = match (two, t) {
-            (true, 0) => "start-tree edges".to_string(),
-            (true, _) => "goal-tree edges".to_string(),
-            (false, _) if search.trees.len() == 1 => "tree edges".to_string(),
-            (false, _) => format!("tree {} edges", t + 1),
+        // RRT grows one tree; RRT-Connect a start tree, a goal tree, then
+        // any local trees (`--bridge-trees`).
+        let label = match (search.trees.len(), t) {
+            (1, _) => "tree edges".to_string(),
+            (_, 0) => "start-tree edges".to_string(),
+            (_, 1) => "goal-tree edges".to_string(),
+            (_, t) => format!("local tree {} edges", t - 1),
         };
         legend.push(LegendEntry {
             label,

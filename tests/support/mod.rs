@@ -363,3 +363,34 @@ pub fn assert_densely_free(
         }
     }
 }
+
+/// The 0.1 m cube (tests/urdf/cube_100.urdf) and a wall with a window,
+/// `wall` one of tests/urdf/window_wall*.urdf.
+pub fn cube_and_wall(wall: &str) -> rrt_planner::setup::Models {
+    rrt_planner::setup::Models::load("tests/urdf/cube_100.urdf".as_ref(), wall.as_ref(), &[])
+        .expect("models load")
+}
+
+/// The cube from the left of the wall to the right of it, turned
+/// differently at each end, in 1 m bounds, at most 50,000 iterations.
+pub fn through_the_window(planner: &str) -> rrt_planner::setup::Options {
+    use rrt_planner::setup::{GoalChoice, Options};
+    Options {
+        start: Isometry3::from_parts(
+            Translation3::new(-0.3, 0.2, 0.1),
+            UnitQuaternion::from_euler_angles(0.3, 0.2, 0.1),
+        ),
+        goal: GoalChoice::Pose {
+            pose: Isometry3::from_parts(
+                Translation3::new(0.3, -0.2, -0.1),
+                UnitQuaternion::from_euler_angles(0.0, 0.5, 0.4),
+            ),
+            position: None,
+            angle: None,
+        },
+        bounds: Some((Vector3::new(-0.5, -0.5, -0.5), Vector3::new(0.5, 0.5, 0.5))),
+        planner: planner.into(),
+        max_iterations: Some(50_000),
+        ..Options::default()
+    }
+}
