@@ -54,8 +54,8 @@ pub struct ProblemFile {
     /// A registered planner name (see [`crate::planner::registry`]).
     pub planner: Option<String>,
     /// Planner settings: `range` (state-space metric), `goal-bias`,
-    /// `axis-samples`, `bridge-samples` and `bridge-trees` (probabilities)
-    /// when the file gives them.
+    /// `axis-samples`, `bridge-samples`, `bridge-trees` and
+    /// `square-bridges` (probabilities) when the file gives them.
     pub planner_params: Params,
     /// `Some(true)`: certified, `Some(false)`: discrete.
     pub certified: Option<bool>,
@@ -127,6 +127,7 @@ struct Raw {
     axis_samples: Option<f64>,
     bridge_samples: Option<f64>,
     bridge_trees: Option<f64>,
+    square_bridges: Option<f64>,
     edges: Option<String>,
     floor: Option<f64>,
     resolution: Option<f64>,
@@ -292,6 +293,9 @@ impl ProblemFile {
         }
         if let Some(b) = raw.bridge_trees {
             planner_params.insert("bridge-trees".into(), b);
+        }
+        if let Some(b) = raw.square_bridges {
+            planner_params.insert("square-bridges".into(), b);
         }
         let name = raw.name.unwrap_or_else(|| {
             path.file_stem()

@@ -73,23 +73,9 @@ fn the_cube_passes_the_window_with_bridge_targets() {
     let m = models();
     for planner in ["rrt-connect", "rrt"] {
         let setup = Setup::new(&m, options(planner, 0.3)).expect("consistent");
-        let space = &setup.problem().space;
         for seed in [1, 2, 3] {
-            let what = format!("{planner} seed {seed}");
-            let sol = setup.solve(seed, &mut |_, _| {}).expect("runs");
-            let path = sol
-                .simplified
-                .as_ref()
-                .unwrap_or_else(|| panic!("{what}: not solved in {ITERATIONS} iterations"));
-            assert!(sol.verified, "{what}: not certified");
-            support::assert_densely_free(&m, space, path, &what);
-            let last = path.last().expect("states");
-            assert!(
-                setup.problem().is_goal(&mut setup.checker(), last),
-                "{what}: not at the goal"
-            );
-            let again = setup.solve(seed, &mut |_, _| {}).expect("runs");
-            assert_eq!(again.simplified, sol.simplified, "{what} twice");
+            let what = format!("{planner} seed {seed} ({ITERATIONS} iterations)");
+            support::solves_certified(&m, &setup, seed, &what);
         }
     }
 }

@@ -8,8 +8,11 @@
 //! where bridges with turned ends mostly lie beside the wall instead; with
 //! local trees the planner passes the window, certified, free when
 //! re-checked densely and independently, the same path for the same seed,
-//! and the local trees are there; shares out of range, and the setting on
-//! rrt, are refused.
+//! and the local trees are there. `square-bridges`: about half such
+//! bridges are square to the wall at 0.5, and with them the cube passes
+//! problems/cube-window's window, only 15 % wider than itself. Shares out
+//! of range, the setting on rrt, and square bridges without local trees
+//! are refused.
 
 use rrt_planner::planner::targets::{BRIDGE_SPREAD, bridge, translation_bridge};
 use rrt_planner::setup::{Models, Options, Setup};
@@ -43,9 +46,9 @@ fn translation_bridges_lie_in_the_window_where_turned_ones_do_not() {
     let mut share = |sliding: bool| {
         let mut rng = support::rng(11);
         let (mut found, mut mouth) = (0, 0);
-        for _ in 0..8000 {
+        for _ in 0..40_000 {
             let s = if sliding {
-                translation_bridge(problem, &mut checker, &mut rng, spread)
+                translation_bridge(problem, &mut checker, &mut rng, spread, 0.0)
             } else {
                 bridge(problem, &mut checker, &mut rng, spread)
             };
@@ -55,7 +58,7 @@ fn translation_bridges_lie_in_the_window_where_turned_ones_do_not() {
                 mouth += in_mouth(&s) as usize;
             }
         }
-        assert!(found >= 10, "only {found} of 8000 bridges found");
+        assert!(found >= 10, "only {found} of 40,000 bridges found");
         mouth as f64 / found as f64
     };
     let (sliding, turned) = (share(true), share(false));
@@ -65,31 +68,67 @@ fn translation_bridges_lie_in_the_window_where_turned_ones_do_not() {
     );
 }
 
+/// Whether the cube is square to the wall: its rotation maps axes onto
+/// axes.
+fn square(s: &State) -> bool {
+    let m = s.rotation.to_rotation_matrix();
+    m.matrix()
+        .iter()
+        .all(|v| v.abs() < 1e-9 || (v.abs() - 1.0).abs() < 1e-9)
+}
+
+#[test]
+fn square_bridges_are_square_to_the_wall() {
+    let m = models();
+    let setup = Setup::new(&m, options("rrt-connect", 0.1)).expect("consistent");
+    let problem = setup.problem();
+    let mut checker = setup.checker();
+    let spread = BRIDGE_SPREAD * 0.045 * problem.space.extent();
+    let mut rng = support::rng(5);
+    let (mut found, mut squared, mut uniform_squared) = (0, 0, 0);
+    for _ in 0..40_000 {
+        if let Some(s) = translation_bridge(problem, &mut checker, &mut rng, spread, 0.5) {
+            found += 1;
+            squared += square(&s) as usize;
+        }
+        uniform_squared += square(&problem.space.sample(&mut rng)) as usize;
+    }
+    // Half the first ends are turned square, and a square first end makes
+    // a square midpoint; random turns are never square.
+    assert!(found >= 20, "only {found} of 40,000 bridges found");
+    assert!(squared * 3 >= found, "{squared} of {found} square");
+    assert_eq!(uniform_squared, 0);
+}
+
 #[test]
 fn the_cube_passes_the_window_with_local_trees() {
     let m = models();
     let setup = Setup::new(&m, options("rrt-connect", 0.3)).expect("consistent");
-    let space = &setup.problem().space;
     let mut locals = 0;
     for seed in [1, 2, 3] {
-        let what = format!("seed {seed}");
-        let sol = setup.solve(seed, &mut |_, _| {}).expect("runs");
-        let path = sol
-            .simplified
-            .as_ref()
-            .unwrap_or_else(|| panic!("{what}: not solved"));
-        assert!(sol.verified, "{what}: not certified");
-        support::assert_densely_free(&m, space, path, &what);
-        let last = path.last().expect("states");
-        assert!(
-            setup.problem().is_goal(&mut setup.checker(), last),
-            "{what}: not at the goal"
-        );
+        let sol = support::solves_certified(&m, &setup, seed, &format!("seed {seed}"));
         locals += sol.outcome.trees.len().saturating_sub(2);
-        let again = setup.solve(seed, &mut |_, _| {}).expect("runs");
-        assert_eq!(again.simplified, sol.simplified, "{what} twice");
     }
     assert!(locals > 0, "no local tree was rooted on any seed");
+}
+
+/// problems/cube-window: the window only 15 % wider than the cube,
+/// which must stay within a few degrees of face-on to pass. Without
+/// square bridges 1 of 8 seeds solves in 10 s; with them 8 of 8.
+#[test]
+fn square_bridges_take_the_cube_through_a_window_15_percent_wider() {
+    let m = Models::load(
+        "problems/cube-window/cube.urdf".as_ref(),
+        "problems/cube-window/wall.urdf".as_ref(),
+        &[],
+    )
+    .expect("models load");
+    let mut opts = options("rrt-connect", 0.3);
+    opts.planner_params.insert("square-bridges".into(), 0.5);
+    let setup = Setup::new(&m, opts).expect("consistent");
+    for seed in [1, 2] {
+        support::solves_certified(&m, &setup, seed, &format!("seed {seed}"));
+    }
 }
 
 #[test]
@@ -103,4 +142,14 @@ fn bridge_trees_must_be_a_share_and_rrt_connects() {
     }
     let err = Setup::new(&m, options("rrt", 0.1)).err().expect("refused");
     assert!(err.to_string().contains("bridge-trees"), "{err}");
+    // Square bridges shape the local trees' bridges: alone they are a
+    // mistake, not a no-op.
+    let mut opts = options("rrt-connect", 0.0);
+    opts.planner_params.insert("square-bridges".into(), 0.5);
+    let err = Setup::new(&m, opts).err().expect("refused");
+    assert!(err.to_string().contains("square-bridges"), "{err}");
+    let mut opts = options("rrt-connect", 0.1);
+    opts.planner_params.insert("square-bridges".into(), 1.5);
+    let err = Setup::new(&m, opts).err().expect("refused");
+    assert!(err.to_string().contains("square-bridges"), "{err}");
 }

@@ -164,10 +164,12 @@ fn bad_flags_exit_2_with_one_line_naming_the_flag() {
         assert_eq!(text.trim_end().lines().count(), 1, "{text}");
         assert!(text.contains("--bridge-samples"), "{text}");
     }
-    // Local trees: a share, and rrt-connect's alone.
+    // Local trees: a share, and rrt-connect's alone; square bridges only
+    // with them.
     for args in [
         ["--bridge-trees", "2", "--planner", "rrt-connect"],
         ["--bridge-trees", "0.1", "--planner", "rrt"],
+        ["--square-bridges", "0.5", "--planner", "rrt-connect"],
     ] {
         let out = bin()
             .args(["--robot", ROBOT, "--world", WORLD])
@@ -179,7 +181,7 @@ fn bad_flags_exit_2_with_one_line_naming_the_flag() {
             .clone();
         let text = String::from_utf8(out).expect("utf8");
         assert_eq!(text.trim_end().lines().count(), 1, "{text}");
-        assert!(text.contains("--bridge-trees"), "{text}");
+        assert!(text.contains(args[0]), "{text}");
     }
 }
 

@@ -154,6 +154,7 @@ fn flags_override_the_file_and_a_bad_file_exits_2() {
     for (key, flag) in [
         ("bridge_samples", "--bridge-samples"),
         ("bridge_trees", "--bridge-trees"),
+        ("square_bridges", "--square-bridges"),
     ] {
         let odd = dir.path().join("odd.toml");
         std::fs::write(

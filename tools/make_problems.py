@@ -589,8 +589,8 @@ if __name__ == "__main__":
     ring("ur5-ring")
     bore("bore-cad")
     bore("bore-fine", n=192)
+    window("cube-window")
     # Harder variants the default planner does not yet solve within their
     # time limits (problems/open/README.md has the measurements).
     key("open/twist-key-barbed", D=0.060, B=0.125, L=0.300, barbs=2)
     building("open/building-6dof", door=1.0)
-    window("open/cube-window")

@@ -297,6 +297,15 @@ pub struct SearchArgs {
     /// leave and hard to enter [default: 0, no local trees].
     #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
     pub bridge_trees: Option<f64>,
+    /// Share of --bridge-trees' bridge tests whose first state is turned so
+    /// that one of the part's frames (its root's, its shapes', a mesh's
+    /// principal axes) lies square on a frame of an obstacle next to it:
+    /// for a part that passes an opening only face-on (a cube through a
+    /// window little wider than itself); wasted where the passing turn is
+    /// not square (a twisted part through a slot). Needs --bridge-trees
+    /// [default: 0].
+    #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
+    pub square_bridges: Option<f64>,
     /// Time limit of one run: search and post-processing (seconds).
     /// [default: 10]
     #[arg(long, value_name = "SECONDS", value_parser = parse_positive, allow_negative_numbers = true)]

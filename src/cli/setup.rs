@@ -183,6 +183,9 @@ pub fn options(
     if let Some(b) = s.bridge_trees {
         o.planner_params.insert("bridge-trees".into(), b);
     }
+    if let Some(b) = s.square_bridges {
+        o.planner_params.insert("square-bridges".into(), b);
+    }
     if let Some(t) = s.time_limit {
         o.time_limit = t;
     }
@@ -244,6 +247,7 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
             "axis-samples" => "--axis-samples",
             "bridge-samples" => "--bridge-samples",
             "bridge-trees" => "--bridge-trees",
+            "square-bridges" => "--square-bridges",
             "range" => "--range",
             _ => "--planner",
         },
@@ -252,6 +256,7 @@ pub fn flag_of(e: &SetupError) -> Option<&'static str> {
             "axis-samples" => "--axis-samples",
             "bridge-samples" => "--bridge-samples",
             "bridge-trees" => "--bridge-trees",
+            "square-bridges" => "--square-bridges",
             _ => "--range",
         },
         SetupError::Planner(_) => "--planner",

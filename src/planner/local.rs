@@ -29,6 +29,9 @@ pub const MAX_LOCAL_TREES: usize = 8;
 pub struct LocalTrees {
     /// Chance per round of seeking a bridge state to root a new tree at.
     share: f64,
+    /// Share of the bridge tries whose first end is square to a nearby
+    /// obstacle ([`translation_bridge`]).
+    square: f64,
     trees: Vec<Local>,
     /// Which tree grows next (they take turns).
     turn: usize,
@@ -43,10 +46,12 @@ struct Local {
 
 impl LocalTrees {
     /// Local trees seeded in a `share` of the rounds (0: none, and the
-    /// search draws no random numbers for them).
-    pub fn new(share: f64) -> Self {
+    /// search draws no random numbers for them), at bridges whose first
+    /// end is square to a nearby obstacle in a share `square` of the tries.
+    pub fn new(share: f64, square: f64) -> Self {
         LocalTrees {
             share,
+            square,
             ..LocalTrees::default()
         }
     }
@@ -119,7 +124,8 @@ impl LocalTrees {
         mains: &[Tree; 2],
         range: f64,
     ) {
-        let Some(m) = translation_bridge(problem, checker, rng, range * BRIDGE_SPREAD) else {
+        let Some(m) = translation_bridge(problem, checker, rng, range * BRIDGE_SPREAD, self.square)
+        else {
             return;
         };
         let near = |t: &Tree| t.nearest(problem, &m).is_some_and(|(_, d)| d <= range);

@@ -195,6 +195,18 @@ pub(crate) fn param(
     }
 }
 
+/// Reads an optional share, a probability in [0, 1]; 0 when absent.
+pub(crate) fn share(
+    params: &Params,
+    planner: &'static str,
+    name: &'static str,
+) -> Result<f64, PlannerError> {
+    Ok(param(params, planner, name, "between 0 and 1", |v| {
+        (0.0..=1.0).contains(&v)
+    })?
+    .unwrap_or(0.0))
+}
+
 /// The extension step: the given range, or by default a fraction of the
 /// space's extent (its largest distance, see
 /// [`crate::space::StateSpace::extent`]), in the spirit of OMPL's 0.2 of

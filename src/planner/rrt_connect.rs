@@ -9,7 +9,7 @@ use super::local::LocalTrees;
 use super::targets::Targets;
 use super::{
     Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, escape, extend,
-    join, param, probe_out, straight_out,
+    join, param, probe_out, share, straight_out,
 };
 use crate::space::State;
 
@@ -18,7 +18,13 @@ use crate::space::State;
 pub const ENTRY: Entry = Entry {
     name: "rrt-connect",
     about: "bidirectional RRT with the CONNECT heuristic (the default)",
-    params: &["range", "axis-samples", "bridge-samples", "bridge-trees"],
+    params: &[
+        "range",
+        "axis-samples",
+        "bridge-samples",
+        "bridge-trees",
+        "square-bridges",
+    ],
     build: |p| Ok(Box::new(RrtConnect::from_params(p)?)),
 };
 
@@ -60,23 +66,36 @@ pub struct RrtConnect {
     /// Chance per round, in [0, 1], of seeking a bridge-test state to root
     /// a local tree at ([`super::local`]); 0 by default (no local trees).
     pub bridge_trees: f64,
+    /// Share, in [0, 1], of the local trees' bridge tries whose first end
+    /// is turned square to a nearby obstacle
+    /// ([`super::targets::translation_bridge`]); 0 by default.
+    pub square_bridges: f64,
 }
 
 impl RrtConnect {
     /// Settings from `range` (positive, finite; absent: scaled to the
     /// problem), `axis-samples` and `bridge-samples` (in [0, 1], summing to
-    /// at most 1; absent: 0). Errs on a value out of range.
+    /// at most 1; absent: 0), `bridge-trees` and `square-bridges` (in
+    /// [0, 1], the second only with the first; absent: 0). Errs on a value
+    /// out of range.
     pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
-        Ok(RrtConnect {
+        let s = RrtConnect {
             range: param(p, "rrt-connect", "range", "positive and finite", |v| {
                 v.is_finite() && v > 0.0
             })?,
             targets: Targets::from_params(p, "rrt-connect")?,
-            bridge_trees: param(p, "rrt-connect", "bridge-trees", "between 0 and 1", |v| {
-                (0.0..=1.0).contains(&v)
-            })?
-            .unwrap_or(0.0),
-        })
+            bridge_trees: share(p, "rrt-connect", "bridge-trees")?,
+            square_bridges: share(p, "rrt-connect", "square-bridges")?,
+        };
+        if s.square_bridges > 0.0 && s.bridge_trees == 0.0 {
+            return Err(PlannerError::BadParam {
+                planner: "rrt-connect",
+                param: "square-bridges",
+                value: s.square_bridges,
+                expected: "0 unless bridge-trees is above 0 (it shapes the local trees' bridges)",
+            });
+        }
+        Ok(s)
     }
 }
 
@@ -95,7 +114,7 @@ impl Planner for RrtConnect {
             Tree::with_root(&problem.space, problem.start),
             Tree::new(&problem.space),
         ];
-        let mut locals = LocalTrees::new(self.bridge_trees);
+        let mut locals = LocalTrees::new(self.bridge_trees, self.square_bridges);
         let mut roots = 0;
         let mut samples = Vec::new();
         let mut iterations = 0;

@@ -12,10 +12,11 @@
 
 use rand::Rng;
 
-use super::{Params, PlannerError, param};
+use super::{Params, PlannerError, share};
 use crate::problem::Problem;
-use crate::space::State;
+use crate::space::{Rotations, State};
 use crate::validity::Checker;
+use nalgebra::UnitQuaternion;
 
 /// Tries at a bridge per target before a uniform target is taken. Most
 /// tries end at the first check (a free first end) in an open space, so a
@@ -43,17 +44,9 @@ impl Targets {
     /// The `axis-samples` and `bridge-samples` settings of `planner`, each
     /// in [0, 1] with a sum at most 1; 0 when absent.
     pub fn from_params(p: &Params, planner: &'static str) -> Result<Self, PlannerError> {
-        let share = |name| {
-            Ok::<_, PlannerError>(
-                param(p, planner, name, "between 0 and 1", |v| {
-                    (0.0..=1.0).contains(&v)
-                })?
-                .unwrap_or(0.0),
-            )
-        };
         let t = Targets {
-            axis: share("axis-samples")?,
-            bridge: share("bridge-samples")?,
+            axis: share(p, planner, "axis-samples")?,
+            bridge: share(p, planner, "bridge-samples")?,
         };
         if t.axis + t.bridge > 1.0 {
             return Err(PlannerError::BadParam {
@@ -103,9 +96,13 @@ pub fn bridge<R: Rng + ?Sized>(
     spread: f64,
 ) -> Option<State> {
     let space = &problem.space;
-    bridge_by(problem, checker, rng, |rng, a| {
-        space.sample_near(rng, a, spread)
-    })
+    bridge_by(
+        problem,
+        checker,
+        rng,
+        |_, rng| space.sample(rng),
+        |rng, a| space.sample_near(rng, a, spread),
+    )
 }
 
 /// A bridge-test state whose two ends differ only in position, at most
@@ -116,32 +113,70 @@ pub fn bridge<R: Rng + ?Sized>(
 /// orientation they are states in a slot or a window's mouth, which is
 /// where [`super::local`] roots its trees (on OMPL.app's Twistycool, 20
 /// seeds: planning median 3.7 s with either kind of end, 1.8 s with these).
+///
+/// In a share `square` of the tries (full rotations only) the first end
+/// is turned so that one of the part's frames ([`Checker::part_frames`])
+/// lies on one of the frames of the obstacles near it
+/// ([`Checker::world_frames_near`]) by one of the 24 turns that map axes
+/// onto axes: a part that fits an opening only face-on (a cube through a
+/// window 15 % wider than itself, whose turn must stay within a few
+/// degrees) then has its bridges, and local trees, in the opening with
+/// the orientations that pass. It relies on the part and the opening
+/// being square to some frame of theirs, as an assembly's mostly are;
+/// where the passing turn is not square (a twisted part through a slot)
+/// those tries are wasted.
 pub fn translation_bridge<R: Rng + ?Sized>(
     problem: &Problem,
     checker: &mut Checker<'_>,
     rng: &mut R,
     spread: f64,
+    square: f64,
 ) -> Option<State> {
     let space = &problem.space;
-    bridge_by(problem, checker, rng, |rng, a| {
-        let mut far = space.sample(rng);
-        far.rotation = a.rotation;
-        far.angles = a.angles;
-        let step = rng.random_range(0.0..=spread.max(0.0));
-        space.steer(a, &far, step)
-    })
+    let turn = square > 0.0 && matches!(space.rotations(), Rotations::Full);
+    let part = if turn {
+        checker.part_frames()
+    } else {
+        Vec::new()
+    };
+    bridge_by(
+        problem,
+        checker,
+        rng,
+        |checker, rng| {
+            let mut a = space.sample(rng);
+            if turn && rng.random::<f64>() < square {
+                let near = checker.world_frames_near(&a);
+                if !near.is_empty() {
+                    let w = near[rng.random_range(0..near.len())];
+                    let p = part[rng.random_range(0..part.len())];
+                    a.rotation = w * square_turn(rng.random_range(0..24)) * p.inverse();
+                }
+            }
+            a
+        },
+        |rng, a| {
+            let mut far = space.sample(rng);
+            far.rotation = a.rotation;
+            far.angles = a.angles;
+            let step = rng.random_range(0.0..=spread.max(0.0));
+            space.steer(a, &far, step)
+        },
+    )
 }
 
-/// The bridge test with `second` drawing the second end near the first.
+/// The bridge test with `first` drawing the first end and `second` the
+/// second one near it.
 fn bridge_by<R: Rng + ?Sized>(
     problem: &Problem,
     checker: &mut Checker<'_>,
     rng: &mut R,
+    mut first: impl FnMut(&Checker<'_>, &mut R) -> State,
     mut second: impl FnMut(&mut R, &State) -> State,
 ) -> Option<State> {
     let space = &problem.space;
     for _ in 0..BRIDGE_TRIES {
-        let a = space.sample(rng);
+        let a = first(checker, rng);
         if checker.is_valid(&a) {
             continue;
         }
@@ -157,4 +192,36 @@ fn bridge_by<R: Rng + ?Sized>(
         }
     }
     None
+}
+
+/// The `i`-th (of 24, `i` below 24) of the rotations that map the
+/// coordinate axes onto the coordinate axes.
+fn square_turn(i: usize) -> UnitQuaternion<f64> {
+    use nalgebra::{Matrix3, Rotation3};
+    let perms = [
+        [0, 1, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [0, 2, 1],
+        [2, 1, 0],
+        [1, 0, 2],
+    ];
+    let mut k = 0;
+    for p in perms {
+        for signs in 0..8 {
+            let mut m = Matrix3::zeros();
+            for r in 0..3 {
+                m[(r, p[r])] = if signs >> r & 1 == 1 { -1.0 } else { 1.0 };
+            }
+            if m.determinant() > 0.0 {
+                if k == i {
+                    return UnitQuaternion::from_rotation_matrix(
+                        &Rotation3::from_matrix_unchecked(m),
+                    );
+                }
+                k += 1;
+            }
+        }
+    }
+    UnitQuaternion::identity()
 }

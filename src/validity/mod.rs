@@ -366,30 +366,35 @@ impl<'a> Checker<'a> {
     /// frame need not follow its shape, nor a block's frame its hole:
     /// their shapes' frames, or a mesh's axes, usually do.
     pub fn nearby_frames(&self, s: &State) -> Vec<nalgebra::UnitQuaternion<f64>> {
-        let quat = |r: parry3d_f64::math::Rotation| {
-            nalgebra::UnitQuaternion::new_normalize(nalgebra::Quaternion::new(r.w, r.x, r.y, r.z))
-        };
-        // A mesh adds its surface's principal axes to its frame's.
-        let frames = |shape: &Shape, r: parry3d_f64::math::Rotation| {
-            let r = quat(r);
-            let principal = match shape {
-                Shape::Mesh(m) => Some(r * m.principal_axes()),
-                Shape::Convex(_) => None,
-            };
-            std::iter::once(r).chain(principal)
-        };
         let root = self.space.root_pose(s).rotation;
-        let mut out = vec![root];
+        let mut out: Vec<_> = self.part_frames().into_iter().map(|r| root * r).collect();
+        out.extend(self.world_frames_near(s));
+        out
+    }
+
+    /// The part's own frames as rotations in its root link's frame: the
+    /// root's (the identity), then each shape's (a mesh adds its
+    /// surface's principal axes).
+    pub fn part_frames(&self) -> Vec<nalgebra::UnitQuaternion<f64>> {
+        let mut out = vec![nalgebra::UnitQuaternion::identity()];
         for p in self.part.shapes() {
-            out.extend(frames(&p.shape, p.pose.rotation).map(|r| root * r));
+            out.extend(shape_frames(&p.shape, p.pose.rotation));
         }
+        out
+    }
+
+    /// World rotations of the frames of the world shapes whose boxes come
+    /// within a tenth of the part's radius of its box at `s` (a mesh adds
+    /// its surface's principal axes).
+    pub fn world_frames_near(&self, s: &State) -> Vec<nalgebra::UnitQuaternion<f64>> {
         let b = self.part_box(s);
         let grow = 0.1 * self.part.radius();
+        let mut out = Vec::new();
         for w in self.world.shapes() {
             let near = (0..3)
                 .all(|k| w.aabb.mins[k] <= b.maxs[k] + grow && w.aabb.maxs[k] >= b.mins[k] - grow);
             if near {
-                out.extend(frames(&w.shape, w.pose.rotation));
+                out.extend(shape_frames(&w.shape, w.pose.rotation));
             }
         }
         out
@@ -406,4 +411,18 @@ impl<'a> Checker<'a> {
         let (lo, hi) = self.world.bounds();
         (0..3).any(|i| aabb.mins[i] > hi[i] + margin || aabb.maxs[i] < lo[i] - margin)
     }
+}
+
+/// A shape's frame as a rotation, and a mesh's principal axes in the same
+/// frame as the shape's.
+fn shape_frames(
+    shape: &Shape,
+    r: parry3d_f64::math::Rotation,
+) -> impl Iterator<Item = nalgebra::UnitQuaternion<f64>> {
+    let r = nalgebra::UnitQuaternion::new_normalize(nalgebra::Quaternion::new(r.w, r.x, r.y, r.z));
+    let principal = match shape {
+        Shape::Mesh(m) => Some(r * m.principal_axes()),
+        Shape::Convex(_) => None,
+    };
+    std::iter::once(r).chain(principal)
 }

@@ -394,3 +394,29 @@ pub fn through_the_window(planner: &str) -> rrt_planner::setup::Options {
         ..Options::default()
     }
 }
+
+/// Solves `seed` and asserts what a planning test relies on: solved,
+/// certified, free when re-checked densely here, ending in the goal, and
+/// the same path when solved again.
+pub fn solves_certified(
+    m: &rrt_planner::setup::Models,
+    setup: &rrt_planner::setup::Setup<'_>,
+    seed: u64,
+    what: &str,
+) -> rrt_planner::setup::Solution {
+    let sol = setup.solve(seed, &mut |_, _| {}).expect("runs");
+    let path = sol
+        .simplified
+        .as_ref()
+        .unwrap_or_else(|| panic!("{what}: not solved"));
+    assert!(sol.verified, "{what}: not certified");
+    assert_densely_free(m, &setup.problem().space, path, what);
+    let last = path.last().expect("states");
+    assert!(
+        setup.problem().is_goal(&mut setup.checker(), last),
+        "{what}: not at the goal"
+    );
+    let again = setup.solve(seed, &mut |_, _| {}).expect("runs");
+    assert_eq!(again.simplified, sol.simplified, "{what} twice");
+    sol
+}
