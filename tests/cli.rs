@@ -124,19 +124,28 @@ fn check_reports_collision_and_distance() {
     }
 }
 
+/// Runs the binary with `args`, which it must refuse: exit 2 and one line
+/// naming `flag`.
+fn refused(args: &[&str], flag: &str) {
+    let out = bin()
+        .args(args)
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    let text = String::from_utf8(out).expect("utf8");
+    assert_eq!(text.trim_end().lines().count(), 1, "{text}");
+    assert!(text.contains(flag), "{text}");
+}
+
 #[test]
 fn bad_flags_exit_2_with_one_line_naming_the_flag() {
     for bad in ["0,0,0", "0,0,x,0,0,0", "NaN,0,0,0,0,0", "0,0,0,0,0,0,0"] {
-        let out = bin()
-            .args(["check", "--robot", ROBOT, "--world", WORLD, "--pose", bad])
-            .assert()
-            .code(2)
-            .get_output()
-            .stderr
-            .clone();
-        let text = String::from_utf8(out).expect("utf8");
-        assert_eq!(text.trim_end().lines().count(), 1, "{text}");
-        assert!(text.contains("--pose"), "{text}");
+        refused(
+            &["check", "--robot", ROBOT, "--world", WORLD, "--pose", bad],
+            "--pose",
+        );
     }
     bin()
         .args(["--robot", ROBOT, "--world", WORLD, "--start", "1,2"])
@@ -148,21 +157,15 @@ fn bad_flags_exit_2_with_one_line_naming_the_flag() {
         .assert()
         .code(2)
         .stderr(predicate::str::contains("--dof"));
+    fn with(more: &[&'static str]) -> Vec<&'static str> {
+        [&["--robot", ROBOT, "--world", WORLD], more].concat()
+    }
     // Shares of one draw: each in [0, 1], and together at most 1.
-    for shares in [["2", "0"], ["0.6", "0.5"]] {
-        let out = bin()
-            .args(["--robot", ROBOT, "--world", WORLD, "--bridge-samples"])
-            .arg(shares[0])
-            .arg("--axis-samples")
-            .arg(shares[1])
-            .assert()
-            .code(2)
-            .get_output()
-            .stderr
-            .clone();
-        let text = String::from_utf8(out).expect("utf8");
-        assert_eq!(text.trim_end().lines().count(), 1, "{text}");
-        assert!(text.contains("--bridge-samples"), "{text}");
+    for [bridge, axis] in [["2", "0"], ["0.6", "0.5"]] {
+        refused(
+            &with(&["--bridge-samples", bridge, "--axis-samples", axis]),
+            "--bridge-samples",
+        );
     }
     // Local trees: a share, and rrt-connect's alone; square bridges only
     // with them.
@@ -171,17 +174,7 @@ fn bad_flags_exit_2_with_one_line_naming_the_flag() {
         ["--bridge-trees", "0.1", "--planner", "rrt"],
         ["--square-bridges", "0.5", "--planner", "rrt-connect"],
     ] {
-        let out = bin()
-            .args(["--robot", ROBOT, "--world", WORLD])
-            .args(args)
-            .assert()
-            .code(2)
-            .get_output()
-            .stderr
-            .clone();
-        let text = String::from_utf8(out).expect("utf8");
-        assert_eq!(text.trim_end().lines().count(), 1, "{text}");
-        assert!(text.contains(args[0]), "{text}");
+        refused(&with(&args), args[0]);
     }
 }
 

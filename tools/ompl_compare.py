@@ -467,15 +467,18 @@ class Collision:
         t = np.array(p) - R @ pivot
         for Rl, tl, obj in self.robot_rt:
             obj.setTransform(fcl.Transform(R @ Rl, R @ tl + t))
-            if self.single is not None:
-                if fcl.collide(obj, self.single, self.request, fcl.CollisionResult()) > 0:
-                    return True
-                continue
-            data = fcl.CollisionData(request=self.request)
-            self.manager.collide(obj, data, fcl.defaultCollisionCallback)
-            if data.result.is_collision:
+            if self._touches(obj):
                 return True
         return False
+
+    def _touches(self, obj):
+        """Does the placed robot shape `obj` touch any world shape?"""
+        fcl = self.fcl
+        if self.single is not None:
+            return fcl.collide(obj, self.single, self.request, fcl.CollisionResult()) > 0
+        data = fcl.CollisionData(request=self.request)
+        self.manager.collide(obj, data, fcl.defaultCollisionCallback)
+        return data.result.is_collision
 
     def in_collision(self, T_root):
         """Does any robot shape touch any world shape at root pose T_root?"""
@@ -484,13 +487,7 @@ class Collision:
         for T_local, obj in self.robot:
             T = T_root @ T_local
             obj.setTransform(fcl.Transform(T[:3, :3], T[:3, 3]))
-            if self.single is not None:
-                if fcl.collide(obj, self.single, self.request, fcl.CollisionResult()) > 0:
-                    return True
-                continue
-            data = fcl.CollisionData(request=self.request)
-            self.manager.collide(obj, data, fcl.defaultCollisionCallback)
-            if data.result.is_collision:
+            if self._touches(obj):
                 return True
         return False
 
