@@ -39,24 +39,10 @@ fn a_tray_held_level_passes_two_offset_slots() {
     )
     .expect("models load");
     let setup = Setup::new(&m, options("rrt-connect")).expect("consistent");
-    let space = &setup.problem().space;
     for seed in [1, 2, 4] {
-        let sol = setup.solve(seed, &mut |_, _| {}).expect("runs");
-        let path = sol
-            .simplified
-            .as_ref()
-            .unwrap_or_else(|| panic!("seed {seed}: not solved"));
-        assert!(sol.verified, "seed {seed}: not certified");
-        // Every state 1 mm apart is free, checked without the planner's
-        // checker.
-        support::assert_densely_free(&m, space, path, &format!("seed {seed}"));
-        let last = path.last().expect("states");
-        assert!(
-            setup.problem().is_goal(&mut setup.checker(), last),
-            "seed {seed}: not at the goal"
-        );
-        let again = setup.solve(seed, &mut |_, _| {}).expect("runs");
-        assert_eq!(again.simplified, sol.simplified, "seed {seed} twice");
+        // Solved, certified, every state 1 mm apart free by a check
+        // without the planner's checker, at the goal, the same twice.
+        support::solves_certified(&m, &setup, seed, &format!("seed {seed}"));
     }
 }
 

@@ -6,6 +6,8 @@ use predicates::prelude::*;
 const ROBOT: &str = "urdf/mainshaft.urdf";
 const WORLD: &str = "urdf/case.urdf";
 
+mod support;
+
 fn bin() -> Command {
     Command::cargo_bin("rrt-planner").expect("binary builds")
 }
@@ -127,15 +129,7 @@ fn check_reports_collision_and_distance() {
 /// Runs the binary with `args`, which it must refuse: exit 2 and one line
 /// naming `flag`.
 fn refused(args: &[&str], flag: &str) {
-    let out = bin()
-        .args(args)
-        .assert()
-        .code(2)
-        .get_output()
-        .stderr
-        .clone();
-    let text = String::from_utf8(out).expect("utf8");
-    assert_eq!(text.trim_end().lines().count(), 1, "{text}");
+    let text = support::input_error(args);
     assert!(text.contains(flag), "{text}");
 }
 

@@ -10,6 +10,9 @@ use assert_cmd::Command;
 const ROBOT: &str = "urdf/mainshaft.urdf";
 const WORLD: &str = "urdf/case.urdf";
 
+mod support;
+use support::input_error;
+
 fn bin() -> Command {
     Command::cargo_bin("rrt-planner").expect("binary builds")
 }
@@ -26,21 +29,6 @@ fn sphere_robot(radius: &str, xyz: &str, extra: &str) -> String {
     format!(
         r#"<robot name="r"><link name="a"><collision><origin xyz="{xyz}"/><geometry><sphere radius="{radius}"/></geometry></collision></link>{extra}</robot>"#
     )
-}
-
-/// Runs the binary, expects exit 2 and returns its single stderr line.
-fn input_error(args: &[&str]) -> String {
-    let out = bin()
-        .args(args)
-        .assert()
-        .code(2)
-        .get_output()
-        .stderr
-        .clone();
-    let text = String::from_utf8(out).expect("utf8");
-    assert_eq!(text.trim_end().lines().count(), 1, "not one line: {text}");
-    assert!(!text.contains("panicked"), "{text}");
-    text
 }
 
 fn check_robot(file: &Path) -> String {

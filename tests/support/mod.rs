@@ -420,3 +420,20 @@ pub fn solves_certified(
     assert_eq!(again.simplified, sol.simplified, "{what} twice");
     sol
 }
+
+/// Runs the binary with `args`, which it must refuse as bad input: exit 2
+/// with one line on stderr, not a panic. Returns that line.
+pub fn input_error(args: &[&str]) -> String {
+    let out = assert_cmd::Command::cargo_bin("rrt-planner")
+        .expect("binary builds")
+        .args(args)
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    let text = String::from_utf8(out).expect("utf8");
+    assert_eq!(text.trim_end().lines().count(), 1, "not one line: {text}");
+    assert!(!text.contains("panicked"), "{text}");
+    text
+}
