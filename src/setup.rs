@@ -198,6 +198,9 @@ pub struct Options {
     /// has; the one that solved with the fewest queries wins (see
     /// [`planner::race`]), so the path depends on the seed only.
     pub searches: usize,
+    /// Whether every second search also roots local trees in narrow
+    /// passages (see [`planner::mix`]).
+    pub search_mix: planner::mix::SearchMix,
     /// Most threads the searches run on; `None`: one per core. Never
     /// changes the result, only how long it takes.
     pub threads: Option<usize>,
@@ -221,6 +224,7 @@ impl Default for Options {
             path_resolution: None,
             record_samples: false,
             searches: DEFAULT_SEARCHES,
+            search_mix: planner::mix::SearchMix::default(),
             threads: None,
         }
     }
@@ -521,6 +525,22 @@ impl<'m> Setup<'m> {
             .unwrap_or_else(|_| Box::new(planner::rrt_connect::RrtConnect::default()))
     }
 
+    /// The planner of search `index`: the settings given, or for a varied
+    /// search those and the narrow-passage ones ([`planner::mix`]).
+    fn planner_for(&self, index: usize) -> Box<dyn Planner> {
+        let o = &self.options;
+        let params = planner::mix::params(o.search_mix, &o.planner, &o.planner_params, index);
+        // Checked in `new`, so this cannot fail now.
+        planner::create(&o.planner, &params)
+            .unwrap_or_else(|_| Box::new(planner::rrt_connect::RrtConnect::default()))
+    }
+
+    /// Whether search `index` plans with the narrow-passage settings.
+    pub fn varies(&self, index: usize) -> bool {
+        let o = &self.options;
+        planner::mix::varies(o.search_mix, &o.planner, &o.planner_params, index)
+    }
+
     /// A checker with the planning validator, for callers' own queries.
     pub fn checker(&self) -> Checker<'_> {
         Checker::with_validator(
@@ -660,7 +680,7 @@ impl<'m> Setup<'m> {
             rng.set_stream(index as u64);
         }
         let mut checker = self.checker();
-        let mut planner = self.planner();
+        let mut planner = self.planner_for(index);
         let mut budget = Budget::new(deadline, self.options.max_iterations.unwrap_or(u64::MAX));
         budget.race = Some((race.clone(), index));
         let mut ctx = Context {
@@ -748,6 +768,7 @@ impl<'m> Setup<'m> {
             Searches {
                 n,
                 winner: w,
+                varied: self.varies(w),
                 queries: total,
             },
         )
@@ -762,6 +783,9 @@ pub struct Searches {
     /// The index of the one whose outcome the solution holds (0 when none
     /// solved).
     pub winner: usize,
+    /// Whether that search also rooted local trees in narrow passages
+    /// ([`planner::mix`]).
+    pub varied: bool,
     /// Queries of all of them. Unlike the winner's own (in its statistics),
     /// this depends on timing: a losing search stops wherever it is when it
     /// learns it has lost.

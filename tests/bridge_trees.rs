@@ -1,6 +1,6 @@
 //! `bridge-trees` (rrt-connect): local trees rooted at bridge-test states
 //! whose two ends differ in position only, grown from inside the gap and
-//! linked to the start and goal trees. Fixture: a 0.1 m cube and a 1 cm
+//! grafted into the start or goal tree they meet. Fixture: a 0.1 m cube and a 1 cm
 //! wall with a 0.13 m window (tests/urdf/cube_100.urdf,
 //! tests/urdf/window_wall_130.urdf; uniform targets alone solve it on 6
 //! of 8 seeds in 10 s, local trees on 8 of 8 in a median of 0.1 s).
@@ -8,7 +8,7 @@
 //! where bridges with turned ends mostly lie beside the wall instead; with
 //! local trees the planner passes the window, certified, free when
 //! re-checked densely and independently, the same path for the same seed,
-//! and the local trees are there. `square-bridges`: about half such
+//! and the local trees are there and are grafted. `square-bridges`: about half such
 //! bridges are square to the wall at 0.5, and with them the cube passes
 //! problems/cube-window's window, only 15 % wider than itself. Shares out
 //! of range, the setting on rrt, and square bridges without local trees
@@ -104,12 +104,14 @@ fn square_bridges_are_square_to_the_wall() {
 fn the_cube_passes_the_window_with_local_trees() {
     let m = models();
     let setup = Setup::new(&m, options("rrt-connect", 0.3)).expect("consistent");
-    let mut locals = 0;
+    let (mut locals, mut grafted) = (0, 0);
     for seed in [1, 2, 3] {
         let sol = support::solves_certified(&m, &setup, seed, &format!("seed {seed}"));
-        locals += sol.outcome.trees.len().saturating_sub(2);
+        locals += sol.stats().local_trees;
+        grafted += sol.stats().grafted;
     }
     assert!(locals > 0, "no local tree was rooted on any seed");
+    assert!(grafted > 0, "no local tree was grafted on any seed");
 }
 
 /// problems/cube-window: the window only 15 % wider than the cube,
@@ -152,4 +154,10 @@ fn bridge_trees_must_be_a_share_and_rrt_connects() {
     opts.planner_params.insert("square-bridges".into(), 1.5);
     let err = Setup::new(&m, opts).err().expect("refused");
     assert!(err.to_string().contains("square-bridges"), "{err}");
+    for bad in [-1.0, 0.5, f64::INFINITY] {
+        let mut opts = options("rrt-connect", 0.1);
+        opts.planner_params.insert("bridge-trees-after".into(), bad);
+        let err = Setup::new(&m, opts).err().expect("refused");
+        assert!(err.to_string().contains("bridge-trees-after"), "{err}");
+    }
 }

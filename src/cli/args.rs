@@ -208,6 +208,14 @@ pub enum EdgesArg {
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SearchMixArg {
+    /// Every second search also roots local trees in narrow passages.
+    Varied,
+    /// Every search with the flags given.
+    Alike,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ViewArg {
     Iso,
     Yz,
@@ -292,9 +300,12 @@ pub struct SearchArgs {
     /// Share of the rounds (rrt-connect) that seek a bridge-test state to
     /// root a local tree at: up to 8 such trees grow from inside the gaps
     /// between obstacles, one per round, and each tries to CONNECT to the
-    /// start and goal trees; a path is found once one has met both. For a
-    /// part through a tight gate (a cube through a window), which is easy to
-    /// leave and hard to enter [default: 0, no local trees].
+    /// start and goal trees; the first it meets takes its nodes over
+    /// (then reaches into the gap) and the other tries to CONNECT to it.
+    /// For a part through a tight gate (a cube through a window, a twisted
+    /// part through a slot), which is easy to leave and hard to enter. The
+    /// default search mix (--search-mix) runs every second search with 0.3
+    /// [default: 0, no local trees].
     #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
     pub bridge_trees: Option<f64>,
     /// Share of --bridge-trees' bridge tests whose first state is turned so
@@ -318,6 +329,13 @@ pub struct SearchArgs {
     /// so the same seed gives the same path on any machine [default: 2].
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub searches: Option<usize>,
+    /// How the searches differ: `varied` (every second search also roots
+    /// local trees in narrow passages after 256 rounds, unless
+    /// --axis-samples, --bridge-samples, --bridge-trees or
+    /// --square-bridges is given; rrt-connect only) or `alike` (all with
+    /// the flags given) [default: varied].
+    #[arg(long, value_enum)]
+    pub search_mix: Option<SearchMixArg>,
     /// Most threads the searches run on (the result is the same for any
     /// number) [default: one per core].
     #[arg(long, value_name = "N", allow_negative_numbers = true)]

@@ -38,6 +38,8 @@ struct Report {
     searches: usize,
     /// The search whose path this is (0 when none solved).
     winning_search: usize,
+    /// Whether that search also rooted local trees in narrow passages.
+    winning_search_varied: bool,
     /// Queries of all searches (`planning_queries` are the winner's).
     all_searches_queries: QueryCounts,
     edges: String,
@@ -46,6 +48,10 @@ struct Report {
     post_time_s: f64,
     iterations: u64,
     tree_sizes: Vec<usize>,
+    /// Local trees the winning search rooted, and how many it grafted
+    /// into a main tree.
+    local_trees: usize,
+    grafted_local_trees: usize,
     planning_queries: QueryCounts,
     /// Queries after the search: shortcuts, certification, clearance.
     post_queries: QueryCounts,
@@ -252,6 +258,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         seed,
         searches: solution.searches.n,
         winning_search: solution.searches.winner,
+        winning_search_varied: solution.searches.varied,
         all_searches_queries: solution.searches.queries,
         edges: setup.edges(),
         solved: solution.solved(),
@@ -259,6 +266,8 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         post_time_s: solution.post_seconds,
         iterations: outcome.stats.iterations,
         tree_sizes: outcome.stats.tree_sizes.clone(),
+        local_trees: outcome.stats.local_trees,
+        grafted_local_trees: outcome.stats.grafted,
         planning_queries: outcome.stats.queries,
         post_queries: solution.post_queries,
         raw: None,
@@ -415,12 +424,30 @@ fn print_report(r: &Report, json: bool) {
         r.planner, r.seed, r.edges
     );
     let by = if r.searches > 1 && r.solved {
-        format!(" (search {} of {})", r.winning_search + 1, r.searches)
+        let local = if r.winning_search_varied {
+            ", with local trees"
+        } else {
+            ""
+        };
+        format!(
+            " (search {} of {}{local})",
+            r.winning_search + 1,
+            r.searches
+        )
+    } else {
+        String::new()
+    };
+    let locals = if r.local_trees > 0 {
+        let plural = if r.local_trees == 1 { "" } else { "s" };
+        format!(
+            ", {} local tree{plural} ({} grafted)",
+            r.local_trees, r.grafted_local_trees
+        )
     } else {
         String::new()
     };
     s += &format!(
-        "result      {} in {:.1} ms{by}, {} iterations, tree sizes {:?}\n",
+        "result      {} in {:.1} ms{by}, {} iterations, tree sizes {:?}{locals}\n",
         if r.solved { "solved" } else { "NOT solved" },
         r.planning_time_s * 1e3,
         r.iterations,

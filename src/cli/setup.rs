@@ -4,12 +4,13 @@
 use std::path::{Path, PathBuf};
 
 use rrt_planner::mesh::{MeshLibrary, MeshResolver};
+use rrt_planner::planner::mix::SearchMix;
 use rrt_planner::problem_file::ProblemFile;
 pub use rrt_planner::setup::Models;
 use rrt_planner::setup::{Edges, GoalChoice, Options, SetupError};
 
 use super::CliError;
-use super::args::{EdgesArg, GoalArg, SearchArgs};
+use super::args::{EdgesArg, GoalArg, SearchArgs, SearchMixArg};
 
 /// Loads the models; `package://` meshes are looked for in
 /// `package_paths` first, then where ROS's environment variables say.
@@ -194,6 +195,12 @@ pub fn options(
     }
     if let Some(n) = s.searches {
         o.searches = n;
+    }
+    if let Some(m) = s.search_mix {
+        o.search_mix = match m {
+            SearchMixArg::Varied => SearchMix::Varied,
+            SearchMixArg::Alike => SearchMix::Alike,
+        };
     }
     if s.threads.is_some() {
         o.threads = s.threads;

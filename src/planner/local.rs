@@ -7,10 +7,19 @@
 //! or two. So a state found in a gap by the bridge test (ends differing in
 //! position only, [`crate::planner::targets::translation_bridge`])
 //! becomes the root of a local tree, which grows like the main trees and
-//! tries to CONNECT to each of them; once it has met both, its branch
-//! between the two meeting points completes the path. (Local trees in narrow passages are
-//! Strandberg's idea, "Augmenting RRT-planners with local trees", ICRA
-//! 2004; here they never merge into the main trees, they only link.)
+//! tries to CONNECT to each of them. Once it meets one, it is grafted into
+//! that main tree (its nodes become the main tree's, hanging from the
+//! meeting point): the main tree now reaches into the gap, and the search
+//! goes on as plain RRT-Connect from there. (Local trees in narrow
+//! passages are Strandberg's idea, "Augmenting RRT-planners with local
+//! trees", ICRA 2004.) Why graft rather than keep a local tree apart until
+//! it has met both: a main tree that holds the gap extends from it
+//! towards every target on the far side, where a local tree grows one
+//! round in many; on OMPL.app's Twistycool that took the median search
+//! from 318 k to 60 k queries (20 seeds, 17 to 20 solved in 60 k rounds).
+//! A CONNECT of the other main tree to the graft at once, as RRT-Connect
+//! answers an extension, did no better (59 k) and solved twist-key less
+//! often (30 of 40 seeds against 36).
 
 use rand::Rng;
 
@@ -32,85 +41,91 @@ pub struct LocalTrees {
     /// Share of the bridge tries whose first end is square to a nearby
     /// obstacle ([`translation_bridge`]).
     square: f64,
-    trees: Vec<Local>,
+    /// Rounds before the first local tree is sought.
+    after: u64,
+    /// Rounds so far.
+    rounds: u64,
+    trees: Vec<Tree>,
     /// Which tree grows next (they take turns).
     turn: usize,
-}
-
-#[derive(Debug)]
-struct Local {
-    tree: Tree,
-    /// Where it met main tree k: (its node, the main tree's node).
-    links: [Option<(usize, usize)>; 2],
+    /// Trees rooted and grafted so far.
+    rooted: usize,
+    grafted: usize,
 }
 
 impl LocalTrees {
     /// Local trees seeded in a `share` of the rounds (0: none, and the
     /// search draws no random numbers for them), at bridges whose first
     /// end is square to a nearby obstacle in a share `square` of the tries.
-    pub fn new(share: f64, square: f64) -> Self {
+    pub fn new(share: f64, square: f64, after: u64) -> Self {
         LocalTrees {
             share,
             square,
+            after,
             ..LocalTrees::default()
         }
     }
 
-    /// The local trees, for pictures and statistics.
+    /// The local trees not grafted, for pictures and statistics.
     pub fn trees(self) -> impl Iterator<Item = Tree> {
-        self.trees.into_iter().map(|l| l.tree)
+        self.trees.into_iter()
+    }
+
+    /// How many local trees were rooted, and how many of them grafted.
+    pub fn counts(&self) -> (usize, usize) {
+        (self.rooted, self.grafted)
     }
 
     /// One round: perhaps roots a new local tree, then grows one towards
-    /// `target` and tries to link it to the main trees (start tree first).
-    /// Returns a path start to goal once a local tree has met both.
+    /// `target` and tries to CONNECT it to the main trees (start tree
+    /// first); grafts it into the first it meets.
     #[allow(clippy::too_many_arguments)]
     pub fn step<R: Rng + ?Sized>(
         &mut self,
         problem: &Problem,
         checker: &mut Checker<'_>,
         rng: &mut R,
-        mains: &[Tree; 2],
+        mains: &mut [Tree; 2],
         target: &State,
         range: f64,
         budget: &Budget,
-    ) -> Option<Vec<State>> {
+    ) {
         if self.share == 0.0 {
-            return None;
+            return;
+        }
+        self.rounds += 1;
+        if self.rounds <= self.after {
+            return;
         }
         if self.trees.len() < MAX_LOCAL_TREES && rng.random::<f64>() < self.share {
             self.seed(problem, checker, rng, mains, range);
         }
         if self.trees.is_empty() {
-            return None;
+            return;
         }
         let l = self.turn % self.trees.len();
         self.turn += 1;
         let local = &mut self.trees[l];
-        let (near, _) = local.tree.nearest(problem, target)?;
-        let (new, _) = extend(problem, checker, &mut local.tree, near, target, range)?;
-        let q = local.tree.states[new];
-        for (link, main) in local.links.iter_mut().zip(mains.iter()) {
-            if link.is_some() {
-                continue;
-            }
+        let Some((near, _)) = local.nearest(problem, target) else {
+            return;
+        };
+        let Some((new, _)) = extend(problem, checker, local, near, target, range) else {
+            return;
+        };
+        let q = local.states[new];
+        for main in mains.iter_mut() {
             let Some((t, _)) = main.nearest(problem, &q) else {
                 continue;
             };
-            let goal = main.states[t];
-            if let Some(id) = connect(problem, checker, &mut local.tree, &goal, range, budget) {
-                *link = Some((id, t));
-            }
+            let meet = main.states[t];
+            let Some(at) = connect(problem, checker, local, &meet, range, budget) else {
+                continue;
+            };
+            let grafted = self.trees.swap_remove(l);
+            main.graft(&grafted, at, t);
+            self.grafted += 1;
+            return;
         }
-        let (Some((l0, t0)), Some((l1, t1))) = (local.links[0], local.links[1]) else {
-            return None;
-        };
-        let mut path = mains[0].branch(t0);
-        path.extend(between(&local.tree, l0, l1).into_iter().skip(1));
-        let mut back = mains[1].branch(t1);
-        back.reverse();
-        path.extend(back.into_iter().skip(1));
-        Some(path)
     }
 
     /// Roots a local tree at a bridge state, unless none is found or it
@@ -129,38 +144,12 @@ impl LocalTrees {
             return;
         };
         let near = |t: &Tree| t.nearest(problem, &m).is_some_and(|(_, d)| d <= range);
-        if mains.iter().any(near) || self.trees.iter().any(|l| near(&l.tree)) {
+        if mains.iter().any(near) || self.trees.iter().any(near) {
             return;
         }
-        self.trees.push(Local {
-            tree: Tree::with_root(&problem.space, m),
-            links: [None, None],
-        });
+        self.trees.push(Tree::with_root(&problem.space, m));
+        self.rooted += 1;
     }
-}
-
-/// States along `tree` from node `a` to node `b`: up from `a` to their
-/// nearest common ancestor, then down to `b`.
-fn between(tree: &Tree, a: usize, b: usize) -> Vec<State> {
-    let up = |mut n: usize| {
-        let mut chain = vec![n];
-        while let Some(p) = tree.parents[n] {
-            chain.push(p);
-            n = p;
-        }
-        chain
-    };
-    let (ua, ub) = (up(a), up(b));
-    // Both chains end at the root; strip their common tail but its first.
-    let common = ua
-        .iter()
-        .rev()
-        .zip(ub.iter().rev())
-        .take_while(|(x, y)| x == y)
-        .count();
-    let mut ids: Vec<usize> = ua[..=ua.len() - common].to_vec();
-    ids.extend(ub[..ub.len() - common].iter().rev());
-    ids.into_iter().map(|n| tree.states[n]).collect()
 }
 
 #[cfg(test)]
@@ -178,30 +167,42 @@ mod tests {
     }
 
     #[test]
-    fn between_goes_up_to_the_common_ancestor_and_down() {
-        // 0 - 1 - 2 - 3, and 1 - 4 - 5: node ids are their x.
+    fn a_graft_hangs_the_other_tree_from_the_meeting_node() {
+        // Main: 0 - 1. Local (ids are x - 10): 10 - 11 - 12, 11 - 13;
+        // its node 12 coincides with main node 1.
         let space = StateSpace::new(
             Point3::origin(),
             1.0,
-            (Vector3::repeat(-10.0), Vector3::repeat(10.0)),
+            (Vector3::repeat(-20.0), Vector3::repeat(20.0)),
             [true; 3],
             Rotations::Full,
             at(0.0),
         );
-        let mut t = Tree::with_root(&space, at(0.0));
-        for (x, parent) in [(1.0, 0), (2.0, 1), (3.0, 2), (4.0, 1), (5.0, 4)] {
-            t.add(at(x), Some(parent), f64::NAN);
+        let mut main = Tree::with_root(&space, at(0.0));
+        main.add(at(1.0), Some(0), 0.5);
+        let mut local = Tree::with_root(&space, at(10.0));
+        for (x, parent) in [(11.0, 0), (1.0, 1), (13.0, 1)] {
+            local.add(at(x), Some(parent), x);
         }
-        let xs = |a, b| {
-            between(&t, a, b)
+        let ids = main.graft(&local, 2, 1);
+        assert_eq!(ids[2], 1, "the meeting node is the main tree's");
+        let xs = |id| {
+            main.branch(id)
                 .iter()
                 .map(|s| s.centre.x)
                 .collect::<Vec<_>>()
         };
-        assert_eq!(xs(3, 5), [3.0, 2.0, 1.0, 4.0, 5.0]);
-        assert_eq!(xs(5, 3), [5.0, 4.0, 1.0, 2.0, 3.0]);
-        assert_eq!(xs(3, 0), [3.0, 2.0, 1.0, 0.0]);
-        assert_eq!(xs(0, 2), [0.0, 1.0, 2.0]);
-        assert_eq!(xs(4, 4), [4.0]);
+        assert_eq!(xs(ids[0]), [0.0, 1.0, 11.0, 10.0]);
+        assert_eq!(xs(ids[3]), [0.0, 1.0, 11.0, 13.0]);
+        assert_eq!(main.len(), 5);
+        // Clearances stay with their nodes; the meeting node keeps its own.
+        assert_eq!(main.clearance[ids[3]], 13.0);
+        assert_eq!(main.clearance[1], 0.5);
+        let near = main.index.nearest(&space, &main.states, &at(12.9));
+        assert_eq!(
+            near.map(|n| n.0),
+            Some(ids[3]),
+            "grafted nodes are in the index"
+        );
     }
 }

@@ -3,6 +3,7 @@
 
 /// Local trees rooted in narrow passages (RRT-Connect's `bridge-trees`).
 pub mod local;
+pub mod mix;
 /// Nearest-neighbour index of a search tree.
 pub mod nn;
 /// Several searches of one run on several threads, one deterministic winner.
@@ -278,6 +279,35 @@ impl Tree {
         self.index.nearest(&problem.space, &self.states, q)
     }
 
+    /// Adds `other`'s nodes to this tree, where `other`'s node `at`
+    /// coincides with this tree's node `onto` (a CONNECT that reached it):
+    /// the rest hang from `onto` as they hung from `at` in `other`, edges
+    /// turned where the way to `at` runs towards `other`'s root. Each
+    /// edge is one `other` had, so it was checked there. Clearances stay
+    /// with their nodes. Returns the new id of each of `other`'s nodes.
+    pub fn graft(&mut self, other: &Tree, at: usize, onto: usize) -> Vec<usize> {
+        let n = other.len();
+        let mut children: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (c, p) in other.parents.iter().enumerate() {
+            if let Some(p) = *p {
+                children[p].push(c);
+            }
+        }
+        let mut ids = vec![usize::MAX; n];
+        ids[at] = onto;
+        let mut queue = std::collections::VecDeque::from([at]);
+        while let Some(o) = queue.pop_front() {
+            let next = children[o].iter().copied().chain(other.parents[o]);
+            for m in next.collect::<Vec<_>>() {
+                if ids[m] == usize::MAX {
+                    ids[m] = self.add(other.states[m], Some(ids[o]), other.clearance[m]);
+                    queue.push_back(m);
+                }
+            }
+        }
+        ids
+    }
+
     /// States from the root to `id`.
     pub fn branch(&self, mut id: usize) -> Vec<State> {
         let mut out = vec![self.states[id]];
@@ -301,6 +331,11 @@ pub struct Stats {
     pub queries: QueryCounts,
     /// Wall-clock seconds of the search.
     pub seconds: f64,
+    /// Local trees rooted in narrow passages (RRT-Connect), and how many
+    /// of them were grafted into a main tree.
+    pub local_trees: usize,
+    /// See `local_trees`.
+    pub grafted: usize,
 }
 
 /// What a planner returns.

@@ -13,8 +13,10 @@ use super::{
 };
 use crate::space::State;
 
-/// Registration: `rrt-connect`, settings `range`, `axis-samples` and
-/// `bridge-samples`.
+/// Registration: `rrt-connect`, settings `range`, `axis-samples`,
+/// `bridge-samples`, `bridge-trees`, `square-bridges` and
+/// `bridge-trees-after` (rounds before local trees are sought; set by the
+/// search mix, [`super::mix`], and by library callers; no flag).
 pub const ENTRY: Entry = Entry {
     name: "rrt-connect",
     about: "bidirectional RRT with the CONNECT heuristic (the default)",
@@ -24,6 +26,7 @@ pub const ENTRY: Entry = Entry {
         "bridge-samples",
         "bridge-trees",
         "square-bridges",
+        "bridge-trees-after",
     ],
     build: |p| Ok(Box::new(RrtConnect::from_params(p)?)),
 };
@@ -70,13 +73,17 @@ pub struct RrtConnect {
     /// is turned square to a nearby obstacle
     /// ([`super::targets::translation_bridge`]); 0 by default.
     pub square_bridges: f64,
+    /// Rounds before local trees are sought (0 by default): they cost a
+    /// share of every round, which a search that solves early never needs.
+    pub bridge_trees_after: u64,
 }
 
 impl RrtConnect {
     /// Settings from `range` (positive, finite; absent: scaled to the
     /// problem), `axis-samples` and `bridge-samples` (in [0, 1], summing to
     /// at most 1; absent: 0), `bridge-trees` and `square-bridges` (in
-    /// [0, 1], the second only with the first; absent: 0). Errs on a value
+    /// [0, 1], the second only with the first; absent: 0) and
+    /// `bridge-trees-after` (a whole number; absent: 0). Errs on a value
     /// out of range.
     pub fn from_params(p: &Params) -> Result<Self, PlannerError> {
         let s = RrtConnect {
@@ -86,6 +93,14 @@ impl RrtConnect {
             targets: Targets::from_params(p, "rrt-connect")?,
             bridge_trees: share(p, "rrt-connect", "bridge-trees")?,
             square_bridges: share(p, "rrt-connect", "square-bridges")?,
+            bridge_trees_after: param(
+                p,
+                "rrt-connect",
+                "bridge-trees-after",
+                "a whole number of rounds, 0 or more",
+                |v| v >= 0.0 && v.fract() == 0.0 && v <= 1e15,
+            )?
+            .map_or(0, |v| v as u64),
         };
         if s.square_bridges > 0.0 && s.bridge_trees == 0.0 {
             return Err(PlannerError::BadParam {
@@ -114,7 +129,11 @@ impl Planner for RrtConnect {
             Tree::with_root(&problem.space, problem.start),
             Tree::new(&problem.space),
         ];
-        let mut locals = LocalTrees::new(self.bridge_trees, self.square_bridges);
+        let mut locals = LocalTrees::new(
+            self.bridge_trees,
+            self.square_bridges,
+            self.bridge_trees_after,
+        );
         let mut roots = 0;
         let mut samples = Vec::new();
         let mut iterations = 0;
@@ -200,17 +219,18 @@ impl Planner for RrtConnect {
                     break;
                 }
             }
-            if let Some(path) = locals.step(problem, checker, rng, &trees, &target, range, &budget)
-            {
-                solution = Some(path);
-                break;
-            }
+            // A graft puts a local tree's nodes into a main tree, which the
+            // next rounds' extensions and CONNECTs then use.
+            locals.step(problem, checker, rng, &mut trees, &target, range, &budget);
             a = next_to_extend(a, trees[0].len(), trees[1].len());
         }
+        let (local_trees, grafted) = locals.counts();
         Outcome {
             path: solution,
             stats: Stats {
                 iterations,
+                local_trees,
+                grafted,
                 ..Stats::default()
             },
             trees: trees.into_iter().chain(locals.trees()).collect(),

@@ -1,0 +1,101 @@
+//! The default search mix: every second search of a run also roots local
+//! trees in narrow passages (`planner::mix`). Asserted: problems/cube-window
+//! (a cube through a window 15 % wider than itself, which two plain
+//! searches solve on 2 of 16 seeds in 60 k rounds each) is solved with the
+//! default options, by that second search, certified and free when
+//! re-checked densely here; search 0 is the plain search whatever the mix,
+//! so one search plans the same path either way; a strategy flag makes
+//! every search alike; `--search-mix` is a documented flag, refused with
+//! a one-line error when its value is unknown.
+
+use predicates::prelude::*;
+use rrt_planner::planner::mix::SearchMix;
+use rrt_planner::problem_file::ProblemFile;
+use rrt_planner::setup::{Models, Options, Setup};
+
+mod support;
+
+fn cube_window() -> (Models, Options) {
+    let file = ProblemFile::read("problems/cube-window.toml".as_ref()).expect("reads");
+    let m = Models::load(&file.robot, &file.world, &file.joints).expect("models load");
+    let mut opts = file.options();
+    assert!(
+        opts.planner_params.is_empty(),
+        "the file must not choose a strategy: it tests the default"
+    );
+    opts.max_iterations = Some(60_000);
+    (m, opts)
+}
+
+#[test]
+fn the_default_mix_takes_the_cube_through_a_window_15_percent_wider() {
+    let (m, opts) = cube_window();
+    let setup = Setup::new(&m, opts).expect("consistent");
+    assert!(!setup.varies(0) && setup.varies(1));
+    for seed in [1, 2] {
+        let sol = support::solves_certified(&m, &setup, seed, &format!("seed {seed}"));
+        assert!(
+            sol.searches.varied,
+            "seed {seed}: won by search {}",
+            sol.searches.winner
+        );
+        assert!(sol.stats().local_trees > 0, "seed {seed}");
+    }
+}
+
+#[test]
+fn one_search_is_the_plain_search_in_either_mix_and_flags_make_searches_alike() {
+    let m = Models::load(
+        "urdf/mainshaft.urdf".as_ref(),
+        "urdf/case.urdf".as_ref(),
+        &[],
+    )
+    .expect("models load");
+    let path = |mix, searches| {
+        let opts = Options {
+            search_mix: mix,
+            searches,
+            max_iterations: Some(100_000),
+            ..Options::default()
+        };
+        let setup = Setup::new(&m, opts).expect("consistent");
+        let sol = setup.solve(3, &mut |_, _| {}).expect("runs");
+        assert!(sol.verified);
+        sol.simplified
+    };
+    assert_eq!(path(SearchMix::Varied, 1), path(SearchMix::Alike, 1));
+    let mut opts = Options::default();
+    opts.planner_params.insert("bridge-trees".into(), 0.1);
+    let setup = Setup::new(&m, opts).expect("consistent");
+    assert!(!setup.varies(1), "a strategy given applies to every search");
+    let rrt = Options {
+        planner: "rrt".into(),
+        ..Options::default()
+    };
+    assert!(!Setup::new(&m, rrt).expect("consistent").varies(1));
+}
+
+#[test]
+fn search_mix_is_a_flag_and_an_unknown_mix_is_refused() {
+    let base = [
+        "--robot",
+        "urdf/mainshaft.urdf",
+        "--world",
+        "urdf/case.urdf",
+    ];
+    let line = support::input_error(&[&base[..], &["--search-mix", "random"]].concat());
+    assert!(line.contains("--search-mix"), "{line}");
+    assert_cmd::Command::cargo_bin("rrt-planner")
+        .expect("binary builds")
+        .args(base)
+        .args(["--search-mix", "alike", "--seed", "2"])
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("with local trees").not());
+    assert_cmd::Command::cargo_bin("rrt-planner")
+        .expect("binary builds")
+        .arg("--help")
+        .assert()
+        .success()
+        .stdout(predicate::str::contains("--search-mix"));
+}
