@@ -201,8 +201,9 @@ pub struct Options {
     /// Whether every second search also roots local trees in narrow
     /// passages (see [`planner::mix`]).
     pub search_mix: planner::mix::SearchMix,
-    /// Most threads the searches run on; `None`: one per core. Never
-    /// changes the result, only how long it takes.
+    /// Most searches running at a time (more take turns, every
+    /// [`planner::race::TURN_QUERIES`] queries); `None`: one per core.
+    /// Never changes the result, only how long it takes.
     pub threads: Option<usize>,
 }
 
@@ -673,8 +674,22 @@ impl<'m> Setup<'m> {
         index: usize,
         deadline: Instant,
         race: &Arc<planner::race::Race>,
+        turns: Option<&Arc<planner::race::Turns>>,
         progress: Progress<'_>,
     ) -> Searched<'_> {
+        // Ends the turn however the search ends, so no other waits forever.
+        struct Turn<'t>(Option<&'t planner::race::Turns>);
+        impl Drop for Turn<'_> {
+            fn drop(&mut self) {
+                if let Some(t) = self.0 {
+                    t.end();
+                }
+            }
+        }
+        if let Some(t) = turns {
+            t.begin(index);
+        }
+        let turn = Turn(turns.map(|t| &**t));
         let mut rng = ChaCha8Rng::seed_from_u64(seed);
         if index > 0 {
             rng.set_stream(index as u64);
@@ -683,6 +698,8 @@ impl<'m> Setup<'m> {
         let mut planner = self.planner_for(index);
         let mut budget = Budget::new(deadline, self.options.max_iterations.unwrap_or(u64::MAX));
         budget.race = Some((race.clone(), index));
+        budget.turns =
+            turns.map(|t| (t.clone(), std::cell::Cell::new(planner::race::TURN_QUERIES)));
         let mut ctx = Context {
             problem: &self.problem,
             checker: &mut checker,
@@ -695,11 +712,12 @@ impl<'m> Setup<'m> {
         if outcome.path.is_some() {
             race.solved(index, outcome.stats.queries.total());
         }
+        drop(turn);
         (outcome, checker, rng)
     }
 
-    /// The run's searches, on up to as many threads as there are searches
-    /// and cores; returns the winner (search 0 when none solved) with its
+    /// The run's searches, each on its own thread, at most `threads` of
+    /// them running at a time (the others wait their turn); returns the winner (search 0 when none solved) with its
     /// checker and random stream, and what the searches did (one search is
     /// a race nobody else runs in).
     fn search(
@@ -710,41 +728,34 @@ impl<'m> Setup<'m> {
     ) -> (Outcome, Checker<'_>, ChaCha8Rng, Searches) {
         let n = self.options.searches;
         let race = Arc::new(planner::race::Race::new());
-        let threads = self.threads().min(n);
-        // Searches are taken in index order by whichever thread is free;
-        // the rule of the race makes the order irrelevant to the result.
-        let next = std::sync::atomic::AtomicUsize::new(1);
-        let take = || {
-            let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            (i < n).then_some(i)
-        };
+        // Every search has a thread; with fewer threads allowed than
+        // searches, they take turns (the rule of the race makes the
+        // schedule irrelevant to the result).
+        let threads = self.threads();
+        let turns = (threads < n).then(|| Arc::new(planner::race::Turns::new(threads)));
         let mut results: Vec<Option<Searched<'_>>> = (0..n).map(|_| None).collect();
         std::thread::scope(|s| {
+            let (race, turns) = (&race, turns.as_ref());
+            let mut workers = Vec::new();
             // A thread that cannot be had (a process limit) leaves its
-            // searches to the others.
-            let workers: Vec<_> = (1..threads)
-                .filter_map(|_| {
-                    std::thread::Builder::new()
-                        .spawn_scoped(s, || {
-                            let mut mine = Vec::new();
-                            while let Some(i) = take() {
-                                let r = self.one_search(seed, i, deadline, &race, &mut |_, _| {});
-                                mine.push((i, r));
-                            }
-                            mine
-                        })
-                        .ok()
-                })
-                .collect();
-            results[0] = Some(self.one_search(seed, 0, deadline, &race, progress));
-            while let Some(i) = take() {
-                results[i] = Some(self.one_search(seed, i, deadline, &race, &mut |_, _| {}));
-            }
-            for w in workers {
-                // A search that panicked is a bug; pass the panic on.
-                for (i, r) in w.join().unwrap_or_else(|e| std::panic::resume_unwind(e)) {
-                    results[i] = Some(r);
+            // search to this one, after its own.
+            let mut left = Vec::new();
+            for i in 1..n {
+                let spawned = std::thread::Builder::new().spawn_scoped(s, move || {
+                    self.one_search(seed, i, deadline, race, turns, &mut |_, _| {})
+                });
+                match spawned {
+                    Ok(w) => workers.push((i, w)),
+                    Err(_) => left.push(i),
                 }
+            }
+            results[0] = Some(self.one_search(seed, 0, deadline, race, turns, progress));
+            for i in left {
+                results[i] = Some(self.one_search(seed, i, deadline, race, turns, &mut |_, _| {}));
+            }
+            for (i, w) in workers {
+                // A search that panicked is a bug; pass the panic on.
+                results[i] = Some(w.join().unwrap_or_else(|e| std::panic::resume_unwind(e)));
             }
         });
         let mut results: Vec<Searched<'_>> = results.into_iter().flatten().collect();

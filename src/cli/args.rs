@@ -336,8 +336,10 @@ pub struct SearchArgs {
     /// the flags given) [default: varied].
     #[arg(long, value_enum)]
     pub search_mix: Option<SearchMixArg>,
-    /// Most threads the searches run on (the result is the same for any
-    /// number) [default: one per core].
+    /// Most searches running at a time: with fewer than --searches, they
+    /// take turns every 1024 queries, so each advances within a time
+    /// limit (the result is the same for any number) [default: one per
+    /// core].
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub threads: Option<usize>,
     /// Edge validation [default: certified].

@@ -68,6 +68,9 @@ pub struct Budget {
     pub max_iterations: u64,
     /// The race this search runs in, and its index there (`None`: alone).
     pub race: Option<(std::sync::Arc<race::Race>, usize)>,
+    /// When it runs in turns with other searches: the turns, and the query
+    /// count at which it next lets another run.
+    pub turns: Option<(std::sync::Arc<race::Turns>, std::cell::Cell<u64>)>,
 }
 
 impl Budget {
@@ -77,13 +80,21 @@ impl Budget {
             deadline,
             max_iterations,
             race: None,
+            turns: None,
         }
     }
 
     /// Whether a search that has made `iterations` iterations and
     /// `queries` collision and distance queries must stop: the cap is
     /// reached, the deadline passed, or it can no longer win its race.
+    /// Taking turns, it may first wait for its next turn.
     pub fn exhausted(&self, iterations: u64, queries: u64) -> bool {
+        if let (Some((turns, next)), Some((_, i))) = (&self.turns, &self.race)
+            && queries >= next.get()
+        {
+            turns.pass(*i);
+            next.set(queries + race::TURN_QUERIES);
+        }
         iterations >= self.max_iterations
             || Instant::now() >= self.deadline
             || self.race.as_ref().is_some_and(|(r, i)| r.lost(*i, queries))
