@@ -686,7 +686,8 @@ impl<'m> Setup<'m> {
                 }
             }
         }
-        if let Some(t) = turns {
+        // Search 0's turn was taken before the others' threads began.
+        if let Some(t) = turns.filter(|_| index > 0) {
             t.begin(index);
         }
         let turn = Turn(turns.map(|t| &**t));
@@ -733,6 +734,11 @@ impl<'m> Setup<'m> {
         // schedule irrelevant to the result).
         let threads = self.threads();
         let turns = (threads < n).then(|| Arc::new(planner::race::Turns::new(threads)));
+        // Search 0 goes first: a run it solves within its first turn (a peg
+        // lifted out) then never waits for another thread.
+        if let Some(t) = &turns {
+            t.begin(0);
+        }
         let mut results: Vec<Option<Searched<'_>>> = (0..n).map(|_| None).collect();
         std::thread::scope(|s| {
             let (race, turns) = (&race, turns.as_ref());
