@@ -519,11 +519,9 @@ impl<'m> Setup<'m> {
         self.planning.describe()
     }
 
-    /// A fresh planner as configured.
+    /// A fresh planner as configured (search 0's, which never varies).
     pub fn planner(&self) -> Box<dyn Planner> {
-        // Checked in `new`, so this cannot fail now.
-        planner::create(&self.options.planner, &self.options.planner_params)
-            .unwrap_or_else(|_| Box::new(planner::rrt_connect::RrtConnect::default()))
+        self.planner_for(0)
     }
 
     /// The planner of search `index`: the settings given, or for a varied
@@ -531,7 +529,8 @@ impl<'m> Setup<'m> {
     fn planner_for(&self, index: usize) -> Box<dyn Planner> {
         let o = &self.options;
         let params = planner::mix::params(o.search_mix, &o.planner, &o.planner_params, index);
-        // Checked in `new`, so this cannot fail now.
+        // The settings given are checked in `new`, the mix's by its tests,
+        // so this cannot fail now.
         planner::create(&o.planner, &params)
             .unwrap_or_else(|_| Box::new(planner::rrt_connect::RrtConnect::default()))
     }

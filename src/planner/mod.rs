@@ -308,8 +308,7 @@ impl Tree {
         ids[at] = onto;
         let mut queue = std::collections::VecDeque::from([at]);
         while let Some(o) = queue.pop_front() {
-            let next = children[o].iter().copied().chain(other.parents[o]);
-            for m in next.collect::<Vec<_>>() {
+            for &m in children[o].iter().chain(other.parents[o].as_ref()) {
                 if ids[m] == usize::MAX {
                     ids[m] = self.add(other.states[m], Some(ids[o]), other.clearance[m]);
                     queue.push_back(m);
