@@ -6,7 +6,8 @@
 //! re-checked densely here; search 0 is the plain search whatever the mix,
 //! so one search plans the same path either way; a strategy flag makes
 //! every search alike; `--search-mix` is a documented flag, refused with
-//! a one-line error when its value is unknown.
+//! a one-line error when its value is unknown; bench's CSV names the
+//! winning search and its local trees.
 
 use predicates::prelude::*;
 use rrt_planner::planner::mix::SearchMix;
@@ -92,6 +93,34 @@ fn search_mix_is_a_flag_and_an_unknown_mix_is_refused() {
         .assert()
         .success()
         .stdout(predicate::str::contains("with local trees").not());
+    // bench's CSV says which search won and what its local trees did.
+    let csv = tempfile::NamedTempFile::new().expect("temp file");
+    let csv_path = csv.path().to_str().expect("utf-8 path");
+    assert_cmd::Command::cargo_bin("rrt-planner")
+        .expect("binary builds")
+        .args([
+            "bench",
+            "--problem",
+            "problems/cube-window.toml",
+            "--runs",
+            "1",
+        ])
+        .args(["--planner", "rrt-connect", "--csv", csv_path])
+        .assert()
+        .success();
+    let text = std::fs::read_to_string(csv.path()).expect("csv written");
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let row: Vec<&str> = lines.next().expect("one run").split(',').collect();
+    // Counted from the end: the quoted goal holds commas.
+    let field = |name: &str| {
+        let i = header.iter().position(|h| *h == name).expect(name);
+        row[row.len() - (header.len() - i)]
+    };
+    assert_eq!(field("solved"), "true");
+    assert_eq!((field("search"), field("varied")), ("2", "true"));
+    assert!(field("local_trees").parse::<usize>().expect("a count") > 0);
+    assert!(field("grafted").parse::<usize>().is_ok());
     assert_cmd::Command::cargo_bin("rrt-planner")
         .expect("binary builds")
         .arg("--help")

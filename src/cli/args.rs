@@ -40,8 +40,10 @@ pub enum Command {
     /// problem file and models and setting the problem up, and whole ms
     /// what one `rrt-planner --problem FILE --path FILE.csv` waits for short
     /// of starting the process: load + total + writing the path CSV. The
-    /// CSV has each run's planning_s, post_s and total_s, and (last)
-    /// load_s, write_s and whole_s.
+    /// CSV has each run's planning_s, post_s and total_s, then
+    /// load_s, write_s and whole_s, then the winning search (from 1),
+    /// whether it was the search mix's varied one, and the local trees it
+    /// rooted and grafted.
     Bench(Box<BenchArgs>),
     /// Certify a path file (x,y,z,qx,qy,qz,qw rows) as the planner certifies its edges.
     Verify(Box<VerifyArgs>),

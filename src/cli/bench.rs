@@ -35,6 +35,13 @@ struct Run {
     length_m: f64,
     rotation_rad: f64,
     max_rotation_rad: f64,
+    /// The winning search, from 1 as the planning command prints it (1
+    /// when none solved), whether it rooted local trees by the search mix,
+    /// and how many local trees it rooted and grafted.
+    search: usize,
+    varied: bool,
+    local_trees: usize,
+    grafted: usize,
 }
 
 fn goal_name(g: &GoalChoice) -> String {
@@ -216,6 +223,10 @@ fn record(s: &Setup<'_>, sol: &Solution, problem: &str, planner: &str, goal: Str
         length_m: q.map_or(f64::NAN, |l| l.centre_m),
         rotation_rad: q.map_or(f64::NAN, |l| l.rotation_rad),
         max_rotation_rad: q.map_or(f64::NAN, |l| l.max_rotation_rad),
+        search: sol.searches.winner + 1,
+        varied: sol.searches.varied,
+        local_trees: sol.stats().local_trees,
+        grafted: sol.stats().grafted,
     }
 }
 
@@ -303,11 +314,11 @@ impl Run {
 
 fn to_csv(runs: &[Run]) -> String {
     let mut s = String::from(
-        "problem,planner,goal,seed,solved,verified,planning_s,post_s,total_s,queries,length_m,rotation_rad,max_rotation_rad,load_s,write_s,whole_s\n",
+        "problem,planner,goal,seed,solved,verified,planning_s,post_s,total_s,queries,length_m,rotation_rad,max_rotation_rad,load_s,write_s,whole_s,search,varied,local_trees,grafted\n",
     );
     for r in runs {
         s += &format!(
-            "\"{}\",{},\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "\"{}\",{},\"{}\",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             r.problem,
             r.planner,
             r.goal,
@@ -323,7 +334,11 @@ fn to_csv(runs: &[Run]) -> String {
             r.max_rotation_rad,
             r.load_s,
             r.write_s,
-            r.whole_s()
+            r.whole_s(),
+            r.search,
+            r.varied,
+            r.local_trees,
+            r.grafted
         );
     }
     s
