@@ -14,7 +14,9 @@
 //! of range, the setting on rrt, and square bridges without local trees
 //! are refused.
 
+use rrt_planner::planner::rrt_connect::RANGE_FRACTION;
 use rrt_planner::planner::targets::{BRIDGE_SPREAD, bridge, translation_bridge};
+use rrt_planner::problem::Problem;
 use rrt_planner::setup::{Models, Options, Setup};
 use rrt_planner::space::State;
 
@@ -30,6 +32,11 @@ fn options(planner: &str, share: f64) -> Options {
     opts
 }
 
+/// How far apart the local trees' bridge ends may be at the default range.
+fn local_spread(problem: &Problem) -> f64 {
+    BRIDGE_SPREAD * RANGE_FRACTION * problem.space.extent()
+}
+
 /// In the window's mouth: the cube's centre within its half-diagonal
 /// (87 mm) of the wall and within the window's square (0.13 m).
 fn in_mouth(s: &State) -> bool {
@@ -40,9 +47,8 @@ fn in_mouth(s: &State) -> bool {
 fn translation_bridges_lie_in_the_window_where_turned_ones_do_not() {
     let m = models();
     let setup = Setup::new(&m, options("rrt-connect", 0.1)).expect("consistent");
-    let problem = setup.problem();
-    let mut checker = setup.checker();
-    let spread = BRIDGE_SPREAD * 0.045 * problem.space.extent();
+    let (problem, mut checker) = (setup.problem(), setup.checker());
+    let spread = local_spread(problem);
     let mut share = |sliding: bool| {
         let mut rng = support::rng(11);
         let (mut found, mut mouth) = (0, 0);
@@ -81,9 +87,8 @@ fn square(s: &State) -> bool {
 fn square_bridges_are_square_to_the_wall() {
     let m = models();
     let setup = Setup::new(&m, options("rrt-connect", 0.1)).expect("consistent");
-    let problem = setup.problem();
-    let mut checker = setup.checker();
-    let spread = BRIDGE_SPREAD * 0.045 * problem.space.extent();
+    let (problem, mut checker) = (setup.problem(), setup.checker());
+    let spread = local_spread(problem);
     let mut rng = support::rng(5);
     let (mut found, mut squared, mut uniform_squared) = (0, 0, 0);
     for _ in 0..40_000 {
