@@ -41,6 +41,14 @@ pub struct Models {
     pub meshes: MeshLibrary,
 }
 
+/// The cores this process may use.
+fn cores() -> usize {
+    // Asked once per process: the answer reads the scheduler's affinity and
+    // cgroup files, which costs about as much as a small plan.
+    static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+    *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |c| c.get()))
+}
+
 /// The triangles of a `<mesh>` element, through the library's cache.
 pub fn mesh_of(
     meshes: &MeshLibrary,
@@ -84,21 +92,46 @@ impl Models {
         joints: &[(String, f64)],
         meshes: MeshLibrary,
     ) -> Result<Models, SetupError> {
-        let tree = RigidBodyTree::from_urdf_file(robot).map_err(LoadError::from)?;
-        let q = tree.configuration(joints).map_err(SetupError::Joint)?;
-        let part = RigidPart::with_meshes(&tree, &q, &mut |spec, link| {
-            mesh_of(&meshes, tree.source(), spec, link)
-        })
-        .map_err(LoadError::from)?;
-        let wtree = RigidBodyTree::from_urdf_file(world).map_err(LoadError::from)?;
-        let source = wtree.source().to_path_buf();
-        let world = World::from_tree_with_meshes(wtree, &mut |spec, link| {
-            mesh_of(&meshes, &source, spec, link)
-        })?;
+        let load_robot = || -> Result<(RigidBodyTree, RigidPart), SetupError> {
+            let tree = RigidBodyTree::from_urdf_file(robot).map_err(LoadError::from)?;
+            let q = tree.configuration(joints).map_err(SetupError::Joint)?;
+            let part = RigidPart::with_meshes(&tree, &q, &mut |spec, link| {
+                mesh_of(&meshes, tree.source(), spec, link)
+            })
+            .map_err(LoadError::from)?;
+            Ok((tree, part))
+        };
+        let load_world = || -> Result<World, SetupError> {
+            let wtree = RigidBodyTree::from_urdf_file(world).map_err(LoadError::from)?;
+            let source = wtree.source().to_path_buf();
+            Ok(World::from_tree_with_meshes(wtree, &mut |spec, link| {
+                mesh_of(&meshes, &source, spec, link)
+            })?)
+        };
+        // The two models are read side by side where there is a second core:
+        // a mesh's BVH build is most of a mesh problem's load. The robot's
+        // error, if any, is the one reported, as when they were read in turn.
+        let (robot, world) = if cores() > 1 {
+            std::thread::scope(|s| {
+                match std::thread::Builder::new().spawn_scoped(s, load_world) {
+                    Ok(w) => {
+                        let r = load_robot();
+                        // A panic while loading is a bug; pass it on.
+                        let w = w.join().unwrap_or_else(|e| std::panic::resume_unwind(e));
+                        (r, w)
+                    }
+                    // No thread to be had (a process limit) only means waiting.
+                    Err(_) => (load_robot(), load_world()),
+                }
+            })
+        } else {
+            (load_robot(), load_world())
+        };
+        let (tree, part) = robot?;
         Ok(Models {
             tree,
             part,
-            world,
+            world: world?,
             meshes,
         })
     }
@@ -654,15 +687,7 @@ impl<'m> Setup<'m> {
 
     /// Threads a run may use: the option, else one per core.
     fn threads(&self) -> usize {
-        // Asked once per process: the answer reads the scheduler's affinity
-        // and cgroup files, which costs about as much as a small plan.
-        static CORES: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-        self.options
-            .threads
-            .unwrap_or_else(|| {
-                *CORES.get_or_init(|| std::thread::available_parallelism().map_or(1, |c| c.get()))
-            })
-            .max(1)
+        self.options.threads.unwrap_or_else(cores).max(1)
     }
 
     /// Search `index` of a run with `seed`: its own random stream (search
