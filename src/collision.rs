@@ -23,7 +23,7 @@ use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Pose, Vector};
 use parry3d_f64::query::gjk::VoronoiSimplex;
 
-pub use convex::Convex;
+pub use convex::{Convex, gjk_scale};
 pub use mesh_shape::MeshShape;
 pub(crate) use mesh_step::{Approach, BoxBounds, mesh_convex_step, mesh_mesh_step};
 pub use mesh_step::{STEP_GJK_BUDGET, STEP_SKIPS_AFTER_BUDGET, STEP_TRIANGLE_BUDGET};

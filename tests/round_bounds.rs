@@ -9,7 +9,9 @@ use parry3d_f64::query::gjk::VoronoiSimplex;
 use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, Shape as ParryShape};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use rrt_planner::collision::{Convex, GJK_EPS_REL, Shape, WarmStart, distance_capped, intersects};
+use rrt_planner::collision::{
+    Convex, GJK_EPS_REL, Shape, WarmStart, distance_capped, gjk_scale, intersects,
+};
 
 fn random_round(rng: &mut ChaCha8Rng) -> Convex {
     let (h, r) = (rng.random_range(0.001..0.3), rng.random_range(0.001..0.2));
@@ -93,6 +95,35 @@ fn box_pairs_match_parry_on_random_poses() {
     });
 }
 
+/// `c` scaled by `k` about its origin.
+fn scaled(c: &Convex, k: f64) -> Convex {
+    match c {
+        Convex::Cuboid(s) => Convex::Cuboid(Cuboid::new(s.half_extents * k)),
+        Convex::Cylinder(s) => Convex::Cylinder(Cylinder::new(s.half_height * k, s.radius * k)),
+        Convex::Ball(s) => Convex::Ball(Ball::new(s.radius * k)),
+        Convex::Capsule(s) => Convex::Capsule(Capsule::new_z(s.half_height() * k, s.radius * k)),
+    }
+}
+
+/// Parry's distance and intersection verdict for the pair, run as our GJK
+/// routines run it: a small pair scaled up by [`gjk_scale`] (a power of
+/// two, so exactly), where parry's absolute tolerances act as relative
+/// ones. Unscaled, parry calls a box of a few millimetres and a cylinder
+/// 1e-9 m apart intersecting, and two discs 1 um apart too.
+fn parry_reference(a: &Convex, pa: &Pose, b: &Convex, pb: &Pose) -> (f64, bool) {
+    let k = gjk_scale(a, b);
+    let (a, b) = (scaled(a, k), scaled(b, k));
+    let up = |p: &Pose| Pose::from_parts(p.translation * k, p.rotation);
+    let (pa, pb) = (up(pa), up(pb));
+    let exact = query::distance(&pa, parry(&a), &pb, parry(&b))
+        .unwrap()
+        .distance;
+    let hit = query::intersection_test(&pa, parry(&a), &pb, parry(&b))
+        .unwrap()
+        .intersecting;
+    (exact / k, hit)
+}
+
 /// Random pairs from `pick` at random relative poses, many set a given gap
 /// apart: every answer of ours is a lower bound certified by its axis and
 /// agrees with parry's distance and intersection tests.
@@ -128,12 +159,7 @@ fn check_pairs(seed: u64, pairs: usize, pick: impl Fn(&mut ChaCha8Rng) -> (Conve
                 None => continue,
             }
         }
-        let exact = query::distance(&pa, parry(&a), &pb, parry(&b))
-            .unwrap()
-            .distance;
-        let hit = query::intersection_test(&pa, parry(&a), &pb, parry(&b))
-            .unwrap()
-            .intersecting;
+        let (exact, hit) = parry_reference(&a, &pa, &b, &pb);
         let (sa, sb) = (Shape::Convex(a), Shape::Convex(b));
         // Within GJK's tolerance of contact (about 1e-8 m at these sizes)
         // parry's own GJK runs disagree with each other from one starting

@@ -205,3 +205,47 @@ fn the_scaled_sm465_mostly_plans_the_same_path() {
     let same = d.iter().filter(|&&x| x < 1e-6).count();
     assert!(same >= 7, "{same} of 10 scaled paths match: {d:?}");
 }
+
+/// The distance `check` reports for `robot` in `world` at `pose`.
+fn checked_distance(robot: &Path, world: &Path, pose: &str) -> f64 {
+    let out = Command::cargo_bin("rrt-planner")
+        .expect("binary")
+        .arg("check")
+        .arg("--robot")
+        .arg(robot)
+        .arg("--world")
+        .arg(world)
+        .arg(format!("--pose={pose}"))
+        .output()
+        .expect("runs");
+    assert!(out.status.success(), "{out:?}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    v["distance"].as_f64().expect("a distance")
+}
+
+/// A part a millimetre across (the SM-465 at 1/1024, its smallest shape
+/// 35 um) measures the distances it measures at full size. Parry's GJK
+/// drops simplex points within an absolute 2.2e-15 (squared length, area
+/// and volume), which at that size stopped it early on the gears side by
+/// side: the proven bound along its axis was a thirteenth of the distance.
+#[test]
+fn a_thousandth_of_the_sm465_measures_the_same_distances() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let k = 1.0 / 1024.0;
+    let robot = write_scaled(dir.path(), "urdf/mainshaft.urdf", k);
+    let world = write_scaled(dir.path(), "urdf/case.urdf", k);
+    // Lifted 10 mm and tilted 10 mrad: a gear face 1.3 mm from the
+    // countershaft's.
+    let pose = [0.0016, -0.0042, 0.0097, -0.0097, -0.0001, 0.0];
+    let full = checked_distance(
+        Path::new("urdf/mainshaft.urdf"),
+        Path::new("urdf/case.urdf"),
+        &scaled_pose(pose, 1.0),
+    );
+    let small = checked_distance(&robot, &world, &scaled_pose(pose, k));
+    assert!(full > 1e-3 && full < 2e-3, "{full}");
+    assert!(
+        (small / k - full).abs() <= 1e-6 * full,
+        "{small} m at 1/1024 against {full} m"
+    );
+}

@@ -6,7 +6,7 @@ use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Mat3, Pose, Vector};
 use parry3d_f64::query::details::intersection_test_support_map_support_map_with_params;
 use parry3d_f64::query::gjk::{self, CsoPoint, GJKResult, VoronoiSimplex};
-use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SupportMap};
+use parry3d_f64::shape::{Ball, Capsule, Cuboid, Cylinder, SupportMap, Triangle};
 
 use super::WarmStart;
 use super::round::Known;
@@ -163,13 +163,7 @@ pub fn intersects_warm(
         } else {
             initial_dir(&pos12)
         };
-        let (hit, sep) = intersection_test_support_map_support_map_with_params(
-            &pos12,
-            g1,
-            g2,
-            simplex,
-            Some(dir),
-        );
+        let (hit, sep) = gjk_intersects(&pos12, g1, g2, simplex, dir);
         *axis = if hit { Vector::ZERO } else { sep };
         hit
     })
@@ -278,7 +272,7 @@ pub(crate) fn convex_bracket(a: &Convex, b: &Convex, pos12: &Pose, n: Vector) ->
 
 /// GJK intersection test of `g1` (at the identity) and `g2` at `pos12`.
 #[inline]
-pub(crate) fn support_maps_intersect<G1: SupportMap, G2: SupportMap>(
+pub(crate) fn support_maps_intersect<G1: SupportMap + Extent, G2: SupportMap + Extent>(
     pos12: &Pose,
     g1: &G1,
     g2: &G2,
@@ -286,13 +280,39 @@ pub(crate) fn support_maps_intersect<G1: SupportMap, G2: SupportMap>(
 ) -> bool {
     let dir = initial_dir(pos12);
     simplex.reset(CsoPoint::from_shapes(pos12, g1, g2, dir));
-    intersection_test_support_map_support_map_with_params(pos12, g1, g2, simplex, Some(dir)).0
+    gjk_intersects(pos12, g1, g2, simplex, dir).0
+}
+
+/// Parry's GJK intersection test from `dir`, on the pair scaled up by
+/// [`upscale`] when it is small: (overlap, separating axis).
+fn gjk_intersects<G1: SupportMap + Extent, G2: SupportMap + Extent>(
+    pos12: &Pose,
+    g1: &G1,
+    g2: &G2,
+    simplex: &mut VoronoiSimplex,
+    dir: Vector,
+) -> (bool, Vector) {
+    let k = upscale(g1.extent().min(g2.extent()));
+    if k == 1.0 {
+        return intersection_test_support_map_support_map_with_params(
+            pos12,
+            g1,
+            g2,
+            simplex,
+            Some(dir),
+        );
+    }
+    let pos = scaled_pose(pos12, k);
+    let (s1, s2) = (Scaled(g1, k), Scaled(g2, k));
+    // The simplex holds points of the unscaled pair: start it afresh.
+    simplex.reset(CsoPoint::from_shapes(&pos, &s1, &s2, dir));
+    intersection_test_support_map_support_map_with_params(&pos, &s1, &s2, simplex, Some(dir))
 }
 
 /// [`distance_capped`] for any two convex support maps, `g1` at the
 /// identity and `g2` at `pos12`; `warm` is this pair's cache.
 #[inline]
-pub(crate) fn support_maps_distance<G1: SupportMap, G2: SupportMap>(
+pub(crate) fn support_maps_distance<G1: SupportMap + Extent, G2: SupportMap + Extent>(
     pos12: &Pose,
     g1: &G1,
     g2: &G2,
@@ -357,8 +377,45 @@ fn warm_axis_distance<G1: SupportMap, G2: SupportMap>(
 /// the cached axis and goes to parry's GJK, which measured faster there
 /// (criterion, the SM-465 shaft against its STL case: 96 k against 64 k
 /// capped distance queries per second).
+///
+/// A small pair runs scaled up by [`upscale`] (exactly: a power of two),
+/// its cache's lengths with it.
 #[inline]
-fn gjk_distance<G1: SupportMap, G2: SupportMap>(
+fn gjk_distance<G1: SupportMap + Extent, G2: SupportMap + Extent>(
+    pos12: &Pose,
+    g1: &G1,
+    g2: &G2,
+    cap: f64,
+    simplex: &mut VoronoiSimplex,
+    warm: &mut WarmStart,
+    primitives: bool,
+) -> f64 {
+    let k = upscale(g1.extent().min(g2.extent()));
+    if k == 1.0 {
+        return gjk_distance_at(pos12, g1, g2, cap, simplex, warm, primitives);
+    }
+    let scale = |warm: &mut WarmStart, k: f64| {
+        warm.last *= k;
+        warm.near = warm.near.map(|[p1, p2]| [p1 * k, p2 * k]);
+    };
+    scale(warm, k);
+    let (s1, s2) = (Scaled(g1, k), Scaled(g2, k));
+    let d = gjk_distance_at(
+        &scaled_pose(pos12, k),
+        &s1,
+        &s2,
+        cap * k,
+        simplex,
+        warm,
+        primitives,
+    );
+    scale(warm, 1.0 / k);
+    d / k
+}
+
+/// [`gjk_distance`] at the pair's own scale.
+#[inline]
+fn gjk_distance_at<G1: SupportMap, G2: SupportMap>(
     pos12: &Pose,
     g1: &G1,
     g2: &G2,
@@ -527,4 +584,90 @@ const WARM_AXIS_SLACK: f64 = 0.02;
 fn initial_dir(pos12: &Pose) -> Vector {
     let d = pos12.translation;
     d.try_normalize().unwrap_or(Vector::X)
+}
+
+/// Pairs whose smaller shape is under this size (metres) run parry's GJK
+/// scaled up: its simplex drops a new point within an absolute 2.2e-15 (in
+/// squared length, squared area and volume) of the others, which for a
+/// part a millimetre across rejects well-formed simplices, so GJK stops
+/// early and the proven bound along its axis falls far short (a tenth of
+/// the distance, measured on the SM-465 at 1/1000 scale). At this size a
+/// triangle of support points is dropped only when its angles are under
+/// about 1e-4 rad.
+const UPSCALE_BELOW: f64 = 1.0 / 32.0;
+
+/// The power of two by which the GJK routines scale the pair `a`, `b` up
+/// (1 for pairs of ordinary size; see [`UPSCALE_BELOW`]).
+pub fn gjk_scale(a: &Convex, b: &Convex) -> f64 {
+    with_pair!(a, b, |g1, g2| upscale(g1.extent().min(g2.extent())))
+}
+
+/// The power of two that brings `size` into [1, 2) when it is under
+/// [`UPSCALE_BELOW`], else 1. Scaling by a power of two is exact, so the
+/// scaled query is the same arithmetic with parry's tolerances relative.
+pub(crate) fn upscale(size: f64) -> f64 {
+    if !(size > 0.0 && size < UPSCALE_BELOW) {
+        return 1.0;
+    }
+    // size in [2^e, 2^(e+1)); far below any model, the exponent is bounded
+    // so that the factor stays finite.
+    let e = size.log2().floor().max(-1000.0) as i32;
+    2f64.powi(-e)
+}
+
+fn scaled_pose(pos: &Pose, k: f64) -> Pose {
+    Pose::from_parts(pos.translation * k, pos.rotation)
+}
+
+/// A support map scaled by a factor about its origin.
+struct Scaled<'a, G>(&'a G, f64);
+
+impl<G: SupportMap> SupportMap for Scaled<'_, G> {
+    fn local_support_point(&self, dir: Vector) -> Vector {
+        self.0.local_support_point(dir) * self.1
+    }
+
+    fn local_support_point_toward(&self, dir: Vector) -> Vector {
+        self.0.local_support_point_toward(dir) * self.1
+    }
+}
+
+/// A length typical of a convex shape: the scale at which parry's absolute
+/// tolerances meet it (see [`UPSCALE_BELOW`]).
+pub(crate) trait Extent {
+    fn extent(&self) -> f64;
+}
+
+impl Extent for Cuboid {
+    fn extent(&self) -> f64 {
+        self.half_extents.max_element()
+    }
+}
+
+impl Extent for Cylinder {
+    fn extent(&self) -> f64 {
+        self.radius.max(self.half_height)
+    }
+}
+
+impl Extent for Ball {
+    fn extent(&self) -> f64 {
+        self.radius
+    }
+}
+
+impl Extent for Capsule {
+    fn extent(&self) -> f64 {
+        self.radius + self.half_height()
+    }
+}
+
+impl Extent for Triangle {
+    fn extent(&self) -> f64 {
+        let (ab, ac, bc) = (self.b - self.a, self.c - self.a, self.c - self.b);
+        ab.length_squared()
+            .max(ac.length_squared())
+            .max(bc.length_squared())
+            .sqrt()
+    }
 }
