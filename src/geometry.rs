@@ -59,6 +59,23 @@ pub fn within_limit(v: f64) -> bool {
     v.is_finite() && v.abs() <= MAX_COORDINATE
 }
 
+/// `v` with `decimals` decimals, or with three significant digits where
+/// the fixed decimals would show fewer than two: a part a few micrometres
+/// across, printed in millimetres at a fixed precision, reads as zeros.
+pub fn fixed(v: f64, decimals: usize) -> String {
+    let a = v.abs();
+    if a == 0.0 || !a.is_finite() || a >= 10f64.powi(1 - decimals as i32) {
+        return format!("{v:.decimals$}");
+    }
+    // The first significant digit's place after the point, two more.
+    let d = (2.0 - a.log10().floor()) as usize;
+    if d > 15 {
+        format!("{v:.2e}")
+    } else {
+        format!("{v:.d$}")
+    }
+}
+
 /// A number for a message: plain when it reads well, in exponent form
 /// when huge or tiny (1e308 would otherwise print 309 digits).
 pub fn show(v: f64) -> String {
@@ -66,5 +83,26 @@ pub fn show(v: f64) -> String {
         format!("{v:e}")
     } else {
         format!("{v}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::fixed;
+
+    #[test]
+    fn fixed_keeps_its_decimals_until_they_would_hide_the_value() {
+        assert_eq!(fixed(0.4323, 4), "0.4323");
+        assert_eq!(fixed(0.5, 3), "0.500");
+        assert_eq!(fixed(-0.12, 3), "-0.120");
+        assert_eq!(fixed(0.0, 3), "0.000");
+        assert_eq!(fixed(500.0, 3), "500.000");
+        assert_eq!(fixed(0.05, 3), "0.050");
+        // Fewer than two significant digits at 3 decimals: three of them.
+        assert_eq!(fixed(0.00439, 3), "0.00439");
+        assert_eq!(fixed(-0.000123456, 3), "-0.000123");
+        assert_eq!(fixed(4.39e-4, 4), "0.000439");
+        assert_eq!(fixed(1.5e-20, 4), "1.50e-20");
+        assert_eq!(fixed(f64::INFINITY, 4), "inf");
     }
 }

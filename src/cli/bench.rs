@@ -281,7 +281,7 @@ fn table(runs: &[Run], rows: &[Row]) -> String {
             let turn = sorted(solved.iter().map(|r| r.rotation_rad));
             let max_turn = sorted(solved.iter().map(|r| r.max_rotation_rad));
             out += &format!(
-                "{:<16} {:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>9.1} {:>9.1} {:>12.0} {:>9.3} {:>8.3} {:>8.3}\n",
+                "{:<16} {:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>9.1} {:>9.1} {:>12.0} {:>9} {:>8.3} {:>8.3}\n",
                 problem,
                 p,
                 goal,
@@ -295,7 +295,7 @@ fn table(runs: &[Run], rows: &[Row]) -> String {
                 quantile(&load, 0.5),
                 quantile(&whole, 0.5),
                 quantile(&queries, 0.5),
-                quantile(&length, 0.5),
+                rrt_planner::geometry::fixed(quantile(&length, 0.5), 3),
                 quantile(&turn, 0.5),
                 quantile(&max_turn, 0.5)
             );

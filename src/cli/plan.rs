@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rrt_planner::geometry::fixed;
 use rrt_planner::path::{self, PathQuality, Processed};
 use rrt_planner::planner::{Outcome, Stats};
 use rrt_planner::setup::Setup;
@@ -285,8 +286,8 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         && r > problem.space.extent()
     {
         say!(
-            "warning: --range {r} is beyond the space's extent ({:.4} m): steps are at most the extent",
-            problem.space.extent()
+            "warning: --range {r} is beyond the space's extent ({} m): steps are at most the extent",
+            fixed(problem.space.extent(), 4)
         );
     }
 
@@ -371,7 +372,7 @@ fn report_title(r: &Report) -> String {
         .or(r.raw.as_ref())
         .map(|p| p.quality.centre_m)
         .unwrap_or(0.0);
-    format!("{}, seed {}, path {:.3} m", r.planner, r.seed, len)
+    format!("{}, seed {}, path {} m", r.planner, r.seed, fixed(len, 3))
 }
 
 fn no_path_message(stats: &Stats, limit: f64) -> String {
@@ -401,23 +402,19 @@ fn print_report(r: &Report, json: bool) {
             );
         }
         format!(
-            "{}: {} links, {} collision shapes, box [{:.3}, {:.3}, {:.3}] to [{:.3}, {:.3}, {:.3}] m",
+            "{}: {} links, {} collision shapes, box [{}] to [{}] m",
             m.file,
             m.links,
             m.collision_shapes,
-            m.bounds_min[0],
-            m.bounds_min[1],
-            m.bounds_min[2],
-            m.bounds_max[0],
-            m.bounds_max[1],
-            m.bounds_max[2]
+            m.bounds_min.map(|v| fixed(v, 3)).join(", "),
+            m.bounds_max.map(|v| fixed(v, 3)).join(", ")
         )
     };
     s += &format!("robot       {}\n", b(&r.robot));
     s += &format!("world       {}\n", b(&r.world));
     s += &format!(
-        "start       free, clearance {:.3} mm\n",
-        r.start_clearance_m * 1e3
+        "start       free, clearance {} mm\n",
+        fixed(r.start_clearance_m * 1e3, 3)
     );
     s += &format!(
         "planner     {}, seed {}, edges {}\n",
@@ -471,8 +468,11 @@ fn print_report(r: &Report, json: bool) {
     );
     let p = |p: &PathSummary| {
         format!(
-            "{} waypoints, centre {:.4} m, rotation {:.4} rad (largest turn {:.4} rad)",
-            p.waypoints, p.quality.centre_m, p.quality.rotation_rad, p.quality.max_rotation_rad
+            "{} waypoints, centre {} m, rotation {:.4} rad (largest turn {:.4} rad)",
+            p.waypoints,
+            fixed(p.quality.centre_m, 4),
+            p.quality.rotation_rad,
+            p.quality.max_rotation_rad
         )
     };
     if let Some(raw) = &r.raw {
@@ -493,16 +493,19 @@ fn print_report(r: &Report, json: bool) {
         );
         if let Some(o) = &post.optimize {
             s += &format!(
-                "optimize    cost {:.4} -> {:.4} m ({} of {} rounds improved)\n",
-                o.cost_before, o.cost_after, o.improved, o.rounds
+                "optimize    cost {} -> {} m ({} of {} rounds improved)\n",
+                fixed(o.cost_before, 4),
+                fixed(o.cost_after, 4),
+                o.improved,
+                o.rounds
             );
         }
         if let Some(c) = &post.clearance {
             s += &format!(
-                "clearance   target {:.4} mm: smallest waypoint {:.4} -> {:.4} mm; {} waypoints and {} edges still below\n",
-                c.target_m * 1e3,
-                c.before_m * 1e3,
-                c.after_m * 1e3,
+                "clearance   target {} mm: smallest waypoint {} -> {} mm; {} waypoints and {} edges still below\n",
+                fixed(c.target_m * 1e3, 4),
+                fixed(c.before_m * 1e3, 4),
+                fixed(c.after_m * 1e3, 4),
                 c.waypoints_below.len(),
                 c.edges_below.len()
             );
@@ -520,9 +523,9 @@ fn print_report(r: &Report, json: bool) {
     }
     if let Some(c) = r.min_clearance_m {
         s += &format!(
-            "clearance   smallest {:.4} mm along the path (sampled every {:.4} mm)\n",
-            c * 1e3,
-            r.clearance_sampling_m * 1e3
+            "clearance   smallest {} mm along the path (sampled every {} mm)\n",
+            fixed(c * 1e3, 4),
+            fixed(r.clearance_sampling_m * 1e3, 4)
         );
     }
     if let (Some(f), Some(n)) = (&r.path_file, r.path_rows) {

@@ -6,6 +6,7 @@ use std::io::Write;
 
 use serde::Serialize;
 
+use rrt_planner::geometry::fixed;
 use rrt_planner::path::{self, Certificate};
 use rrt_planner::setup::{Edges, GoalChoice, Options, Setup};
 
@@ -157,8 +158,8 @@ fn text(r: &Report<'_>) -> String {
     );
     if c.min_clearance_m.is_finite() {
         s += &format!(
-            "clearance   smallest {:.4} mm, at {}\n",
-            c.min_clearance_m.max(0.0) * 1e3,
+            "clearance   smallest {} mm, at {}\n",
+            fixed(c.min_clearance_m.max(0.0) * 1e3, 4),
             rows(c.min_clearance_row, c.min_clearance_row)
         );
     }

@@ -213,7 +213,10 @@ impl MotionValidator for CertifiedValidator {
     }
 
     fn describe(&self) -> String {
-        format!("certified (floor {:.4} mm)", self.floor * 1e3)
+        format!(
+            "certified (floor {} mm)",
+            crate::geometry::fixed(self.floor * 1e3, 4)
+        )
     }
 }
 
@@ -276,6 +279,9 @@ impl MotionValidator for DiscreteValidator {
     }
 
     fn describe(&self) -> String {
-        format!("discrete (resolution {:.4} mm)", self.resolution * 1e3)
+        format!(
+            "discrete (resolution {} mm)",
+            crate::geometry::fixed(self.resolution * 1e3, 4)
+        )
     }
 }
