@@ -28,6 +28,11 @@ const MIN_GAIN_OF_PATH: f64 = 3e-3;
 const STALL_PER_WAYPOINT: usize = 4;
 /// The least run of fruitless attempts before partial shortcuts stop.
 const MIN_STALL: usize = 40;
+/// ... and the most, per pair of the path's edges that a shortcut can join:
+/// a path of three waypoints (a peg lifted, then moved sideways) has one
+/// such pair, whose corner random attempts keep failing to cut where an
+/// obstacle's rim holds it (corner cutting tries it in order afterwards).
+const STALL_PER_EDGE_PAIR: usize = 16;
 
 /// Which coordinates a shortcut straightens.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -130,11 +135,14 @@ pub fn partial_shortcuts<R: Rng>(
     // the allowed rotations.
     let full = matches!(space.rotations(), Rotations::Full);
     let mut fruitless = 0;
+    let stall = |n: usize| {
+        let pairs = (n - 1) * (n - 2) / 2;
+        (STALL_PER_WAYPOINT * n)
+            .max(MIN_STALL)
+            .min(STALL_PER_EDGE_PAIR * pairs)
+    };
     for _ in 0..attempts {
-        if path.len() < 3
-            || Instant::now() >= deadline
-            || fruitless >= (STALL_PER_WAYPOINT * path.len()).max(MIN_STALL)
-        {
+        if path.len() < 3 || Instant::now() >= deadline || fruitless >= stall(path.len()) {
             break;
         }
         fruitless += 1;
