@@ -197,6 +197,30 @@ fn bad_files_exit_2_naming_the_file() {
         .stderr(predicate::str::contains("forearm").and(predicate::str::contains("mesh")));
 }
 
+/// The two models load side by side; when both are bad, the robot's error
+/// is the one reported, in one line, as when they loaded in turn.
+#[test]
+fn a_bad_robot_and_a_bad_world_report_the_robot() {
+    let out = bin()
+        .args([
+            "--robot",
+            "tests/urdf/bad/cycle.urdf",
+            "--world",
+            "nope-world.urdf",
+        ])
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    let err = String::from_utf8_lossy(&out);
+    assert!(
+        err.contains("cycle.urdf") && !err.contains("nope-world"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+}
+
 #[test]
 fn plan_summarises_and_writes_a_csv_path() {
     let dir = tempfile::tempdir().expect("tempdir");
