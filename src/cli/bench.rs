@@ -246,7 +246,7 @@ fn sorted(v: impl Iterator<Item = f64>) -> Vec<f64> {
 
 fn table(runs: &[Run], rows: &[Row]) -> String {
     let mut out = format!(
-        "{:<16} {:<12} {:<40} {:>7} {:>8} {:>10} {:>9} {:>10} {:>9} {:>9} {:>9} {:>12} {:>9} {:>8} {:>8}\n",
+        "{:<16} {:<12} {:<40} {:>7} {:>8} {:>10} {:>9} {:>10} {:>9} {:>9} {:>9} {:>9} {:>12} {:>9} {:>8} {:>8}\n",
         "problem",
         "planner",
         "goal",
@@ -258,6 +258,7 @@ fn table(runs: &[Run], rows: &[Row]) -> String {
         "post ms",
         "load ms",
         "whole ms",
+        "p90 whole",
         "queries/run",
         "length m",
         "turn rad",
@@ -281,7 +282,7 @@ fn table(runs: &[Run], rows: &[Row]) -> String {
             let turn = sorted(solved.iter().map(|r| r.rotation_rad));
             let max_turn = sorted(solved.iter().map(|r| r.max_rotation_rad));
             out += &format!(
-                "{:<16} {:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>9.1} {:>9.1} {:>12.0} {:>9} {:>8.3} {:>8.3}\n",
+                "{:<16} {:<12} {:<40} {:>3}/{:<3} {:>8} {:>10.1} {:>9.1} {:>10.1} {:>9.1} {:>9.1} {:>9.1} {:>9.1} {:>12.0} {:>9} {:>8.3} {:>8.3}\n",
                 problem,
                 p,
                 goal,
@@ -294,6 +295,7 @@ fn table(runs: &[Run], rows: &[Row]) -> String {
                 quantile(&post, 0.5),
                 quantile(&load, 0.5),
                 quantile(&whole, 0.5),
+                quantile(&whole, 0.9),
                 quantile(&queries, 0.5),
                 rrt_planner::geometry::fixed(quantile(&length, 0.5), 3),
                 quantile(&turn, 0.5),
