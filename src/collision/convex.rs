@@ -597,7 +597,8 @@ fn initial_dir(pos12: &Pose) -> Vector {
 const UPSCALE_BELOW: f64 = 1.0 / 32.0;
 
 /// The power of two by which the GJK routines scale the pair `a`, `b` up
-/// (1 for pairs of ordinary size; see [`UPSCALE_BELOW`]).
+/// (1 for pairs whose smaller shape is at least 1/32 m: parry's GJK has
+/// absolute tolerances, which the scaling makes relative for small parts).
 pub fn gjk_scale(a: &Convex, b: &Convex) -> f64 {
     with_pair!(a, b, |g1, g2| upscale(g1.extent().min(g2.extent())))
 }
