@@ -7,6 +7,7 @@
 
 mod boxed;
 mod convex;
+mod enclose;
 mod facet;
 mod mesh_shape;
 mod mesh_step;

@@ -362,6 +362,7 @@ pub struct Setup<'m> {
     time_limit: Duration,
     path_resolution: f64,
     start_clearance: f64,
+    warnings: Vec<String>,
 }
 
 /// What a run found.
@@ -509,6 +510,29 @@ impl<'m> Setup<'m> {
                 });
             }
         }
+        let mut warnings = Vec::new();
+        let mut enclosed = |which: &str, pose: &Isometry3<f64>| {
+            for (part, world, part_inside) in models.world.enclosures(&models.part, pose) {
+                let (inner, outer) = if part_inside {
+                    (
+                        format!("robot link '{part}'"),
+                        format!("world link '{world}'"),
+                    )
+                } else {
+                    (
+                        format!("world link '{world}'"),
+                        format!("robot link '{part}'"),
+                    )
+                };
+                warnings.push(format!(
+                    "the {which} pose puts {inner} inside the closed mesh of {outer}: meshes are surfaces here, so that is no collision, but if the mesh is a solid's, the {which} is inside the solid"
+                ));
+            }
+        };
+        enclosed("start", &options.start);
+        if let GoalChoice::Pose { pose, .. } = &options.goal {
+            enclosed("goal", pose);
+        }
         Ok(Setup {
             models,
             problem,
@@ -518,7 +542,16 @@ impl<'m> Setup<'m> {
             time_limit,
             path_resolution,
             start_clearance,
+            warnings,
         })
+    }
+
+    /// What the setup noticed that is allowed but usually a mistake: a
+    /// start or pose goal that puts a shape inside another's closed mesh
+    /// (free, since meshes are surfaces, but inside a solid if the mesh is
+    /// one's).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// The models the run was set up with.

@@ -433,6 +433,46 @@ impl World {
         if best.is_nan() { 0.0 } else { best }
     }
 
+    /// The (part link, world link) pairs of which one lies wholly inside
+    /// the other's closed mesh at `base`, with `true` when the part's shape
+    /// is the one inside. Meant for a free pose: a shape that touches no
+    /// triangle of a closed surface is all inside it or all outside, so
+    /// one point of it decides. Collisions count triangles only (meshes
+    /// are surfaces), so these pairs are free; a closed mesh may still be
+    /// meant as a solid, and a start inside one is usually a mistake.
+    pub fn enclosures(
+        &self,
+        part: &RigidPart,
+        base: &Isometry3<f64>,
+    ) -> Vec<(String, String, bool)> {
+        if !representable(base) {
+            return Vec::new();
+        }
+        let mut scratch = QueryScratch::new();
+        part.place(base, &mut scratch);
+        let poses = &scratch.split().poses;
+        let point = |shape: &Shape, pose: &Pose| match shape {
+            // A primitive's centre is a point of the solid it is.
+            Shape::Convex(_) => pose.translation,
+            Shape::Mesh(m) => m.some_point(pose),
+        };
+        let mut out = Vec::new();
+        for (i, s) in part.shapes().iter().enumerate() {
+            for w in &self.shapes {
+                let (p, q) = (&poses[i], &w.pose);
+                let part_inside = matches!(&w.shape, Shape::Mesh(m)
+                    if m.encloses(q, point(&s.shape, p)) == Some(true));
+                let world_inside = matches!(&s.shape, Shape::Mesh(m)
+                    if m.encloses(p, point(&w.shape, q)) == Some(true));
+                if part_inside || world_inside {
+                    out.push((s.link.clone(), w.link.clone(), part_inside));
+                }
+            }
+        }
+        out.dedup();
+        out
+    }
+
     /// Every (robot link, world link) pair in contact at this pose, for
     /// error messages.
     pub fn contacts(&self, part: &RigidPart, base: &Isometry3<f64>) -> Vec<(String, String)> {

@@ -226,6 +226,9 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     options.path_resolution = a.path_resolution;
     let time_limit = options.time_limit;
     let setup = Setup::new(&models, options).map_err(|e| CliError::from_setup_in(e, file))?;
+    for w in setup.warnings() {
+        say!("warning: {w}");
+    }
     let seed = a.seed.unwrap_or_else(|| {
         std::time::SystemTime::now()
             .duration_since(std::time::UNIX_EPOCH)

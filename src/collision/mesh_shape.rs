@@ -49,6 +49,9 @@ pub struct MeshShape {
     /// its box (BVH frame), and the triangles group by group: see
     /// [`Self::clusters`].
     clusters: std::sync::OnceLock<(Vec<Cluster>, Vec<u32>)>,
+    /// Every edge shared by exactly two triangles: a closed surface, which
+    /// may be a solid's (see [`Self::encloses`]).
+    closed: bool,
 }
 
 /// The most triangles of one cluster ([`MeshShape::clusters`]).
@@ -104,6 +107,7 @@ impl MeshShape {
             .collect();
         let proxy = enclosing_primitive(mesh.vertices(), &mesh.local_aabb());
         Ok(MeshShape {
+            closed: super::enclose::is_closed(&m.triangles),
             clusters: std::sync::OnceLock::new(),
             proxy,
             proxy_slack: std::sync::OnceLock::new(),
@@ -155,6 +159,30 @@ impl MeshShape {
         *self
             .proxy_slack
             .get_or_init(|| slack_of(&self.proxy, &self.mesh))
+    }
+
+    /// Whether the surface is closed (every edge shared by two triangles).
+    pub fn is_closed(&self) -> bool {
+        self.closed
+    }
+
+    /// Whether the point `p` lies inside the closed surface of the element
+    /// at `pose`, by a ray's crossings; `None` for an open surface, or when
+    /// no ray gives a clean count (`p` on the surface). Collisions count
+    /// triangles only, so this is how a part wholly inside a solid that is
+    /// modelled as a closed mesh can be told apart from one outside it.
+    pub fn encloses(&self, pose: &Pose, p: Vector) -> Option<bool> {
+        if !self.closed {
+            return None;
+        }
+        let local = self.placed(pose).inverse_transform_point(p);
+        let triangles = (0..self.mesh.num_triangles() as u32).map(|i| self.mesh.triangle(i));
+        super::enclose::inside(triangles, &self.mesh.local_aabb(), local)
+    }
+
+    /// A point of the surface of the element at `pose` (its first vertex).
+    pub fn some_point(&self, pose: &Pose) -> Vector {
+        self.placed(pose) * self.vertices()[0]
     }
 
     /// Number of triangles.

@@ -198,6 +198,23 @@ pub fn read_binary_stl(bytes: &[u8]) -> Result<TriangleMesh, String> {
     Ok(m)
 }
 
+/// Writes `m` as a binary STL (the inverse of [`read_binary_stl`]).
+pub fn write_binary_stl(path: &std::path::Path, m: &TriangleMesh) {
+    let mut out = vec![0u8; 80];
+    out.extend((m.triangles.len() as u32).to_le_bytes());
+    for t in &m.triangles {
+        out.extend([0u8; 12]);
+        for &i in t {
+            let p = m.vertices[i as usize];
+            for c in [p.x, p.y, p.z] {
+                out.extend((c as f32).to_le_bytes());
+            }
+        }
+        out.extend([0u8; 2]);
+    }
+    std::fs::write(path, out).expect("writes the STL");
+}
+
 /// The variable .ci/run sets to example-robot-data's directory (the one
 /// holding `robots/`).
 pub const EXAMPLE_ROBOT_DATA_ENV: &str = "EXAMPLE_ROBOT_DATA_DIR";
