@@ -106,6 +106,18 @@ fn the_command_line_warns_and_mesh_problems_do_not() {
         err.contains("warning: the start pose puts robot link 'part'"),
         "{err}"
     );
+    // And `--json` carries it.
+    let json = Command::cargo_bin("rrt-planner")
+        .expect("binary")
+        .arg("--robot")
+        .arg(&part)
+        .arg("--world")
+        .arg(&world)
+        .args(["--seed", "1", "--time-limit", "0.2", "--json"])
+        .output()
+        .expect("runs");
+    let v: serde_json::Value = serde_json::from_slice(&json.stdout).expect("json");
+    assert_eq!(v["warnings"].as_array().map(Vec::len), Some(1), "{v}");
     for problem in ["problems/sm465-mesh.toml", "problems/bore-cad.toml"] {
         let file = rrt_planner::problem_file::ProblemFile::read(Path::new(problem)).expect("reads");
         let m = Models::load(&file.robot, &file.world, &[]).expect("loads");

@@ -70,6 +70,9 @@ struct Report {
     /// Requested outputs this run did not write (a file of that name from
     /// an earlier run, if any, is left as it was).
     not_written: Vec<String>,
+    /// What the setup warned of (also printed on stderr): a start or pose
+    /// goal inside a closed mesh.
+    warnings: Vec<String>,
 }
 
 #[derive(Debug, Serialize)]
@@ -257,6 +260,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
             models.world.bounds(),
         ),
         start_free: true,
+        warnings: setup.warnings().to_vec(),
         start_clearance_m: setup.start_clearance(),
         planner: solution.planner.to_string(),
         seed,
