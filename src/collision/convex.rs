@@ -664,11 +664,9 @@ impl Extent for Capsule {
 }
 
 impl Extent for Triangle {
+    // The widest side of its box: within a factor of 1.8 of its longest
+    // edge, and no root on the way to every mesh triangle's GJK.
     fn extent(&self) -> f64 {
-        let (ab, ac, bc) = (self.b - self.a, self.c - self.a, self.c - self.b);
-        ab.length_squared()
-            .max(ac.length_squared())
-            .max(bc.length_squared())
-            .sqrt()
+        (self.a.max(self.b).max(self.c) - self.a.min(self.b).min(self.c)).max_element()
     }
 }
