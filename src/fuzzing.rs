@@ -266,10 +266,6 @@ fn query(world: &World, part: &RigidPart, pose: &Isometry3<f64>, scratch: &mut Q
 /// Target `mesh_load`: the first byte picks the file extension, the next
 /// three the scale, the rest is the file. Loading may fail; a loaded mesh
 /// must have finite vertices and triangles that index them.
-///
-/// TODO(mesh merge): compiled out until the mesh-loading branch adds
-/// `crate::mesh::load_mesh`; then remove the `cfg`, enable the target in
-/// fuzz/Cargo.toml and the replay in tests/fuzz_replay.rs.
 pub fn mesh_file(data: &[u8]) {
     let Some((&kind, rest)) = data.split_first() else {
         return;
@@ -299,6 +295,39 @@ pub fn mesh_file(data: &[u8]) {
         assert!(mesh.triangles.iter().flatten().all(|&i| i < n));
     }
     let _ = std::fs::remove_file(&path);
+}
+
+/// Target `path_file`: the input, as UTF-8 (lossily), is a path file for
+/// `verify`, read into states of a space about the SM-465 mainshaft. It
+/// may be refused; states read must be finite with unit quaternions, one
+/// line number each, in increasing order.
+pub fn path_file(data: &[u8]) {
+    use crate::space::{Rotations, State, StateSpace};
+    let text = String::from_utf8_lossy(data);
+    let start = State {
+        centre: nalgebra::Vector3::zeros(),
+        rotation: nalgebra::UnitQuaternion::identity(),
+        angles: [0.0; 3],
+    };
+    let space = StateSpace::new(
+        nalgebra::Point3::new(0.1, 0.0, 0.2),
+        0.4,
+        (
+            nalgebra::Vector3::repeat(-1.0),
+            nalgebra::Vector3::repeat(1.0),
+        ),
+        [true; 3],
+        Rotations::Full,
+        start,
+    );
+    if let Ok(p) = crate::path::parse_path_text(&text, &space) {
+        assert_eq!(p.states.len(), p.lines.len());
+        assert!(p.lines.windows(2).all(|w| w[0] < w[1]));
+        for s in &p.states {
+            assert!(s.centre.iter().all(|c| c.is_finite()));
+            assert!((s.rotation.quaternion().norm() - 1.0).abs() < 1e-9);
+        }
+    }
 }
 
 /// A per-process scratch directory (the library has no tempfile crate).

@@ -46,3 +46,8 @@ fn urdf_numbers_corpus_and_regressions_replay_cleanly() {
 fn mesh_load_corpus_and_regressions_replay_cleanly() {
     replay("mesh_load", rrt_planner::fuzzing::mesh_file);
 }
+
+#[test]
+fn path_file_corpus_and_regressions_replay_cleanly() {
+    replay("path_file", rrt_planner::fuzzing::path_file);
+}

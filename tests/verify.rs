@@ -19,6 +19,19 @@ fn verify(path: &std::path::Path) -> Command {
     c
 }
 
+/// `verify --json` of `path` with `args`, expecting exit `code`.
+fn verify_json(path: &std::path::Path, args: &[&str], code: i32) -> serde_json::Value {
+    let out = verify(path)
+        .args(args)
+        .arg("--json")
+        .assert()
+        .code(code)
+        .get_output()
+        .stdout
+        .clone();
+    serde_json::from_slice(&out).expect("JSON")
+}
+
 /// A path written by the planner, seed 1, default flags.
 fn planned(dir: &std::path::Path) -> std::path::PathBuf {
     let file = dir.join("planned.csv");
@@ -36,14 +49,7 @@ fn planned(dir: &std::path::Path) -> std::path::PathBuf {
 fn a_planned_path_is_valid() {
     let dir = tempfile::tempdir().expect("temp dir");
     let file = planned(dir.path());
-    let out = verify(&file)
-        .args(["--start", "0,0,0,0,0,0", "--goal", "extracted", "--json"])
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    let v = verify_json(&file, &["--start", "0,0,0,0,0,0", "--goal", "extracted"], 0);
     assert_eq!(v["valid"], true);
     assert_eq!(v["motions_certified"], true);
     assert_eq!(v["starts_at_start"], true);
@@ -71,14 +77,7 @@ fn a_path_through_the_case_wall_is_not_valid_and_names_the_links() {
         .stdout(predicate::str::contains("NOT valid"))
         .stderr(predicate::str::contains("rows 1-2 (lines 3-4) collides"))
         .stderr(predicate::str::contains("mainshaft_output_1 touches"));
-    let out = verify(&file)
-        .arg("--json")
-        .assert()
-        .code(1)
-        .get_output()
-        .stdout
-        .clone();
-    let v: serde_json::Value = serde_json::from_slice(&out).expect("JSON");
+    let v = verify_json(&file, &[], 1);
     assert_eq!(v["collision"]["from_row"], 1);
     assert_eq!(v["collision"]["in_collision"], true);
     assert!(
@@ -125,11 +124,85 @@ fn a_path_that_does_not_start_at_the_start_is_not_valid() {
         .success();
 }
 
+/// A planned path as OMPL's `printAsMatrix` writes it (no header, spaces,
+/// six significant digits) and as a spreadsheet would (a time column, roll,
+/// pitch and yaw, semicolons, a comment): both certify, and a failure names
+/// the row's own line.
+#[test]
+fn paths_in_other_tools_layouts_verify() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let text = std::fs::read_to_string(planned(dir.path())).expect("read");
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().expect("number")).collect())
+        .collect();
+    let mut ompl = String::new();
+    let mut sheet = String::from("# from a spreadsheet\ntime;x;y;z;roll;pitch;yaw\n");
+    for (i, r) in rows.iter().enumerate() {
+        // Six significant digits, as C++ streams print by default.
+        let six: Vec<String> = r.iter().map(|v| format!("{:.5e}", v)).collect();
+        ompl += &(six.join(" ") + " \n");
+        let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+            r[6], r[3], r[4], r[5],
+        ));
+        let (roll, pitch, yaw) = q.euler_angles();
+        sheet += &format!(
+            "{:.2};{};{};{};{roll};{pitch};{yaw}\n",
+            i as f64 * 0.1,
+            r[0],
+            r[1],
+            r[2]
+        );
+    }
+    for (name, text, columns) in [
+        ("ompl.txt", &ompl, "x,y,z,qx,qy,qz,qw (no header"),
+        (
+            "sheet.csv",
+            &sheet,
+            "x,y,z,roll,pitch,yaw, 1 other column ignored",
+        ),
+    ] {
+        let file = dir.path().join(name);
+        std::fs::write(&file, text).expect("write");
+        let v = verify_json(&file, &["--start", "0,0,0,0,0,0"], 0);
+        assert_eq!(v["valid"], true, "{name}");
+        assert_eq!(v["rows"], rows.len(), "{name}");
+        assert!(
+            v["path_columns"]
+                .as_str()
+                .expect("columns")
+                .starts_with(columns),
+            "{name}: {}",
+            v["path_columns"]
+        );
+    }
+    // Row 1 moved into the case wall: the message gives its line, 4 (after
+    // the comment and the header).
+    let mut lines: Vec<String> = sheet.lines().map(String::from).collect();
+    lines[3] = "0.1;0;0.2;0.3;0;0;0".into();
+    let file = dir.path().join("wall.csv");
+    std::fs::write(&file, lines.join("\n")).expect("write");
+    verify(&file)
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains("rows 0-1 (lines 3-4) collides"));
+}
+
 #[test]
 fn bad_files_exit_2_naming_the_file_and_line() {
     let dir = tempfile::tempdir().expect("temp dir");
     let cases = [
-        ("header.csv", "x,y,z\n0,0,0\n", "line 1: expected header"),
+        (
+            "header.csv",
+            "x,y,z\n0,0,0\n",
+            "line 1: header 'x,y,z': no rotation columns",
+        ),
+        (
+            "count.csv",
+            "0 0 0 0 0 1\n",
+            "line 1: no header, and 6 numbers in the first row",
+        ),
         (
             "short.csv",
             "x,y,z,qx,qy,qz,qw\n0,0,0,0,0,0,1\n0,0,0,0,1\n",

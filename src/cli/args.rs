@@ -522,7 +522,10 @@ impl PlanArgs {
 pub struct VerifyArgs {
     #[command(flatten)]
     pub model: ModelArgs,
-    /// The path file: header x,y,z,qx,qy,qz,qw, one root-link world pose per row.
+    /// The path file: one root-link world pose per row, header
+    /// x,y,z,qx,qy,qz,qw (any order; roll,pitch,yaw for the rotation, other
+    /// columns and separators, and OMPL's headerless printAsMatrix rows are
+    /// read too: see the README's "The path file").
     #[arg(long, value_name = "FILE.csv")]
     pub path: PathBuf,
     /// Start: root-link pose X,Y,Z,ROLL,PITCH,YAW row 0 must be (checked

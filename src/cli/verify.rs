@@ -17,6 +17,10 @@ use super::setup;
 #[derive(Debug, Serialize)]
 struct Report<'a> {
     path_file: String,
+    /// The columns read, as [`path::PathFile::format`] says.
+    path_columns: String,
+    #[serde(skip)]
+    lines: &'a [usize],
     edges: String,
     goal: String,
     valid: bool,
@@ -57,23 +61,25 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
     };
     let s = Setup::new(&models, options).map_err(CliError::from_setup)?;
     let problem = s.problem();
-    let states = path::read_csv(&a.path, &problem.space)?;
+    let file = path::read_path_file(&a.path, &problem.space)?;
+    let states = &file.states;
     let mut checker = s.checker();
     // The start and the goal are checked when they are given.
     let cert = path::certify(
         &mut checker,
-        &states,
+        states,
         a.start.map(|_| &problem.start),
         a.goal.map(|_| &*problem.goal),
     );
     let edges = s.edges();
-    let file = a.path.display().to_string();
     let report = Report {
-        path_file: file.clone(),
+        path_file: a.path.display().to_string(),
+        path_columns: file.format.clone(),
         edges,
         goal: problem.goal.describe(),
         valid: cert.is_valid(),
         certificate: &cert,
+        lines: &file.lines,
     };
     if a.json {
         let text =
@@ -86,22 +92,26 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
         Ok(())
     } else {
         Err(CliError::Failed(format!(
-            "{file}: not a valid path: {}",
-            problems(&cert).join("; ")
+            "{}: not a valid path: {}",
+            report.path_file,
+            problems(&cert, &file.lines).join("; ")
         )))
     }
 }
 
-/// Row `i` of the data (0-based) is on line `i + 2` of the file.
-fn rows(from: usize, to: usize) -> String {
+/// Rows `from` to `to` of the data (0-based) and their lines in the file
+/// (`lines[i]`: row `i`'s).
+fn rows(lines: &[usize], from: usize, to: usize) -> String {
+    let line = |i: usize| lines.get(i).copied().unwrap_or(i + 2);
     if from == to {
-        format!("row {from} (line {})", from + 2)
+        format!("row {from} (line {})", line(from))
     } else {
-        format!("rows {from}-{to} (lines {}-{})", from + 2, to + 2)
+        format!("rows {from}-{to} (lines {}-{})", line(from), line(to))
     }
 }
 
-fn problems(c: &Certificate) -> Vec<String> {
+fn problems(c: &Certificate, lines: &[usize]) -> Vec<String> {
+    let rows = |from, to| rows(lines, from, to);
     let mut out = Vec::new();
     if let Some(r) = c.out_of_bounds_row {
         out.push(format!("{} has its centre outside the bounds", rows(r, r)));
@@ -146,7 +156,11 @@ fn problems(c: &Certificate) -> Vec<String> {
 
 fn text(r: &Report<'_>) -> String {
     let c = r.certificate;
-    let mut s = format!("path        {}: {} rows\n", r.path_file, c.rows);
+    let rows = |from, to| rows(r.lines, from, to);
+    let mut s = format!(
+        "path        {}: {} rows, columns {}\n",
+        r.path_file, c.rows, r.path_columns
+    );
     s += &format!(
         "motions     {}, edges {}\n",
         if c.motions_certified {
@@ -176,7 +190,7 @@ fn text(r: &Report<'_>) -> String {
             r.goal
         );
     }
-    for p in problems(c) {
+    for p in problems(c, r.lines) {
         s += &format!("problem     {p}\n");
     }
     s += &format!(

@@ -24,7 +24,10 @@ pub use certify::{
     Certificate, Collision, START_TOLERANCE_PER_RADIUS, START_TOLERANCE_RAD, certify,
 };
 pub use clearance::{ClearanceReport, edge_keeps, push_clearance};
-pub use csv::{PathFileError, read_csv, write_csv};
+pub use csv::{
+    PathFile, PathFileError, QUATERNION_NORM_TOLERANCE, parse_path_text, read_csv, read_path_file,
+    write_csv,
+};
 pub use deflate::deflate;
 pub use optimize::{OptimizeReport, optimize};
 pub use post::{PostOptions, Processed, StepReport, post_process};
