@@ -92,6 +92,19 @@ impl Models {
         joints: &[(String, f64)],
         meshes: MeshLibrary,
     ) -> Result<Models, SetupError> {
+        Self::load_on(robot, world, joints, meshes, None)
+    }
+
+    /// [`Models::load_with`] on at most `threads` threads (`None`: one per
+    /// core, as [`Options::threads`]); with one, the two files are read in
+    /// turn.
+    pub fn load_on(
+        robot: &Path,
+        world: &Path,
+        joints: &[(String, f64)],
+        meshes: MeshLibrary,
+        threads: Option<usize>,
+    ) -> Result<Models, SetupError> {
         let load_robot = || -> Result<(RigidBodyTree, RigidPart), SetupError> {
             let tree = RigidBodyTree::from_urdf_file(robot).map_err(LoadError::from)?;
             let q = tree.configuration(joints).map_err(SetupError::Joint)?;
@@ -111,7 +124,7 @@ impl Models {
         // The two models are read side by side where there is a second core:
         // a mesh's BVH build is most of a mesh problem's load. The robot's
         // error, if any, is the one reported, as when they were read in turn.
-        let (robot, world) = if cores() > 1 {
+        let (robot, world) = if threads.unwrap_or_else(cores) > 1 {
             std::thread::scope(|s| {
                 match std::thread::Builder::new().spawn_scoped(s, load_world) {
                     Ok(w) => {

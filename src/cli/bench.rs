@@ -83,6 +83,7 @@ pub fn run(a: &BenchArgs) -> Result<(), CliError> {
             &inputs.world,
             &inputs.joints,
             &inputs.package_paths,
+            a.search.threads,
         )?;
         let load_s = loading.elapsed().as_secs_f64();
         let name = inputs

@@ -37,7 +37,7 @@ pub fn fk(a: &FkArgs) -> Result<(), CliError> {
 
 pub fn check(a: &CheckArgs) -> Result<(), CliError> {
     let md = &a.model;
-    let m = setup::load(&md.robot, &md.world, &md.joints, &md.package_paths)?;
+    let m = setup::load(&md.robot, &md.world, &md.joints, &md.package_paths, None)?;
     print_warnings(&m.tree);
     print_warnings(m.world.tree());
     let pose = a.pose.isometry();

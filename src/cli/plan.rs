@@ -202,7 +202,13 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
     let planner = setup::planner_name(&a.search, file);
     check_flag_combinations(a, &planner)?;
     let (robot, world) = (&inputs.robot, &inputs.world);
-    let models = setup::load(robot, world, &inputs.joints, &inputs.package_paths)?;
+    let models = setup::load(
+        robot,
+        world,
+        &inputs.joints,
+        &inputs.package_paths,
+        a.search.threads,
+    )?;
     for w in models
         .tree
         .warnings()

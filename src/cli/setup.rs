@@ -13,15 +13,17 @@ use super::CliError;
 use super::args::{EdgesArg, GoalArg, SearchArgs, SearchMixArg};
 
 /// Loads the models; `package://` meshes are looked for in
-/// `package_paths` first, then where ROS's environment variables say.
+/// `package_paths` first, then where ROS's environment variables say; on
+/// at most `threads` threads (`None`: one per core).
 pub fn load(
     robot: &Path,
     world: &Path,
     joints: &[(String, f64)],
     package_paths: &[PathBuf],
+    threads: Option<usize>,
 ) -> Result<Models, CliError> {
     let meshes = MeshLibrary::new(MeshResolver::from_env(package_paths.to_vec()));
-    Models::load_with(robot, world, joints, meshes).map_err(CliError::from_setup)
+    Models::load_on(robot, world, joints, meshes, threads).map_err(CliError::from_setup)
 }
 
 /// What to load: from the flags, else from the problem file.

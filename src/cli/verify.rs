@@ -30,7 +30,7 @@ struct Report<'a> {
 
 pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
     let m = &a.model;
-    let models = setup::load(&m.robot, &m.world, &m.joints, &m.package_paths)?;
+    let models = setup::load(&m.robot, &m.world, &m.joints, &m.package_paths, None)?;
     let goal = match a.goal {
         None | Some(GoalArg::Extracted) => GoalChoice::Extracted {
             margin: a.goal_margin,
