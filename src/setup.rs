@@ -149,6 +149,32 @@ impl Models {
         })
     }
 
+    /// A warning for each shape that the part at `pose` puts wholly inside
+    /// a closed mesh, or that lies inside a closed mesh of the part: free,
+    /// since meshes are surfaces, but usually a mistake (a solid block, a
+    /// part in the wrong unit). `subject` names the pose ("the start
+    /// pose"). A path whose every motion is certified keeps this the same
+    /// all along (it cannot cross a surface), so its first pose decides.
+    pub fn enclosure_warnings(&self, pose: &Isometry3<f64>, subject: &str) -> Vec<String> {
+        let link = |robot: bool, name: &str| {
+            format!("{} link '{name}'", if robot { "robot" } else { "world" })
+        };
+        self.world
+            .enclosures(&self.part, pose)
+            .into_iter()
+            .map(|(part, world, part_inside)| {
+                let (inner, outer) = if part_inside {
+                    (link(true, &part), link(false, &world))
+                } else {
+                    (link(false, &world), link(true, &part))
+                };
+                format!(
+                    "{subject} puts {inner} inside the closed mesh of {outer}: meshes are surfaces here, so that is no collision, but if the mesh is a solid's, the link is inside the solid"
+                )
+            })
+            .collect()
+    }
+
     /// The part's radius about its centre: the length unit every
     /// size-dependent default is a fraction of.
     pub fn scale(&self) -> f64 {
@@ -523,28 +549,9 @@ impl<'m> Setup<'m> {
                 });
             }
         }
-        let mut warnings = Vec::new();
-        let mut enclosed = |which: &str, pose: &Isometry3<f64>| {
-            for (part, world, part_inside) in models.world.enclosures(&models.part, pose) {
-                let (inner, outer) = if part_inside {
-                    (
-                        format!("robot link '{part}'"),
-                        format!("world link '{world}'"),
-                    )
-                } else {
-                    (
-                        format!("world link '{world}'"),
-                        format!("robot link '{part}'"),
-                    )
-                };
-                warnings.push(format!(
-                    "the {which} pose puts {inner} inside the closed mesh of {outer}: meshes are surfaces here, so that is no collision, but if the mesh is a solid's, the {which} is inside the solid"
-                ));
-            }
-        };
-        enclosed("start", &options.start);
+        let mut warnings = models.enclosure_warnings(&options.start, "the start pose");
         if let GoalChoice::Pose { pose, .. } = &options.goal {
-            enclosed("goal", pose);
+            warnings.extend(models.enclosure_warnings(pose, "the goal pose"));
         }
         Ok(Setup {
             models,

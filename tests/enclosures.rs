@@ -125,3 +125,69 @@ fn the_command_line_warns_and_mesh_problems_do_not() {
         assert!(s.warnings().is_empty(), "{problem}: {:?}", s.warnings());
     }
 }
+
+/// `verify` warns of a path inside a closed mesh (its first row decides:
+/// a certified motion cannot cross the surface), and `bench` of a
+/// problem whose start is inside one; a path beside the block, nothing.
+#[test]
+fn verify_and_bench_warn_too() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let (part, _, world) = models(dir.path());
+    let verify = |rows: &str, json: bool| {
+        let file = dir.path().join("path.csv");
+        std::fs::write(&file, format!("x,y,z,qx,qy,qz,qw\n{rows}")).expect("writes");
+        let mut c = Command::cargo_bin("rrt-planner").expect("binary");
+        c.arg("verify")
+            .arg("--robot")
+            .arg(&part)
+            .arg("--world")
+            .arg(&world)
+            .arg("--path")
+            .arg(&file);
+        if json {
+            c.arg("--json");
+        }
+        c.output().expect("runs")
+    };
+    let inside = "0,0,0,0,0,0,1\n0.1,0,0,0,0,0,1\n";
+    let out = verify(inside, false);
+    assert!(out.status.success(), "{out:?}");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("warning: row 0 (line 2) puts robot link 'part' inside the closed mesh of world link 'block'"),
+        "{err}"
+    );
+    let v: serde_json::Value = serde_json::from_slice(&verify(inside, true).stdout).expect("json");
+    assert_eq!(v["valid"], true);
+    assert_eq!(v["warnings"].as_array().map(Vec::len), Some(1), "{v}");
+    let beside = verify("2,0,0,0,0,0,1\n2.1,0,0,0,0,0,1\n", true);
+    let v: serde_json::Value = serde_json::from_slice(&beside.stdout).expect("json");
+    assert_eq!(v["warnings"].as_array().map(Vec::len), Some(0), "{v}");
+    let bench = Command::cargo_bin("rrt-planner")
+        .expect("binary")
+        .arg("bench")
+        .arg("--robot")
+        .arg(&part)
+        .arg("--world")
+        .arg(&world)
+        .args([
+            "--runs",
+            "1",
+            "--time-limit",
+            "0.2",
+            "--planner",
+            "rrt-connect",
+        ])
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&bench.stderr);
+    assert_eq!(
+        err.matches("warning:").count(),
+        1,
+        "one warning per problem: {err}"
+    );
+    assert!(
+        err.contains("the start pose puts robot link 'part'"),
+        "{err}"
+    );
+}

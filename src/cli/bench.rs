@@ -162,6 +162,18 @@ fn bench_problem(
             "--goal-bias applies to rrt only, which this bench does not run".into(),
         ));
     }
+    // What the loader and the setup noticed, once per problem.
+    let mut warned = std::collections::HashSet::new();
+    for w in models
+        .tree
+        .warnings()
+        .iter()
+        .chain(models.world.tree().warnings())
+    {
+        if warned.insert(w.to_string()) {
+            say!("warning: {problem}: {w}");
+        }
+    }
     for goal in &goals {
         for planner in &planners {
             let mut options = setup::options(&a.search, *goal, planner, file)?;
@@ -172,6 +184,11 @@ fn bench_problem(
             let setting_up = Instant::now();
             let s = Setup::new(models, options).map_err(|e| CliError::from_setup_in(e, file))?;
             let load_s = pb.load_s + setting_up.elapsed().as_secs_f64();
+            for w in s.warnings() {
+                if warned.insert(w.clone()) {
+                    say!("warning: {problem}: {w}");
+                }
+            }
             rows.push((problem.to_string(), goal.clone(), planner.clone()));
             // (Saturating: seeds near u64::MAX run fewer times, never wrap.)
             for seed in a.first_seed..=a.first_seed.saturating_add(a.runs - 1) {

@@ -24,6 +24,9 @@ struct Report<'a> {
     edges: String,
     goal: String,
     valid: bool,
+    /// Shapes the first row puts inside a closed mesh (see
+    /// [`rrt_planner::setup::Models::enclosure_warnings`]).
+    warnings: Vec<String>,
     #[serde(flatten)]
     certificate: &'a Certificate,
 }
@@ -72,7 +75,18 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
         a.goal.map(|_| &*problem.goal),
     );
     let edges = s.edges();
+    // The first row stands for the whole path: certified motions cannot
+    // cross a surface, so every row is inside whatever the first is.
+    let warnings = states.first().map_or_else(Vec::new, |first| {
+        models.enclosure_warnings(&problem.space.root_pose(first), &rows(&file.lines, 0, 0))
+    });
+    if !a.json {
+        for w in &warnings {
+            say!("warning: {w}");
+        }
+    }
     let report = Report {
+        warnings,
         path_file: a.path.display().to_string(),
         path_columns: file.format.clone(),
         edges,
