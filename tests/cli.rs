@@ -287,6 +287,12 @@ fn plan_json_has_the_summary_fields() {
     assert_eq!(v["solved"], true);
     assert_eq!(v["verified"], true);
     assert_eq!(v["seed"], 5);
+    // Searches count from 1, as in the text output and bench's CSV.
+    let w = v["winning_search"].as_u64().expect("winner");
+    assert!(
+        w >= 1 && w <= v["searches"].as_u64().expect("searches"),
+        "{w}"
+    );
     assert!(v["min_clearance_m"].as_f64().expect("clearance") >= 1e-4 * 0.99);
     assert!(v["planning_queries"]["distance"].as_u64().expect("count") > 0);
 }

@@ -37,7 +37,9 @@ struct Report {
     seed: u64,
     /// Independent searches run.
     searches: usize,
-    /// The search whose path this is (0 when none solved).
+    /// The search whose path this is, from 1 as in the text output and
+    /// bench's CSV (when none solved, the first, whose outcome is the one
+    /// reported).
     winning_search: usize,
     /// Whether that search also rooted local trees in narrow passages.
     winning_search_varied: bool,
@@ -271,7 +273,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
         planner: solution.planner.to_string(),
         seed,
         searches: solution.searches.n,
-        winning_search: solution.searches.winner,
+        winning_search: solution.searches.winner + 1,
         winning_search_varied: solution.searches.varied,
         all_searches_queries: solution.searches.queries,
         edges: setup.edges(),
@@ -439,11 +441,7 @@ fn print_report(r: &Report, json: bool) {
         } else {
             ""
         };
-        format!(
-            " (search {} of {}{local})",
-            r.winning_search + 1,
-            r.searches
-        )
+        format!(" (search {} of {}{local})", r.winning_search, r.searches)
     } else {
         String::new()
     };
