@@ -330,6 +330,48 @@ pub fn path_file(data: &[u8]) {
     }
 }
 
+/// Target `problem_file`: the input, as UTF-8 (lossily), is a problem
+/// file. When it parses, its options (robot, world and joints aside: the
+/// SM-465's are used) set up a run, and a run of at most 20 search
+/// iterations is made, so odd numbers reach the setup's checks and the
+/// planner, never a panic.
+pub fn problem_file(data: &[u8]) {
+    use crate::problem_file::ProblemFile;
+    use crate::setup::{Models, Setup};
+    static MODELS: OnceLock<Models> = OnceLock::new();
+    let models = MODELS.get_or_init(|| {
+        let load = |text: &str, name: &str| {
+            RigidBodyTree::from_urdf_str(text, name)
+                .unwrap_or_else(|e| panic!("shipped model fails to load: {e}"))
+        };
+        let tree = load(MAINSHAFT, "urdf/mainshaft.urdf");
+        let part = RigidPart::new(&tree, &tree.home()).expect("mainshaft builds");
+        let world = World::from_tree(load(CASE, "urdf/case.urdf")).expect("case builds");
+        let meshes = crate::mesh::MeshLibrary::new(crate::mesh::MeshResolver::from_env(Vec::new()));
+        Models {
+            tree,
+            part,
+            world,
+            meshes,
+        }
+    });
+    let text = String::from_utf8_lossy(data);
+    let Ok(file) = ProblemFile::parse(&text, std::path::Path::new("fuzz/problem.toml")) else {
+        return;
+    };
+    let mut options = file.options();
+    // Iterations, not time, bound the run: a crash must replay the same.
+    options.max_iterations = Some(options.max_iterations.unwrap_or(20).min(20));
+    options.time_limit = 1e3;
+    if let Ok(setup) = Setup::new(models, options)
+        && let Ok(sol) = setup.solve(1, &mut |_, _| {})
+        && let Some(path) = &sol.simplified
+    {
+        let finite = |s: &crate::space::State| s.centre.iter().all(|c| c.is_finite());
+        assert!(path.iter().chain(&sol.dense).all(finite));
+    }
+}
+
 /// A per-process scratch directory (the library has no tempfile crate).
 fn tempfile_dir() -> std::io::Result<std::path::PathBuf> {
     let dir = std::env::temp_dir().join(format!("rrt-planner-fuzz-{}", std::process::id()));

@@ -193,6 +193,22 @@ impl Problem {
         part: &RigidPart,
         spec: &ProblemSpec,
     ) -> Result<Problem, ProblemError> {
+        let problem = Self::unchecked(world, part, spec)?;
+        problem.check_query(world, part)?;
+        Ok(problem)
+    }
+
+    /// Builds the state space and the goal, checking the numbers (bounds,
+    /// tolerances, locked axes) but not whether start and goal make a
+    /// query worth planning (in bounds, free, apart, a non-empty goal
+    /// region): for certifying a given path, whose rows are what is
+    /// checked, and whose start the identity pose stands in for when none
+    /// is given.
+    pub fn unchecked(
+        world: &World,
+        part: &RigidPart,
+        spec: &ProblemSpec,
+    ) -> Result<Problem, ProblemError> {
         if !spec.dof.free.iter().any(|&f| f) {
             return Err(ProblemError::NoDof);
         }
@@ -298,8 +314,13 @@ impl Problem {
                 })
             }
         };
-        let problem = Problem { space, start, goal };
+        Ok(Problem { space, start, goal })
+    }
 
+    /// The start and a goal pose in bounds and free, the start not already
+    /// in the goal, and a goal region that has free states.
+    fn check_query(&self, world: &World, part: &RigidPart) -> Result<(), ProblemError> {
+        let (problem, start) = (self, self.start);
         let mut checker = Checker::new(
             world,
             part,
@@ -341,7 +362,7 @@ impl Problem {
                 return Err(ProblemError::NoGoalStates(GOAL_PROBES));
             }
         }
-        Ok(problem)
+        Ok(())
     }
 
     /// Does `s` satisfy the goal? (Validity is checked separately.)

@@ -453,6 +453,23 @@ impl Solution {
 impl<'m> Setup<'m> {
     /// Checks every option against the models and builds the problem.
     pub fn new(models: &'m Models, options: Options) -> Result<Setup<'m>, SetupError> {
+        Self::build(models, options, true)
+    }
+
+    /// [`Setup::new`] for certifying given paths (`verify`): the options'
+    /// numbers are checked as for planning, but the start and goal need
+    /// not make a query worth planning (free, apart, clear of the floor;
+    /// see [`Problem::unchecked`]), and no warnings are gathered: the
+    /// path's own rows are what is checked.
+    pub fn for_paths(models: &'m Models, options: Options) -> Result<Setup<'m>, SetupError> {
+        Self::build(models, options, false)
+    }
+
+    fn build(
+        models: &'m Models,
+        options: Options,
+        plannable: bool,
+    ) -> Result<Setup<'m>, SetupError> {
         let scale = models.scale();
         if !(options.time_limit.is_finite()
             && options.time_limit > 0.0
@@ -500,7 +517,11 @@ impl<'m> Setup<'m> {
         };
         // The planner's settings are checked before the (slower) problem.
         planner::create(&options.planner, &options.planner_params)?;
-        let problem = Problem::new(&models.world, &models.part, &spec)?;
+        let problem = if plannable {
+            Problem::new(&models.world, &models.part, &spec)?
+        } else {
+            Problem::unchecked(&models.world, &models.part, &spec)?
+        };
         let extent = problem.space.extent();
         if let Some(&range) = options.planner_params.get("range")
             && range < extent * MIN_RANGE_PER_EXTENT
@@ -540,7 +561,7 @@ impl<'m> Setup<'m> {
             planning.clone(),
         );
         let start_clearance = checker.clearance(&problem.start, f64::INFINITY);
-        if let Edges::Certified { .. } = options.edges {
+        if plannable && let Edges::Certified { .. } = options.edges {
             let floor = planning.floor().unwrap_or(0.0);
             if start_clearance < 2.0 * floor {
                 return Err(SetupError::FloorAboveStart {
@@ -549,9 +570,12 @@ impl<'m> Setup<'m> {
                 });
             }
         }
-        let mut warnings = models.enclosure_warnings(&options.start, "the start pose");
-        if let GoalChoice::Pose { pose, .. } = &options.goal {
-            warnings.extend(models.enclosure_warnings(pose, "the goal pose"));
+        let mut warnings = Vec::new();
+        if plannable {
+            warnings = models.enclosure_warnings(&options.start, "the start pose");
+            if let GoalChoice::Pose { pose, .. } = &options.goal {
+                warnings.extend(models.enclosure_warnings(pose, "the goal pose"));
+            }
         }
         Ok(Setup {
             models,

@@ -51,3 +51,8 @@ fn mesh_load_corpus_and_regressions_replay_cleanly() {
 fn path_file_corpus_and_regressions_replay_cleanly() {
     replay("path_file", rrt_planner::fuzzing::path_file);
 }
+
+#[test]
+fn problem_file_corpus_and_regressions_replay_cleanly() {
+    replay("problem_file", rrt_planner::fuzzing::problem_file);
+}

@@ -242,3 +242,50 @@ fn bad_files_exit_2_naming_the_file_and_line() {
         .assert()
         .code(2);
 }
+
+/// A path is checked on its own rows: a default start (the identity) in
+/// collision or already in the goal is no input error, and rows beyond
+/// the default bounds are in bounds unless --bounds is given.
+#[test]
+fn a_path_away_from_the_default_start_is_checked_on_its_rows() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let urdf = |name: &str, size: f64| {
+        let f = dir.path().join(format!("{name}.urdf"));
+        std::fs::write(
+            &f,
+            format!(
+                "<robot name=\"{name}\"><link name=\"{name}\"><collision><geometry>\
+                 <box size=\"{size} {size} {size}\"/></geometry></collision></link></robot>"
+            ),
+        )
+        .expect("write");
+        f
+    };
+    let (robot, world) = (urdf("part", 0.1), urdf("block", 0.4));
+    let file = dir.path().join("away.csv");
+    std::fs::write(&file, "x,y,z,qx,qy,qz,qw\n1,0,0,0,0,0,1\n5,0,0,0,0,0,1\n").expect("write");
+    let run = |extra: &[&str]| {
+        let mut c = bin();
+        c.arg("verify")
+            .arg("--robot")
+            .arg(&robot)
+            .arg("--world")
+            .arg(&world)
+            .arg("--path")
+            .arg(&file)
+            .args(extra);
+        c.assert()
+    };
+    run(&[])
+        .success()
+        .stdout(predicate::str::contains("verdict     valid"));
+    run(&["--bounds", "-2,-2,-2,2,2,2"])
+        .code(1)
+        .stderr(predicate::str::contains(
+            "row 1 (line 3) has its centre outside the bounds",
+        ));
+    // A start given in the block: row 0 is not it.
+    run(&["--start", "0,0,0,0,0,0"])
+        .code(1)
+        .stderr(predicate::str::contains("row 0 is not the start"));
+}

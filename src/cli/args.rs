@@ -544,7 +544,8 @@ pub struct VerifyArgs {
     /// as when planning].
     #[arg(long, value_name = "POS[,ANG]", value_parser = parse_tolerance, allow_negative_numbers = true)]
     pub goal_tolerance: Option<(f64, Option<f64>)>,
-    /// Bounds of the part's centre XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX [default: as when planning].
+    /// Bounds every row's centre must keep XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX
+    /// [default: none; the planning default grown to hold every row].
     #[arg(long, value_name = "BOX", value_parser = parse_bounds, allow_hyphen_values = true)]
     pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
     /// Free degrees of freedom (decides the interpolation: slerp, or Euler angles when a rotation is locked).

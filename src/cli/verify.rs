@@ -54,7 +54,7 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
             "--goal-tolerance applies to a goal pose, not to --goal extracted".into(),
         ));
     }
-    let options = Options {
+    let mut options = Options {
         start: a.start.map(|p| p.isometry()).unwrap_or_default(),
         goal,
         bounds: a.bounds,
@@ -62,9 +62,26 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
         edges: Edges::Certified { floor: a.floor },
         ..Options::default()
     };
-    let s = Setup::new(&models, options).map_err(CliError::from_setup)?;
+    // Not a planning query: a start (given or the identity standing in)
+    // in collision or already in the goal is for the certificate to
+    // report, not an input error.
+    let mut s = Setup::for_paths(&models, options.clone()).map_err(CliError::from_setup)?;
+    let mut file = path::read_path_file(&a.path, &s.problem().space)?;
+    if a.bounds.is_none() {
+        // Bounds are a planning choice: a path is held to them only when
+        // they are given, so the default box grows to hold every row.
+        let (mut lo, mut hi) = s.problem().space.bounds();
+        for st in &file.states {
+            lo = lo.inf(&st.centre);
+            hi = hi.sup(&st.centre);
+        }
+        if (lo, hi) != s.problem().space.bounds() {
+            options.bounds = Some((lo, hi));
+            s = Setup::for_paths(&models, options).map_err(CliError::from_setup)?;
+            file = path::read_path_file(&a.path, &s.problem().space)?;
+        }
+    }
     let problem = s.problem();
-    let file = path::read_path_file(&a.path, &problem.space)?;
     let states = &file.states;
     let mut checker = s.checker();
     // The start and the goal are checked when they are given.
