@@ -289,3 +289,37 @@ fn a_path_away_from_the_default_start_is_checked_on_its_rows() {
         .code(1)
         .stderr(predicate::str::contains("row 0 is not the start"));
 }
+
+/// `--problem` gives the models, and the start and goal to check: the
+/// planned path is valid for sm465.toml (extracted) and, ending nowhere
+/// near the reference pose, not for sm465-pose.toml; a `--goal` flag
+/// overrides the file's.
+#[test]
+fn a_problem_file_gives_the_models_start_and_goal() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = planned(dir.path());
+    let run = |problem: &str, extra: &[&str]| {
+        let mut c = bin();
+        c.args(["verify", "--problem", problem, "--path"])
+            .arg(&file)
+            .args(extra);
+        c.assert()
+    };
+    run("problems/sm465.toml", &[])
+        .success()
+        .stdout(predicate::str::contains("row 0 is the start"))
+        .stdout(predicate::str::contains(
+            "the last row is in the goal, extracted",
+        ));
+    run("problems/sm465-pose.toml", &[])
+        .code(1)
+        .stderr(predicate::str::contains("is not in the goal"));
+    run("problems/sm465-pose.toml", &["--goal", "extracted"]).success();
+    // Without robot and world, one of them or a problem file is asked for.
+    bin()
+        .args(["verify", "--path"])
+        .arg(&file)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--robot FILE is required"));
+}

@@ -243,6 +243,27 @@ pub struct ModelArgs {
     pub package_paths: Vec<PathBuf>,
 }
 
+/// The models of planning, `bench` and `verify`, each file given by a flag
+/// or by a problem file.
+#[derive(Debug, Args, Clone)]
+pub struct ModelFiles {
+    /// Robot URDF (the part that moves) [default: the --problem file's].
+    #[arg(long, value_name = "FILE")]
+    pub robot: Option<PathBuf>,
+    /// World URDF (the static obstacles), used at its home configuration
+    /// [default: the --problem file's].
+    #[arg(long, value_name = "FILE")]
+    pub world: Option<PathBuf>,
+    /// Robot joint value (repeatable); other joints at home (0, clamped).
+    #[arg(long = "joint", value_name = "NAME=VALUE", value_parser = parse_joint, allow_hyphen_values = true)]
+    pub joints: Vec<(String, f64)>,
+    /// Directory searched for `package://NAME/...` mesh URIs (repeatable),
+    /// before ROS_PACKAGE_PATH and AMENT_PREFIX_PATH: DIR/NAME, or DIR
+    /// itself when its package.xml is named NAME.
+    #[arg(long = "package-path", value_name = "DIR")]
+    pub package_paths: Vec<PathBuf>,
+}
+
 /// Search flags shared by planning and the benchmark.
 #[derive(Debug, Args, Clone)]
 pub struct SearchArgs {
@@ -380,20 +401,8 @@ pub struct SearchArgs {
 
 #[derive(Debug, Args)]
 pub struct PlanArgs {
-    /// Robot URDF (the part that moves).
-    #[arg(long, value_name = "FILE")]
-    pub robot: Option<PathBuf>,
-    /// World URDF (the static obstacles), used at its home configuration.
-    #[arg(long, value_name = "FILE")]
-    pub world: Option<PathBuf>,
-    /// Robot joint value (repeatable); other joints at home (0, clamped).
-    #[arg(long = "joint", value_name = "NAME=VALUE", value_parser = parse_joint, allow_hyphen_values = true)]
-    pub joints: Vec<(String, f64)>,
-    /// Directory searched for `package://NAME/...` mesh URIs (repeatable),
-    /// before ROS_PACKAGE_PATH and AMENT_PREFIX_PATH: DIR/NAME, or DIR
-    /// itself when its package.xml is named NAME.
-    #[arg(long = "package-path", value_name = "DIR")]
-    pub package_paths: Vec<PathBuf>,
+    #[command(flatten)]
+    pub files: ModelFiles,
     #[command(flatten)]
     pub search: SearchArgs,
     /// Seed of every random choice [default: chosen and printed].
@@ -460,19 +469,8 @@ pub struct CheckArgs {
 
 #[derive(Debug, Args)]
 pub struct BenchArgs {
-    /// Robot URDF (or from --problem).
-    #[arg(long, value_name = "FILE")]
-    pub robot: Option<PathBuf>,
-    /// World URDF (or from --problem).
-    #[arg(long, value_name = "FILE")]
-    pub world: Option<PathBuf>,
-    /// Robot joint value (repeatable).
-    #[arg(long = "joint", value_name = "NAME=VALUE", value_parser = parse_joint, allow_hyphen_values = true)]
-    pub joints: Vec<(String, f64)>,
-    /// Directory searched for `package://NAME/...` mesh URIs (repeatable),
-    /// as DIR/NAME, or DIR itself when its package.xml is named NAME.
-    #[arg(long = "package-path", value_name = "DIR")]
-    pub package_paths: Vec<PathBuf>,
+    #[command(flatten)]
+    pub files: ModelFiles,
     #[command(flatten)]
     pub search: SearchArgs,
     /// Seeded runs per planner and goal (seeds --first-seed onwards, 1..=N
@@ -521,7 +519,12 @@ impl PlanArgs {
 #[derive(Debug, Args)]
 pub struct VerifyArgs {
     #[command(flatten)]
-    pub model: ModelArgs,
+    pub files: ModelFiles,
+    /// A problem file: its models, joints, bounds, dof and floor, and its
+    /// start and goal, which are then checked (flags given as well
+    /// override it).
+    #[arg(long, value_name = "FILE.toml")]
+    pub problem: Option<PathBuf>,
     /// The path file: one root-link world pose per row, header
     /// x,y,z,qx,qy,qz,qw (any order; roll,pitch,yaw for the rotation, other
     /// columns and separators, and OMPL's headerless printAsMatrix rows are
@@ -529,11 +532,12 @@ pub struct VerifyArgs {
     #[arg(long, value_name = "FILE.csv")]
     pub path: PathBuf,
     /// Start: root-link pose X,Y,Z,ROLL,PITCH,YAW row 0 must be (checked
-    /// only when given; the problem is built from it, default as modelled).
+    /// when given here or by --problem; the problem is built from it,
+    /// default as modelled).
     #[arg(long, value_name = "POSE", value_parser = parse_pose, allow_hyphen_values = true)]
     pub start: Option<PoseArg>,
     /// Goal the last row must be in: `extracted` or a root-link pose
-    /// (checked only when given).
+    /// (checked when given here or by --problem).
     #[arg(long, value_name = "extracted|POSE", value_parser = parse_goal, allow_hyphen_values = true)]
     pub goal: Option<GoalArg>,
     /// Growth of the world's box for the `extracted` goal (metres) [default:
@@ -548,11 +552,14 @@ pub struct VerifyArgs {
     /// [default: none; the planning default grown to hold every row].
     #[arg(long, value_name = "BOX", value_parser = parse_bounds, allow_hyphen_values = true)]
     pub bounds: Option<(Vector3<f64>, Vector3<f64>)>,
-    /// Free degrees of freedom (decides the interpolation: slerp, or Euler angles when a rotation is locked).
-    #[arg(long, value_name = "LIST", default_value = "x,y,z,roll,pitch,yaw")]
-    pub dof: Dof,
+    /// Free degrees of freedom (decides the interpolation: slerp, or Euler
+    /// angles when a rotation is locked) [default: x,y,z,roll,pitch,yaw,
+    /// or the --problem file's].
+    #[arg(long, value_name = "LIST")]
+    pub dof: Option<Dof>,
     /// Clearance every state of every motion must keep (metres) [default:
-    /// 0.00026 × the part's radius, 0.1 mm for the SM-465].
+    /// the --problem file's, else 0.00026 × the part's radius, 0.1 mm for
+    /// the SM-465].
     #[arg(long, value_name = "METRES", value_parser = parse_non_negative, allow_negative_numbers = true)]
     pub floor: Option<f64>,
     /// Print the report as one JSON object.

@@ -77,7 +77,7 @@ pub fn run(a: &BenchArgs) -> Result<(), CliError> {
     let mut rows = Vec::new();
     for file in files {
         let loading = Instant::now();
-        let inputs = setup::inputs(&a.robot, &a.world, &a.joints, &a.package_paths, file)?;
+        let inputs = setup::inputs(&a.files, file)?;
         let models = setup::load(
             &inputs.robot,
             &inputs.world,

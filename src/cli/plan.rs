@@ -193,13 +193,7 @@ pub fn run(a: &PlanArgs) -> Result<(), CliError> {
             "--problem: planning takes one problem file (bench takes several)".into(),
         ));
     }
-    let inputs = setup::inputs(
-        &a.robot,
-        &a.world,
-        &a.joints,
-        &a.package_paths,
-        a.search.problems.first().map(PathBuf::as_path),
-    )?;
+    let inputs = setup::inputs(&a.files, a.search.problems.first().map(PathBuf::as_path))?;
     let file = inputs.file.as_ref();
     let planner = setup::planner_name(&a.search, file);
     check_flag_combinations(a, &planner)?;

@@ -10,7 +10,7 @@ pub use rrt_planner::setup::Models;
 use rrt_planner::setup::{Edges, GoalChoice, Options, SetupError};
 
 use super::CliError;
-use super::args::{EdgesArg, GoalArg, SearchArgs, SearchMixArg};
+use super::args::{EdgesArg, GoalArg, ModelFiles, SearchArgs, SearchMixArg};
 
 /// Loads the models; `package://` meshes are looked for in
 /// `package_paths` first, then where ROS's environment variables say; on
@@ -37,13 +37,13 @@ pub struct Inputs {
 }
 
 /// Robot, world and joints from the flags over the problem file.
-pub fn inputs(
-    robot: &Option<PathBuf>,
-    world: &Option<PathBuf>,
-    joints: &[(String, f64)],
-    package_paths: &[PathBuf],
-    problem: Option<&Path>,
-) -> Result<Inputs, CliError> {
+pub fn inputs(flags: &ModelFiles, problem: Option<&Path>) -> Result<Inputs, CliError> {
+    let ModelFiles {
+        robot,
+        world,
+        joints,
+        package_paths,
+    } = flags;
     let file = problem
         .map(ProblemFile::read)
         .transpose()

@@ -32,16 +32,35 @@ struct Report<'a> {
 }
 
 pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
-    let m = &a.model;
-    let models = setup::load(&m.robot, &m.world, &m.joints, &m.package_paths, None)?;
-    let goal = match a.goal {
-        None | Some(GoalArg::Extracted) => GoalChoice::Extracted {
-            margin: a.goal_margin,
-        },
-        Some(GoalArg::Pose(p)) => GoalChoice::Pose {
+    let inputs = setup::inputs(&a.files, a.problem.as_deref())?;
+    let pf = inputs.file.as_ref();
+    let models = setup::load(
+        &inputs.robot,
+        &inputs.world,
+        &inputs.joints,
+        &inputs.package_paths,
+        None,
+    )?;
+    let of_file = pf.map(|f| f.options()).unwrap_or_default();
+    let goal = match (a.goal, &of_file.goal) {
+        (Some(GoalArg::Pose(p)), _) => GoalChoice::Pose {
             pose: p.isometry(),
             position: a.goal_tolerance.map(|t| t.0),
             angle: a.goal_tolerance.and_then(|t| t.1),
+        },
+        (None, GoalChoice::Pose { pose, .. }) if pf.is_some() => GoalChoice::Pose {
+            pose: *pose,
+            position: a
+                .goal_tolerance
+                .map(|t| t.0)
+                .or(pf.and_then(|f| f.goal_tolerance.map(|t| t.0))),
+            angle: a
+                .goal_tolerance
+                .or(pf.and_then(|f| f.goal_tolerance))
+                .and_then(|t| t.1),
+        },
+        _ => GoalChoice::Extracted {
+            margin: a.goal_margin.or(pf.and_then(|f| f.goal_margin)),
         },
     };
     if a.goal_margin.is_some() && matches!(goal, GoalChoice::Pose { .. }) {
@@ -54,20 +73,27 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
             "--goal-tolerance applies to a goal pose, not to --goal extracted".into(),
         ));
     }
+    // A problem file states its start and goal, so both are checked.
+    let start_given = a.start.is_some() || pf.is_some();
+    let goal_given = a.goal.is_some() || pf.is_some();
+    let floor = a.floor.or(pf.and_then(|f| f.floor));
+    let bounds = a.bounds.or(of_file.bounds);
     let mut options = Options {
-        start: a.start.map(|p| p.isometry()).unwrap_or_default(),
+        start: a.start.map(|p| p.isometry()).unwrap_or(of_file.start),
         goal,
-        bounds: a.bounds,
-        dof: a.dof,
-        edges: Edges::Certified { floor: a.floor },
+        bounds,
+        dof: a.dof.unwrap_or(of_file.dof),
+        edges: Edges::Certified { floor },
         ..Options::default()
     };
     // Not a planning query: a start (given or the identity standing in)
     // in collision or already in the goal is for the certificate to
     // report, not an input error.
-    let mut s = Setup::for_paths(&models, options.clone()).map_err(CliError::from_setup)?;
+    let set_up =
+        |o: Options| Setup::for_paths(&models, o).map_err(|e| CliError::from_setup_in(e, pf));
+    let mut s = set_up(options.clone())?;
     let mut file = path::read_path_file(&a.path, &s.problem().space)?;
-    if a.bounds.is_none() {
+    if bounds.is_none() {
         // Bounds are a planning choice: a path is held to them only when
         // they are given, so the default box grows to hold every row.
         let (mut lo, mut hi) = s.problem().space.bounds();
@@ -77,7 +103,7 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
         }
         if (lo, hi) != s.problem().space.bounds() {
             options.bounds = Some((lo, hi));
-            s = Setup::for_paths(&models, options).map_err(CliError::from_setup)?;
+            s = set_up(options)?;
             file = path::read_path_file(&a.path, &s.problem().space)?;
         }
     }
@@ -88,8 +114,8 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
     let cert = path::certify(
         &mut checker,
         states,
-        a.start.map(|_| &problem.start),
-        a.goal.map(|_| &*problem.goal),
+        start_given.then_some(&problem.start),
+        goal_given.then_some(&*problem.goal),
     );
     let edges = s.edges();
     // The first row stands for the whole path: certified motions cannot

@@ -86,7 +86,7 @@ pub fn write_all(
     }
     let q = models
         .tree
-        .configuration(&a.joints)
+        .configuration(&a.files.joints)
         .map_err(|e| CliError::Input(format!("--joint: {e}")))?;
     let scene = scene(models, &q)?;
     let path = PathView {
