@@ -39,6 +39,13 @@ pub trait Goal: Debug + Send + Sync {
     /// A short description for reports, e.g. `extracted (margin 0.01 m)`.
     fn describe(&self) -> String;
 
+    /// How far `s` is from satisfying the goal, for reports (e.g. a path
+    /// file whose last row was rounded just outside); `None` when it is
+    /// satisfied or the goal cannot say.
+    fn shortfall(&self, _checker: &Checker<'_>, _s: &State) -> Option<String> {
+        None
+    }
+
     /// For each unit direction `dirs[i]`, the least shift of `p` along it,
     /// at most `rooms[i]`, past which the goal holds (`None`: not within
     /// the room), when the goal knows them in closed form; `None` (the
@@ -164,6 +171,34 @@ impl Goal for ExtractedGoal {
             crate::geometry::show(self.margin)
         )
     }
+
+    /// The least shift along a world axis that would take the part's box
+    /// clear of the grown world box.
+    fn shortfall(&self, checker: &Checker<'_>, s: &State) -> Option<String> {
+        let b = checker.part_box(s);
+        let (lo, hi) = checker.world_box();
+        let (mut best, mut way) = (f64::INFINITY, "");
+        for (k, (up, down)) in [("+x", "-x"), ("+y", "-y"), ("+z", "-z")]
+            .into_iter()
+            .enumerate()
+        {
+            for (gap, name) in [
+                (hi[k] + self.margin - b.mins[k], up),
+                (b.maxs[k] - (lo[k] - self.margin), down),
+            ] {
+                if gap < best {
+                    (best, way) = (gap, name);
+                }
+            }
+        }
+        (best >= 0.0 && best.is_finite()).then(|| {
+            format!(
+                "its box is {} m short of clearing the world's box grown by {} m (along {way})",
+                crate::geometry::fixed(best, 6),
+                crate::geometry::show(self.margin)
+            )
+        })
+    }
 }
 
 /// Within `position` metres (centre) and `angle` radians of `state`.
@@ -200,7 +235,22 @@ impl Goal for PoseGoal {
     }
 
     fn describe(&self) -> String {
-        format!("pose (within {} m, {} rad)", self.position, self.angle)
+        format!(
+            "pose (within {} m, {} rad)",
+            crate::geometry::show(self.position),
+            crate::geometry::show(self.angle)
+        )
+    }
+
+    fn shortfall(&self, checker: &Checker<'_>, s: &State) -> Option<String> {
+        let off = (s.centre - self.state.centre).norm();
+        let turn = checker.space().angle_between(s, &self.state);
+        (off > self.position || turn > self.angle).then(|| {
+            format!(
+                "it is {} m and {turn:.6} rad from the goal pose",
+                crate::geometry::fixed(off, 6)
+            )
+        })
     }
 }
 

@@ -323,3 +323,54 @@ fn a_problem_file_gives_the_models_start_and_goal() {
         .code(2)
         .stderr(predicate::str::contains("--robot FILE is required"));
 }
+
+/// A last row outside the goal is reported with how far it is: from a
+/// pose goal, the centre's distance and the angle; from the extracted
+/// goal, how much further the part's box must go.
+#[test]
+fn a_missed_goal_says_by_how_much() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = planned(dir.path());
+    let text = std::fs::read_to_string(&file).expect("read");
+    let last: Vec<f64> = text
+        .lines()
+        .last()
+        .expect("rows")
+        .split(',')
+        .map(|v| v.parse().expect("number"))
+        .collect();
+    let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+        last[6], last[3], last[4], last[5],
+    ));
+    let (r, p, y) = q.euler_angles();
+    // The goal 5 mm beyond the last row along x (the default tolerance is
+    // a fraction of a millimetre here).
+    let goal = format!(
+        "--goal={},{},{},{r},{p},{y}",
+        last[0] + 0.005,
+        last[1],
+        last[2]
+    );
+    let v = verify_json(&file, &[goal.as_str()], 1);
+    assert_eq!(v["ends_in_goal"], false);
+    let miss = v["goal_shortfall"].as_str().expect("shortfall");
+    assert!(
+        miss.starts_with("it is 0.0050") && miss.contains("m and 0.0000"),
+        "{miss}"
+    );
+    verify(&file)
+        .arg(&goal)
+        .assert()
+        .code(1)
+        .stderr(predicate::str::contains("is not in the goal: it is 0.0050"));
+    // The first rows only, against the extracted goal: still in the case.
+    let lines: Vec<&str> = text.lines().take(3).collect();
+    let short = dir.path().join("short.csv");
+    std::fs::write(&short, lines.join("\n")).expect("write");
+    let v = verify_json(&short, &["--goal", "extracted"], 1);
+    let miss = v["goal_shortfall"].as_str().expect("shortfall");
+    assert!(miss.contains("short of clearing the world's box"), "{miss}");
+    // A path in the goal has none.
+    let v = verify_json(&file, &["--goal", "extracted"], 0);
+    assert!(v["goal_shortfall"].is_null());
+}

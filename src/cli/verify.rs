@@ -27,6 +27,8 @@ struct Report<'a> {
     /// Shapes the first row puts inside a closed mesh (see
     /// [`rrt_planner::setup::Models::enclosure_warnings`]).
     warnings: Vec<String>,
+    /// How far the last row is from the goal, when it is not in it.
+    goal_shortfall: Option<String>,
     #[serde(flatten)]
     certificate: &'a Certificate,
 }
@@ -117,6 +119,10 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
         start_given.then_some(&problem.start),
         goal_given.then_some(&*problem.goal),
     );
+    let goal_shortfall = match (cert.ends_in_goal, states.last()) {
+        (Some(false), Some(last)) => problem.goal.shortfall(&checker, last),
+        _ => None,
+    };
     let edges = s.edges();
     // The first row stands for the whole path: certified motions cannot
     // cross a surface, so every row is inside whatever the first is.
@@ -130,6 +136,7 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
     }
     let report = Report {
         warnings,
+        goal_shortfall,
         path_file: a.path.display().to_string(),
         path_columns: file.format.clone(),
         edges,
@@ -151,7 +158,7 @@ pub fn run(a: &VerifyArgs) -> Result<(), CliError> {
         Err(CliError::Failed(format!(
             "{}: not a valid path: {}",
             report.path_file,
-            problems(&cert, &file.lines).join("; ")
+            problems(&cert, &file.lines, report.goal_shortfall.as_deref()).join("; ")
         )))
     }
 }
@@ -167,7 +174,7 @@ fn rows(lines: &[usize], from: usize, to: usize) -> String {
     }
 }
 
-fn problems(c: &Certificate, lines: &[usize]) -> Vec<String> {
+fn problems(c: &Certificate, lines: &[usize], shortfall: Option<&str>) -> Vec<String> {
     let rows = |from, to| rows(lines, from, to);
     let mut out = Vec::new();
     if let Some(r) = c.out_of_bounds_row {
@@ -204,8 +211,9 @@ fn problems(c: &Certificate, lines: &[usize]) -> Vec<String> {
     }
     if c.ends_in_goal == Some(false) {
         out.push(format!(
-            "the last row, {}, is not in the goal",
-            rows(c.rows - 1, c.rows - 1)
+            "the last row, {}, is not in the goal{}",
+            rows(c.rows - 1, c.rows - 1),
+            shortfall.map(|m| format!(": {m}")).unwrap_or_default()
         ));
     }
     out
@@ -247,7 +255,7 @@ fn text(r: &Report<'_>) -> String {
             r.goal
         );
     }
-    for p in problems(c, r.lines) {
+    for p in problems(c, r.lines, r.goal_shortfall.as_deref()) {
         s += &format!("problem     {p}\n");
     }
     s += &format!(
