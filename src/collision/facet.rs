@@ -18,6 +18,7 @@
 //! a sideways axis square to it. (What these leave of two triangles goes
 //! to the closed form of [`super::tri_pair`], of a primitive to GJK.)
 
+use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::{Mat3, Pose, Vector};
 use parry3d_f64::shape::Triangle;
 
@@ -102,6 +103,31 @@ impl<'a> Placed<'a> {
         let (mid, e) = (n.dot(self.centre), self.extent(n));
         let (up, down) = (mid - e - a.max(b).max(c), a.min(b).min(c) - mid - e);
         if up >= down { (up, n) } else { (down, -n) }
+    }
+
+    /// A separating-axis gap between the shape and everything in box `b`
+    /// (mesh frame), and its axis (from the box towards the shape): the
+    /// direction from the box's centre to the nearest point of the shape's
+    /// round core (a cylinder's or capsule's axis, a ball's centre), or to
+    /// the centre of a box. A proven lower bound of the distance to any
+    /// triangle in the box, −∞ when the centres meet. Why: a round part in
+    /// a close-fitting mesh hole has its own box overlap every box of the
+    /// hole's wall, so boxes alone open every node down to the triangles;
+    /// across the wall's radial direction a node of a few facets is apart.
+    #[inline]
+    pub(super) fn box_gap(&self, b: &Aabb) -> (f64, Vector) {
+        let (c, h) = (b.center(), b.half_extents());
+        let core = match &self.round {
+            Some(r) => r.nearest_on_core(c),
+            None => self.centre,
+        };
+        match (core - c).try_normalize() {
+            Some(u) => (
+                u.dot(self.centre) - self.extent(u) - u.dot(c) - u.abs().dot(h),
+                u,
+            ),
+            None => (f64::NEG_INFINITY, Vector::ZERO),
+        }
     }
 
     /// A point of the shape on its support face towards `-u`, the one
@@ -564,6 +590,72 @@ pub(super) mod tests {
             (gap - 0.0005).abs() < 1e-12 && (u - Vector::X).length() < 1e-12,
             "{gap} {u:?}"
         );
+    }
+
+    // A box's gap never exceeds the distance from the shape to the box
+    // (parry's, as a cuboid), and a round shape centred in a ring of small
+    // boxes, as a close-fitting hole's wall, is parted from every one.
+    #[test]
+    fn box_gaps_never_exceed_the_distance_and_part_a_ring() {
+        let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+        let shapes = [
+            Convex::Cuboid(Cuboid::new(Vector::new(0.02, 0.01, 0.03))),
+            Convex::Cylinder(Cylinder::new(0.03, 0.018)),
+            Convex::Ball(Ball::new(0.01)),
+            Convex::Capsule(Capsule::new(
+                Vector::new(0.0, 0.0, 0.01),
+                Vector::new(0.0, 0.02, 0.03),
+                0.006,
+            )),
+        ];
+        let mut parted = 0;
+        for i in 0..20_000 {
+            let c = shapes[i % shapes.len()];
+            let rot = parry3d_f64::math::Rotation::from_scaled_axis(random_unit(&mut rng) * 3.0);
+            let pos = Pose::from_parts(random_unit(&mut rng) * rng.random_range(0.0..0.05), rot);
+            let centre = random_unit(&mut rng) * rng.random_range(0.0..0.1);
+            let half = Vector::new(
+                rng.random_range(0.0..0.03),
+                rng.random_range(0.0..0.03),
+                rng.random_range(0.0..0.03),
+            );
+            let b = Aabb::new(centre - half, centre + half);
+            let (gap, u) = Placed::new(&c, &pos).box_gap(&b);
+            let cube = Cuboid::new(half);
+            let exact = with_one!(&c, |g| query::distance(
+                &Pose::from_translation(centre),
+                &cube,
+                &pos,
+                g
+            ))
+            .expect("supported pair")
+            .distance;
+            assert!(gap <= exact + 1e-12, "gap {gap} above {exact} (case {i})");
+            if gap > 0.0 {
+                parted += 1;
+                assert!((u.length() - 1.0).abs() < 1e-12);
+            }
+        }
+        assert!(parted > 5_000, "{parted}");
+        // A peg (radius 14.5 mm, along z) in a ring of 256 boxes just
+        // outside 15 mm: its own box overlaps most of them, a plane parts
+        // it from each.
+        let peg = Convex::Cylinder(Cylinder::new(0.035, 0.0145));
+        let upright = Pose::from_parts(
+            Vector::ZERO,
+            parry3d_f64::math::Rotation::from_rotation_arc(Vector::Y, Vector::Z),
+        );
+        let placed = Placed::new(&peg, &upright);
+        for k in 0..256 {
+            let a = std::f64::consts::TAU * k as f64 / 256.0;
+            let at = |a: f64| Vector::new(0.015 * a.cos(), 0.015 * a.sin(), 0.0);
+            let step = std::f64::consts::TAU / 256.0;
+            let mut b = Aabb::from_points([at(a), at(a + step)]);
+            b.maxs.z = 0.03;
+            b.mins.z = -0.03;
+            let (gap, _) = placed.box_gap(&b);
+            assert!(gap > 0.0, "box {k}: gap {gap}");
+        }
     }
 
     // Against parry's distance (GJK's witness distance: at or above the

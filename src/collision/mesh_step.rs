@@ -267,8 +267,21 @@ pub(crate) fn mesh_convex_step(
     // Triangles' boxes go first in `between`, as `rate` takes its axes
     // from the triangles' side.
     let boxes = BoxBounds::new(margin, approach.iso, rate);
-    let node_bound =
-        |node: &Aabb, best: f64| boxes.between_below(node, &bb, best).unwrap_or(f64::MAX);
+    // A node's box against the primitive's box, and across the plane
+    // between the node and the primitive's core (`Placed::box_gap`: a round
+    // part in a close-fitting hole has its box overlap every wall node's).
+    let node_bound = |node: &Aabb, best: f64| match boxes.between_below(node, &bb, best) {
+        Some(t) => {
+            let (gap, u) = placed.box_gap(node);
+            let t = if gap > margin {
+                t.max((gap - margin) / rate(u))
+            } else {
+                t
+            };
+            if t < best { t } else { f64::MAX }
+        }
+        None => f64::MAX,
+    };
     let simplex = RefCell::new(simplex);
     let budget = Budget::new(approach.gjk_budget, m.num_triangles());
     let triangle_bound = |t: u32, best: f64| -> Option<f64> {

@@ -80,6 +80,17 @@ impl Round {
         }
     }
 
+    /// The point of the core segment (a ball's: its centre) nearest to `x`.
+    pub(super) fn nearest_on_core(&self, x: Vector) -> Vector {
+        let u = self.b - self.a;
+        let uu = u.length_squared();
+        if uu > 0.0 {
+            self.a + u * ((x - self.a).dot(u) / uu).clamp(0.0, 1.0)
+        } else {
+            self.a
+        }
+    }
+
     /// The point of the (solid) shape nearest to `x`.
     pub(super) fn nearest(&self, x: Vector) -> Vector {
         let u = self.b - self.a;

@@ -45,7 +45,13 @@ pub(crate) fn mesh_convex_intersects_from(
             return true;
         }
         let bb = c.aabb(&pos);
-        match m.bvh().intersect_aabb(&bb).find(|&t| touches(t)) {
+        // A node whose box a plane parts from the shape is not opened (see
+        // `Placed::box_gap`).
+        let near = |node: &parry3d_f64::partitioning::BvhNode| {
+            let b = node.aabb();
+            b.intersects(&bb) && placed.box_gap(&b).0 <= 0.0
+        };
+        match m.bvh().leaves(near).find(|&t| touches(t)) {
             Some(t) => {
                 *hint = t;
                 true
@@ -87,7 +93,14 @@ pub fn mesh_convex_distance(
         let axis = Cell::new(warm.axis);
         let found = m.bvh().find_best(
             best,
-            |node, best| prune(aabb_distance(&node.aabb(), &bb), best, &pruned),
+            |node, best| {
+                let b = node.aabb();
+                prune(
+                    aabb_distance(&b, &bb).max(placed.box_gap(&b).0),
+                    best,
+                    &pruned,
+                )
+            },
             |t, best| {
                 let tri = m.triangle(t);
                 if axis_gap(&pos, &tri, g, axis.get()) >= best {
