@@ -13,7 +13,8 @@
 //! is the answer. The axes tried: the triangle's normal (a face against a
 //! wall or a floor), for round shapes the direction between the triangle
 //! and the shape's axis segment (an edge or a corner of the triangle
-//! against a side), for boxes the face the triangle lies most beyond, and
+//! against a side) and for a cylinder the direction to its end face or
+//! rim (the edge of a hole it passes), for boxes the face the triangle lies most beyond, and
 //! for two triangles each one's normal and, for faces apart across it,
 //! a sideways axis square to it. (What these leave of two triangles goes
 //! to the closed form of [`super::tri_pair`], of a primitive to GJK.)
@@ -146,14 +147,23 @@ pub(super) fn normal(t: &Triangle) -> Option<Vector> {
 }
 
 /// Proven: does the triangle's plane, or for a round shape the plane
-/// across the direction to its axis, separate it from the shape? (Boolean
-/// checks skip GJK for such triangles.)
+/// across the direction to its axis (for a cylinder also to its end face
+/// or rim), separate it from the shape? (Boolean checks skip GJK for such
+/// triangles.)
 #[inline]
 pub(super) fn plane_separates(t: &Triangle, p: &Placed) -> bool {
     // The triangle's own plane first: it is a few dot products, the
     // shape's own axis (a segment-triangle search) only when that fails.
-    normal(t).is_some_and(|n| p.face_gap(t, n).0 > 0.0)
-        || own_axis(t, p).is_some_and(|(gap, _)| gap > 0.0)
+    if normal(t).is_some_and(|n| p.face_gap(t, n).0 > 0.0) {
+        return true;
+    }
+    match &p.round {
+        Some(r) => segment_triangle(r.a, r.b, t).is_some_and(|(on_seg, on_tri)| {
+            round_axis(p, t, on_seg, on_tri).is_some_and(|(gap, _)| gap > 0.0)
+                || cylinder_end(r, p, t, on_tri).is_some_and(|(gap, ..)| gap > 0.0)
+        }),
+        None => box_axis(t, p).is_some_and(|(gap, _)| gap > 0.0),
+    }
 }
 
 /// The best bracket the closed forms give for the pair, stopping as soon
@@ -193,8 +203,37 @@ pub(super) fn bracket(t: &Triangle, p: &Placed, best: f64) -> Bracket {
             return Bracket::Known(gap, u);
         }
         lower = lower.max(gap);
+        if let Some((gap, u, upper)) = cylinder_end(r, p, t, on_tri) {
+            if gap >= best {
+                return Bracket::AtLeast(gap);
+            }
+            if gap > 0.0 && gap >= upper * (1.0 - TIGHT) {
+                return Bracket::Known(gap, u);
+            }
+            lower = lower.max(gap);
+        }
     }
     Bracket::AtLeast(lower)
+}
+
+/// For a cylinder, the gap along the direction between its solid and the
+/// triangle found by alternating nearest points twice from `on_tri`, the
+/// axis (from the triangle towards the shape) and the distance of the two
+/// points (an upper bound). Why: past either end of its axis a cylinder's
+/// nearest point lies on an end face or its rim, and the direction to the
+/// axis there is loose (a peg's foot rising past the rim of its bore: a
+/// tessellated rim's hundreds of triangles then each went to GJK).
+fn cylinder_end(r: &Round, p: &Placed, t: &Triangle, on_tri: Vector) -> Option<(f64, Vector, f64)> {
+    if !matches!(p.shape, Convex::Cylinder(_)) {
+        return None;
+    }
+    let mut x = on_tri;
+    for _ in 0..2 {
+        x = closest_on_triangle(r.nearest(x), t);
+    }
+    let q = r.nearest(x);
+    let u = (q - x).try_normalize()?;
+    Some((p.gap_along(t, u), u, (q - x).length()))
 }
 
 /// The triangle's plane gap and, for a round shape, the gap along the
@@ -203,23 +242,40 @@ pub(super) fn bracket(t: &Triangle, p: &Placed, best: f64) -> Bracket {
 /// axis (from the triangle towards the shape): proven lower bounds of the
 /// distance, and planes a step bound can use (negative gaps: the plane does
 /// not part them).
-pub(super) fn face_and_axis_gaps(t: &Triangle, p: &Placed) -> [Option<(f64, Vector)>; 2] {
+/// A cylinder adds the gap towards its end face or rim ([`cylinder_end`]).
+pub(super) fn face_and_axis_gaps(t: &Triangle, p: &Placed) -> [Option<(f64, Vector)>; 3] {
     let face = normal(t).map(|n| p.face_gap(t, n));
-    [face, own_axis(t, p)]
+    match &p.round {
+        Some(r) => {
+            let near = segment_triangle(r.a, r.b, t);
+            let axis = near.and_then(|(on_seg, on_tri)| round_axis(p, t, on_seg, on_tri));
+            let end = near
+                .and_then(|(_, on_tri)| cylinder_end(r, p, t, on_tri))
+                .map(|(gap, u, _)| (gap, u));
+            [face, axis, end]
+        }
+        None => [face, box_axis(t, p), None],
+    }
 }
 
-/// The shape's own candidate axis against the triangle (unit, from the
-/// triangle towards the shape) and the gap along it: for a round shape the
-/// direction from the triangle to its axis segment, for a box the face the
+/// The gap along the direction from `on_tri` to `on_seg` (the nearest
+/// points of the triangle and a round shape's axis segment).
+#[inline]
+fn round_axis(p: &Placed, t: &Triangle, on_seg: Vector, on_tri: Vector) -> Option<(f64, Vector)> {
+    (on_seg - on_tri)
+        .try_normalize()
+        .map(|u| (p.gap_along(t, u), u))
+}
+
+/// A box's own candidate axis against the triangle (unit, from the
+/// triangle towards the box) and the gap along it: the face the
 /// triangle's middle lies most beyond, or when that one does not part
 /// them the best of its three faces on the triangle's side (a long
 /// triangle beside a box, a tessellated peg's side along a wall, often has
-/// its middle beyond the wrong face).
-fn own_axis(t: &Triangle, p: &Placed) -> Option<(f64, Vector)> {
+/// its middle beyond the wrong face). `None` for other shapes (round
+/// shapes have [`round_axis`] and [`cylinder_end`]).
+fn box_axis(t: &Triangle, p: &Placed) -> Option<(f64, Vector)> {
     match (&p.round, p.shape) {
-        (Some(r), _) => segment_triangle(r.a, r.b, t)
-            .and_then(|(on_seg, on_tri)| (on_seg - on_tri).try_normalize())
-            .map(|u| (p.gap_along(t, u), u)),
         (None, Convex::Cuboid(s)) => {
             let local = p.rot.transpose() * ((t.a + t.b + t.c) / 3.0 - p.centre);
             // From the triangle towards the box: against its outward faces.
@@ -780,6 +836,40 @@ pub(super) mod tests {
             }
         }
         assert!(known > 4000, "{known} known");
+    }
+
+    // A cylinder's foot just above the rim of the hole it leaves: the
+    // rim's plane gives only the height, the direction to the axis a
+    // diagonal; the direction to the foot's edge gives the distance.
+    #[test]
+    fn a_cylinders_foot_above_a_rim_is_known_in_closed_form() {
+        let peg = Convex::Cylinder(Cylinder::new(0.035, 0.0145));
+        // Along z, its foot 0.3 mm above z = 0.
+        let pos = Pose::from_parts(
+            Vector::new(0.0, 0.0, 0.0353),
+            parry3d_f64::math::Rotation::from_rotation_arc(Vector::Y, Vector::Z),
+        );
+        // A rim triangle in z = 0 from radius 15 mm outwards.
+        let rim = Triangle::new(
+            Vector::new(0.015, -0.0002, 0.0),
+            Vector::new(0.02, -0.001, 0.0),
+            Vector::new(0.015, 0.0002, 0.0),
+        );
+        // From the rim's edge point (15 mm, 0, 0) to the foot's edge.
+        let exact = 0.0005f64.hypot(0.0003);
+        // (GJK's witness distance stops at or above the truth.)
+        let gjk = query::distance(&Pose::IDENTITY, &rim, &pos, &Cylinder::new(0.035, 0.0145))
+            .expect("supported pair")
+            .distance;
+        assert!(gjk >= exact * (1.0 - 1e-9), "{gjk}");
+        match bracket(&rim, &Placed::new(&peg, &pos), f64::INFINITY) {
+            Bracket::Known(d, _) => assert!(d <= exact + 1e-12 && d >= exact * (1.0 - 1e-6), "{d}"),
+            other => panic!("{other:?}"),
+        }
+        // The step bound's planes include that direction.
+        let [_, _, end] = face_and_axis_gaps(&rim, &Placed::new(&peg, &pos));
+        let (gap, _) = end.expect("a cylinder's end");
+        assert!(gap >= exact * (1.0 - 1e-6) && gap <= exact + 1e-12, "{gap}");
     }
 
     /// Parallel faces offset sideways: a peg's end cap (z = 0, to x =
