@@ -22,40 +22,29 @@ impl TriangleMesh {
     /// (the enclosing primitive, its slack, a part's reach from a pivot
     /// on every edge) costs six times what it must.
     pub fn welded(self) -> Self {
-        let n = self.vertices.len();
-        // (position bits, index), sorted: copies side by side, the first
-        // copy first.
-        let mut order: Vec<([u64; 3], usize)> = self
+        // Each position's first copy takes the next new index. (A hash map
+        // of the positions' bits, keyed per process so no input can make
+        // it quadratic: 0.66 -> 0.36 ms against sorting the copies on a
+        // 3,850-triangle STL; the result depends only on the order of the
+        // vertices.)
+        let mut index: std::collections::HashMap<[u64; 3], u32> =
+            std::collections::HashMap::with_capacity(self.vertices.len() / 2);
+        let mut vertices = Vec::new();
+        let new_index: Vec<u32> = self
             .vertices
             .iter()
-            .enumerate()
-            .map(|(i, v)| ([v.x.to_bits(), v.y.to_bits(), v.z.to_bits()], i))
+            .map(|v| {
+                let key = [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()];
+                *index.entry(key).or_insert_with(|| {
+                    vertices.push(*v);
+                    (vertices.len() - 1) as u32
+                })
+            })
             .collect();
-        order.sort_unstable();
-        // Each vertex's first copy (the least index with its position).
-        let mut first = vec![0usize; n];
-        let mut g = 0;
-        while g < n {
-            let (key, lead) = order[g];
-            let mut end = g;
-            while end < n && order[end].0 == key {
-                first[order[end].1] = lead;
-                end += 1;
-            }
-            g = end;
-        }
-        let mut new_index = vec![u32::MAX; n];
-        let mut vertices = Vec::new();
-        for i in 0..n {
-            if first[i] == i {
-                new_index[i] = vertices.len() as u32;
-                vertices.push(self.vertices[i]);
-            }
-        }
         let triangles = self
             .triangles
             .iter()
-            .map(|t| t.map(|i| new_index[first[i as usize]]))
+            .map(|t| t.map(|i| new_index[i as usize]))
             .collect();
         TriangleMesh {
             vertices,

@@ -4,8 +4,6 @@
 //! placed there by mistake (a wrong unit, a wrong frame) would plan from
 //! inside the solid. This test lets the setup say so.
 
-use std::collections::HashMap;
-
 use parry3d_f64::bounding_volume::Aabb;
 use parry3d_f64::math::Vector;
 use parry3d_f64::shape::Triangle;
@@ -13,16 +11,23 @@ use parry3d_f64::shape::Triangle;
 /// Whether every edge is shared by exactly two triangles, none of which
 /// repeats a vertex: a closed surface (indices as welded on loading).
 pub(super) fn is_closed(triangles: &[[u32; 3]]) -> bool {
-    let mut edges: HashMap<(u32, u32), u32> = HashMap::with_capacity(triangles.len() * 3 / 2);
+    // Each edge as one sortable word, lower index high: sorted, a closed
+    // surface's edges come in pairs. (Sorting, not hashing: a few times
+    // cheaper on a CAD part's thousands of edges, and no input can make it
+    // quadratic.)
+    let mut edges: Vec<u64> = Vec::with_capacity(triangles.len() * 3);
     for t in triangles {
         if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
             return false;
         }
         for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-            *edges.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+            edges.push((u64::from(a.min(b)) << 32) | u64::from(a.max(b)));
         }
     }
-    edges.values().all(|&n| n == 2)
+    edges.sort_unstable();
+    edges
+        .chunk_by(|a, b| a == b)
+        .all(|copies| copies.len() == 2)
 }
 
 /// Ray directions tried in turn: far from the axes and from each other, so
