@@ -190,8 +190,10 @@ pub enum Edges {
     /// floor's clearance along it.
     Certified {
         /// Clearance in metres every state of a certified edge keeps; `None`:
-        /// [`crate::validity::FLOOR_PER_RADIUS`] times the part's radius.
-        /// Must not exceed half the start's clearance
+        /// [`crate::validity::FLOOR_PER_RADIUS`] times the part's radius, or
+        /// [`START_CLEARANCE_SHARE`] of the start's clearance when the
+        /// start is closer than twice that (a warning says so). Must not
+        /// exceed half the start's clearance
         /// ([`SetupError::FloorAboveStart`]).
         floor: Option<f64>,
     },
@@ -322,6 +324,17 @@ pub const MIN_RANGE_PER_EXTENT: f64 = 1e-7;
 /// Default path resolution, as a fraction of the part's radius (1 mm for
 /// the SM-465 mainshaft).
 pub const PATH_RESOLUTION_PER_RADIUS: f64 = 2.6e-3;
+
+/// Without `--floor`, a start closer to an obstacle than twice the default
+/// floor ([`crate::validity::FLOOR_PER_RADIUS`] of the part's radius) plans
+/// with this share of the start's clearance as the floor instead (said in
+/// the setup's warnings).
+pub const START_CLEARANCE_SHARE: f64 = 0.25;
+
+/// ... unless that floor would be below this fraction of the part's radius:
+/// the start then counts as touching, and the setup fails with
+/// [`SetupError::FloorAboveStart`].
+pub const MIN_FLOOR_PER_RADIUS: f64 = 1e-6;
 
 /// Why a run could not be set up or finished.
 #[derive(Debug, Error)]
@@ -561,18 +574,39 @@ impl<'m> Setup<'m> {
             planning.clone(),
         );
         let start_clearance = checker.clearance(&problem.start, f64::INFINITY);
-        if plannable && let Edges::Certified { .. } = options.edges {
+        let mut warnings = Vec::new();
+        let (mut planning, mut certifier) = (planning, certifier);
+        if plannable && let Edges::Certified { floor: given } = options.edges {
             let floor = planning.floor().unwrap_or(0.0);
-            if start_clearance < 2.0 * floor {
+            // The default floor scales with the part, and a large part may
+            // start closer than that to an obstacle (a casting resting on
+            // its fixture): a floor the start allows serves better than an
+            // error. Never below a millionth of the part's radius, where
+            // steps would shrink to nothing.
+            let lowered = start_clearance * START_CLEARANCE_SHARE;
+            if given.is_none()
+                && start_clearance < 2.0 * floor
+                && lowered >= MIN_FLOOR_PER_RADIUS * scale
+            {
+                let v = Arc::new(CertifiedValidator::new(lowered)?);
+                (planning, certifier) = (v.clone(), v);
+                let mm = |v: f64| crate::geometry::fixed(v * 1e3, 4);
+                warnings.push(format!(
+                    "the start is {} mm from the nearest obstacle, under twice the default clearance floor ({} mm, {} of the part's radius): edges keep {} mm (a quarter of the start's clearance) instead; --floor sets it",
+                    mm(start_clearance),
+                    mm(floor),
+                    crate::validity::FLOOR_PER_RADIUS,
+                    mm(lowered)
+                ));
+            } else if start_clearance < 2.0 * floor {
                 return Err(SetupError::FloorAboveStart {
                     floor,
                     start: start_clearance,
                 });
             }
         }
-        let mut warnings = Vec::new();
         if plannable {
-            warnings = models.enclosure_warnings(&options.start, "the start pose");
+            warnings.extend(models.enclosure_warnings(&options.start, "the start pose"));
             if let GoalChoice::Pose { pose, .. } = &options.goal {
                 warnings.extend(models.enclosure_warnings(pose, "the goal pose"));
             }

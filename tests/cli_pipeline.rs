@@ -117,6 +117,53 @@ fn a_floor_above_half_the_start_clearance_is_said_at_once() {
     assert!(msg.contains("--floor") && msg.contains("start"), "{msg}");
 }
 
+/// A 2 m cube resting 0.4 mm above a slab: the default floor (0.00026 of
+/// its radius, 0.45 mm) is above half that, so the run plans with a
+/// quarter of the start's clearance and says so; a floor given by flag is
+/// held to as given.
+#[test]
+fn a_large_part_close_to_its_support_plans_with_a_lower_default_floor() {
+    let dir = tempfile::tempdir().unwrap();
+    let urdf = |name: &str, size: &str, z: &str| {
+        let f = dir.path().join(format!("{name}.urdf"));
+        std::fs::write(
+            &f,
+            format!(
+                r#"<robot name="{name}"><link name="{name}"><collision><origin xyz="0 0 {z}"/><geometry><box size="{size}"/></geometry></collision></link></robot>"#
+            ),
+        )
+        .unwrap();
+        f
+    };
+    let robot = urdf("cube", "2 2 2", "1.0004");
+    let world = urdf("slab", "6 6 0.2", "-0.1");
+    let (r, w) = (robot.to_str().unwrap(), world.to_str().unwrap());
+    let out = bin()
+        .args(["--robot", r, "--world", w, "--seed", "3", "--json"])
+        .assert()
+        .success()
+        .get_output()
+        .clone();
+    let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(json["verified"], true, "{json}");
+    let warnings = json["warnings"].to_string();
+    assert!(warnings.contains("a quarter of the start"), "{warnings}");
+    assert!(
+        json["edges"].to_string().contains("0.1000 mm"),
+        "{}",
+        json["edges"]
+    );
+    let out = bin()
+        .args(["--robot", r, "--world", w, "--floor", "0.0003"])
+        .assert()
+        .code(2)
+        .get_output()
+        .stderr
+        .clone();
+    let msg = one_line(&out);
+    assert!(msg.contains("--floor") && msg.contains("start"), "{msg}");
+}
+
 /// Sampled every 100 mm, the straight edge through the plate looks free;
 /// the certified re-check of the final path says it is not.
 #[test]

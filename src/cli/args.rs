@@ -372,8 +372,10 @@ pub struct SearchArgs {
     /// (metres) [default: 0.0026 × the part's radius, 1 mm for the SM-465].
     #[arg(long, value_name = "METRES", value_parser = parse_positive, allow_negative_numbers = true)]
     pub resolution: Option<f64>,
-    /// Certified edges: clearance every state keeps (metres) [default:
-    /// 0.00026 × the part's radius, 0.1 mm for the SM-465].
+    /// Certified edges: clearance every state keeps (metres); must be at
+    /// most half the start's clearance [default: 0.00026 × the part's
+    /// radius, 0.1 mm for the SM-465; a quarter of the start's clearance
+    /// when the start is closer than twice that, with a warning].
     #[arg(long, value_name = "METRES", value_parser = parse_non_negative, allow_negative_numbers = true)]
     pub floor: Option<f64>,
     /// Skip path shortcutting.
