@@ -104,10 +104,11 @@ fn a_path_resolution_that_needs_too_many_rows_is_refused() {
     assert!(!file.exists(), "a file was written");
 }
 
-#[test]
-fn a_floor_above_half_the_start_clearance_is_said_at_once() {
+/// The run with `args` fails at once with one line naming `--floor` and
+/// the start.
+fn assert_floor_refused(args: &[&str]) {
     let out = bin()
-        .args(["--robot", ROBOT, "--world", WORLD, "--floor", "0.001"])
+        .args(args)
         .assert()
         .code(2)
         .get_output()
@@ -115,6 +116,11 @@ fn a_floor_above_half_the_start_clearance_is_said_at_once() {
         .clone();
     let msg = one_line(&out);
     assert!(msg.contains("--floor") && msg.contains("start"), "{msg}");
+}
+
+#[test]
+fn a_floor_above_half_the_start_clearance_is_said_at_once() {
+    assert_floor_refused(&["--robot", ROBOT, "--world", WORLD, "--floor", "0.001"]);
 }
 
 /// A 2 m cube resting 0.4 mm above a slab: the default floor (0.00026 of
@@ -153,15 +159,7 @@ fn a_large_part_close_to_its_support_plans_with_a_lower_default_floor() {
         "{}",
         json["edges"]
     );
-    let out = bin()
-        .args(["--robot", r, "--world", w, "--floor", "0.0003"])
-        .assert()
-        .code(2)
-        .get_output()
-        .stderr
-        .clone();
-    let msg = one_line(&out);
-    assert!(msg.contains("--floor") && msg.contains("start"), "{msg}");
+    assert_floor_refused(&["--robot", r, "--world", w, "--floor", "0.0003"]);
 }
 
 /// Sampled every 100 mm, the straight edge through the plate looks free;
