@@ -51,6 +51,9 @@ pub(super) struct Placed<'a> {
     origin: Vector,
     centre: Vector,
     rot: Mat3,
+    /// A capsule's segment (end to end) in the mesh's frame; zero for
+    /// other shapes.
+    segment: Vector,
     round: Option<Round>,
 }
 
@@ -61,11 +64,17 @@ impl<'a> Placed<'a> {
             Convex::Capsule(s) => s.center(),
             _ => Vector::ZERO,
         };
+        let rot = Mat3::from_quat(pos.rotation);
+        let segment = match shape {
+            Convex::Capsule(s) => rot * (s.segment.b - s.segment.a),
+            _ => Vector::ZERO,
+        };
         Placed {
             shape,
             origin: pos.translation,
             centre: *pos * own,
-            rot: Mat3::from_quat(pos.rotation),
+            rot,
+            segment,
             round: Round::of(shape).map(|r| r.placed(pos)),
         }
     }
@@ -74,14 +83,18 @@ impl<'a> Placed<'a> {
     /// `n·(x − centre)`.
     #[inline]
     fn extent(&self, n: Vector) -> f64 {
-        let l = self.rot.transpose() * n;
+        // Round shapes need only `n` along their axis (a cylinder's local y,
+        // a capsule's segment): one dot product, not the whole turn into
+        // the shape's frame (this runs for every node and triangle a mesh
+        // query looks at).
         match self.shape {
-            Convex::Cuboid(s) => l.abs().dot(s.half_extents),
+            Convex::Cuboid(s) => (self.rot.transpose() * n).abs().dot(s.half_extents),
             Convex::Cylinder(s) => {
-                s.half_height * l.y.abs() + s.radius * (1.0 - l.y * l.y).max(0.0).sqrt()
+                let y = self.rot.y_axis.dot(n);
+                s.half_height * y.abs() + s.radius * (1.0 - y * y).max(0.0).sqrt()
             }
             Convex::Ball(s) => s.radius,
-            Convex::Capsule(s) => (s.segment.b - s.segment.a).dot(l).abs() * 0.5 + s.radius,
+            Convex::Capsule(s) => self.segment.dot(n).abs() * 0.5 + s.radius,
         }
     }
 
