@@ -250,25 +250,32 @@ fn cylinder_end(r: &Round, p: &Placed, t: &Triangle, on_tri: Vector) -> Option<(
 }
 
 /// The triangle's plane gap and, for a round shape, the gap along the
-/// direction from the triangle to the shape's axis segment, or for a box
-/// across its face that the triangle lies most beyond; each with its unit
-/// axis (from the triangle towards the shape): proven lower bounds of the
-/// distance, and planes a step bound can use (negative gaps: the plane does
-/// not part them).
-/// A cylinder adds the gap towards its end face or rim ([`cylinder_end`]).
-pub(super) fn face_and_axis_gaps(t: &Triangle, p: &Placed) -> [Option<(f64, Vector)>; 3] {
-    let face = normal(t).map(|n| p.face_gap(t, n));
-    match &p.round {
+/// direction from the triangle to the shape's axis segment (for a
+/// cylinder also towards its end face or rim, [`cylinder_end`]), or for a
+/// box across its face that the triangle lies most beyond; each with its
+/// unit axis (from the triangle towards the shape): proven lower bounds of
+/// the distance, and planes a step bound can use (negative gaps: the plane
+/// does not part them). Lazily, the plane first: a step bound that the
+/// plane already settles (a bore's wall beside a peg lifted along it)
+/// never pays for the others.
+pub(super) fn face_and_axis_gaps<'a>(
+    t: &'a Triangle,
+    p: &'a Placed<'a>,
+) -> impl Iterator<Item = (f64, Vector)> + 'a {
+    let face = std::iter::once_with(move || normal(t).map(|n| p.face_gap(t, n)));
+    let own = std::iter::once_with(move || match &p.round {
         Some(r) => {
             let near = segment_triangle(r.a, r.b, t);
             let axis = near.and_then(|(on_seg, on_tri)| round_axis(p, t, on_seg, on_tri));
             let end = near
                 .and_then(|(_, on_tri)| cylinder_end(r, p, t, on_tri))
                 .map(|(gap, u, _)| (gap, u));
-            [face, axis, end]
+            [axis, end]
         }
-        None => [face, box_axis(t, p), None],
-    }
+        None => [box_axis(t, p), None],
+    });
+    face.flatten()
+        .chain(own.flat_map(|a| a.into_iter().flatten()))
 }
 
 /// The gap along the direction from `on_tri` to `on_seg` (the nearest
@@ -880,8 +887,9 @@ pub(super) mod tests {
             other => panic!("{other:?}"),
         }
         // The step bound's planes include that direction.
-        let [_, _, end] = face_and_axis_gaps(&rim, &Placed::new(&peg, &pos));
-        let (gap, _) = end.expect("a cylinder's end");
+        let placed = Placed::new(&peg, &pos);
+        let planes: Vec<_> = face_and_axis_gaps(&rim, &placed).collect();
+        let (gap, _) = planes[2];
         assert!(gap >= exact * (1.0 - 1e-6) && gap <= exact + 1e-12, "{gap}");
     }
 
@@ -932,7 +940,9 @@ pub(super) mod tests {
             Vector::new(-0.0105, -0.001, 0.07),
         );
         let placed = Placed::new(&wall, &Pose::IDENTITY);
-        let (gap, u) = face_and_axis_gaps(&side, &placed)[1].expect("a box has faces");
+        let (gap, u) = face_and_axis_gaps(&side, &placed)
+            .nth(1)
+            .expect("a box has faces");
         assert!(
             (gap - 0.0005).abs() < 1e-12 && (u - Vector::X).length() < 1e-12,
             "{gap} {u:?}"

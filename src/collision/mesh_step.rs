@@ -289,7 +289,7 @@ pub(crate) fn mesh_convex_step(
             return None;
         }
         let tri = m.triangle(t);
-        let planes = face_and_axis_gaps(&tri, &placed).into_iter().flatten();
+        let planes = face_and_axis_gaps(&tri, &placed);
         pair_bound(planes, best, &boxes, &rate, &budget, |limit| {
             let mut w = WarmStart::default();
             let s = &mut **simplex.borrow_mut();
