@@ -14,9 +14,9 @@
 //! wall or a floor), for round shapes the direction between the triangle
 //! and the shape's axis segment (an edge or a corner of the triangle
 //! against a side) and for a cylinder the direction to its end face or
-//! rim (the edge of a hole it passes), for boxes the face the triangle lies most beyond, and
-//! for two triangles each one's normal and, for faces apart across it,
-//! a sideways axis square to it. (What these leave of two triangles goes
+//! rim (the edge of a hole it passes), for boxes the face the triangle
+//! lies most beyond, and for two triangles each one's normal and, for
+//! faces apart across it, a sideways axis square to it. (What these leave of two triangles goes
 //! to the closed form of [`super::tri_pair`], of a primitive to GJK.)
 
 use parry3d_f64::bounding_volume::Aabb;
@@ -166,17 +166,8 @@ pub(super) fn normal(t: &Triangle) -> Option<Vector> {
 #[inline]
 pub(super) fn plane_separates(t: &Triangle, p: &Placed) -> bool {
     // The triangle's own plane first: it is a few dot products, the
-    // shape's own axis (a segment-triangle search) only when that fails.
-    if normal(t).is_some_and(|n| p.face_gap(t, n).0 > 0.0) {
-        return true;
-    }
-    match &p.round {
-        Some(r) => segment_triangle(r.a, r.b, t).is_some_and(|(on_seg, on_tri)| {
-            round_axis(p, t, on_seg, on_tri).is_some_and(|(gap, _)| gap > 0.0)
-                || cylinder_end(r, p, t, on_tri).is_some_and(|(gap, ..)| gap > 0.0)
-        }),
-        None => box_axis(t, p).is_some_and(|(gap, _)| gap > 0.0),
-    }
+    // shape's own axes (a segment-triangle search) only when that fails.
+    face_and_axis_gaps(t, p).any(|(gap, _)| gap > 0.0)
 }
 
 /// The best bracket the closed forms give for the pair, stopping as soon
@@ -258,24 +249,52 @@ fn cylinder_end(r: &Round, p: &Placed, t: &Triangle, on_tri: Vector) -> Option<(
 /// does not part them). Lazily, the plane first: a step bound that the
 /// plane already settles (a bore's wall beside a peg lifted along it)
 /// never pays for the others.
-pub(super) fn face_and_axis_gaps<'a>(
+pub(super) fn face_and_axis_gaps<'a>(t: &'a Triangle, p: &'a Placed<'a>) -> Planes<'a> {
+    Planes {
+        t,
+        p,
+        stage: 0,
+        near: None,
+    }
+}
+
+/// The planes of [`face_and_axis_gaps`], each computed when asked for.
+pub(super) struct Planes<'a> {
     t: &'a Triangle,
     p: &'a Placed<'a>,
-) -> impl Iterator<Item = (f64, Vector)> + 'a {
-    let face = std::iter::once_with(move || normal(t).map(|n| p.face_gap(t, n)));
-    let own = std::iter::once_with(move || match &p.round {
-        Some(r) => {
-            let near = segment_triangle(r.a, r.b, t);
-            let axis = near.and_then(|(on_seg, on_tri)| round_axis(p, t, on_seg, on_tri));
-            let end = near
-                .and_then(|(_, on_tri)| cylinder_end(r, p, t, on_tri))
-                .map(|(gap, u, _)| (gap, u));
-            [axis, end]
+    stage: u8,
+    /// The nearest points of a round shape's axis segment and the
+    /// triangle, once the axis plane has been asked for.
+    near: Option<(Vector, Vector)>,
+}
+
+impl Iterator for Planes<'_> {
+    type Item = (f64, Vector);
+
+    fn next(&mut self) -> Option<(f64, Vector)> {
+        let (t, p) = (self.t, self.p);
+        loop {
+            self.stage = self.stage.saturating_add(1);
+            let plane = match (self.stage, &p.round) {
+                (1, _) => normal(t).map(|n| p.face_gap(t, n)),
+                (2, Some(r)) => {
+                    self.near = segment_triangle(r.a, r.b, t);
+                    self.near
+                        .and_then(|(on_seg, on_tri)| round_axis(p, t, on_seg, on_tri))
+                }
+                (2, None) => box_axis(t, p),
+                (3, Some(r)) => self
+                    .near
+                    .and_then(|(_, on_tri)| cylinder_end(r, p, t, on_tri))
+                    .map(|(gap, u, _)| (gap, u)),
+                (3, None) => None,
+                _ => return None,
+            };
+            if plane.is_some() {
+                return plane;
+            }
         }
-        None => [box_axis(t, p), None],
-    });
-    face.flatten()
-        .chain(own.flat_map(|a| a.into_iter().flatten()))
+    }
 }
 
 /// The gap along the direction from `on_tri` to `on_seg` (the nearest
