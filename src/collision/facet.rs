@@ -121,25 +121,25 @@ impl<'a> Placed<'a> {
 
     /// A separating-axis gap between the shape and everything in box `b`
     /// (mesh frame), and its axis (from the box towards the shape): the
-    /// direction from the box's centre to the nearest point of the shape's
-    /// round core (a cylinder's or capsule's axis, a ball's centre), or to
-    /// the centre of a box. A proven lower bound of the distance to any
-    /// triangle in the box, −∞ when the centres meet. Why: a round part in
-    /// a close-fitting mesh hole has its own box overlap every box of the
+    /// direction from the box's point nearest the shape's round core (a
+    /// cylinder's or capsule's axis, a ball's centre; a box's centre) to
+    /// that core point, found by alternating nearest points once from the
+    /// box's centre. Across that direction the box lies wholly behind its
+    /// nearest point, so the gap is the shape's least extent beyond it: a
+    /// proven lower bound of the distance to any triangle in the box, −∞
+    /// when the core point lies in the box. Why: a round part in a
+    /// close-fitting mesh hole has its own box overlap every box of the
     /// hole's wall, so boxes alone open every node down to the triangles;
-    /// across the wall's radial direction a node of a few facets is apart.
+    /// across the wall's nearest point to the axis most nodes are apart.
     #[inline]
     pub(super) fn box_gap(&self, b: &Aabb) -> (f64, Vector) {
-        let (c, h) = (b.center(), b.half_extents());
         let core = match &self.round {
-            Some(r) => r.nearest_on_core(c),
+            Some(r) => r.nearest_on_core(r.nearest_on_core(b.center()).clamp(b.mins, b.maxs)),
             None => self.centre,
         };
-        match (core - c).try_normalize() {
-            Some(u) => (
-                u.dot(self.centre) - self.extent(u) - u.dot(c) - u.abs().dot(h),
-                u,
-            ),
+        let near = core.clamp(b.mins, b.maxs);
+        match (core - near).try_normalize() {
+            Some(u) => (u.dot(self.centre) - self.extent(u) - u.dot(near), u),
             None => (f64::NEG_INFINITY, Vector::ZERO),
         }
     }
@@ -689,7 +689,8 @@ pub(super) mod tests {
 
     // A box's gap never exceeds the distance from the shape to the box
     // (parry's, as a cuboid), and a round shape centred in a ring of small
-    // boxes, as a close-fitting hole's wall, is parted from every one.
+    // boxes, as a close-fitting hole's wall, is parted from every one by
+    // the whole distance.
     #[test]
     fn box_gaps_never_exceed_the_distance_and_part_a_ring() {
         let mut rng = rand::rngs::StdRng::seed_from_u64(5);
@@ -749,7 +750,20 @@ pub(super) mod tests {
             b.maxs.z = 0.03;
             b.mins.z = -0.03;
             let (gap, _) = placed.box_gap(&b);
-            assert!(gap > 0.0, "box {k}: gap {gap}");
+            // Across the box's point nearest the axis: the whole distance
+            // (GJK's witness distance stops at or above it).
+            let gjk = query::distance(
+                &Pose::from_translation(b.center()),
+                &Cuboid::new(b.half_extents()),
+                &upright,
+                &Cylinder::new(0.035, 0.0145),
+            )
+            .expect("supported pair")
+            .distance;
+            assert!(
+                gap > 0.0 && gap >= gjk * (1.0 - 1e-6),
+                "box {k}: gap {gap}, {gjk}"
+            );
         }
     }
 
