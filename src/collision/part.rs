@@ -81,6 +81,14 @@ impl RigidPart {
                 path: tree.source().to_path_buf(),
             });
         }
+        // A part mesh's proxy slack is what its first distance query asks
+        // (the start's clearance): made here, it is made while the world
+        // may still be loading on the other core.
+        for s in &shapes {
+            if let Shape::Mesh(m) = &s.shape {
+                m.proxy_slack();
+            }
+        }
         let mut aabb = shapes[0].shape.aabb(&shapes[0].pose);
         for s in &shapes[1..] {
             aabb.merge(&s.shape.aabb(&s.pose));
