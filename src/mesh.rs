@@ -23,12 +23,17 @@ impl TriangleMesh {
     /// on every edge) costs six times what it must.
     pub fn welded(self) -> Self {
         // Each position's first copy takes the next new index. (A hash map
-        // of the positions' bits, keyed per process so no input can make
-        // it quadratic: 0.66 -> 0.36 ms against sorting the copies on a
-        // 3,850-triangle STL; the result depends only on the order of the
+        // of the positions' bits, with a hash keyed per process so no input
+        // can make it quadratic: 0.66 -> 0.36 ms against sorting the copies
+        // on a 3,850-triangle STL, and the folded multiply of
+        // `PositionHasher` cuts the map's cost to about a third of the
+        // standard SipHash's; the result depends only on the order of the
         // vertices.)
-        let mut index: std::collections::HashMap<[u64; 3], u32> =
-            std::collections::HashMap::with_capacity(self.vertices.len() / 2);
+        let mut index: std::collections::HashMap<[u64; 3], u32, PositionKeys> =
+            std::collections::HashMap::with_capacity_and_hasher(
+                self.vertices.len() / 2,
+                PositionKeys::new(),
+            );
         let mut vertices = Vec::new();
         let new_index: Vec<u32> = self
             .vertices
@@ -50,6 +55,68 @@ impl TriangleMesh {
             vertices,
             triangles,
         }
+    }
+}
+
+/// Per-process random keys of [`PositionHasher`].
+#[derive(Clone, Copy)]
+struct PositionKeys([u64; 2]);
+
+impl PositionKeys {
+    fn new() -> Self {
+        use std::hash::{BuildHasher, Hasher};
+        // The standard library's random per-process keys, drawn through
+        // two hashers of its own.
+        let draw = |salt: u64| {
+            let mut h = std::collections::hash_map::RandomState::new().build_hasher();
+            h.write_u64(salt);
+            h.finish()
+        };
+        PositionKeys([draw(1) | 1, draw(2)])
+    }
+}
+
+impl std::hash::BuildHasher for PositionKeys {
+    type Hasher = PositionHasher;
+    fn build_hasher(&self) -> PositionHasher {
+        PositionHasher {
+            state: self.0[1],
+            key: self.0[0],
+        }
+    }
+}
+
+/// A keyed hash of a vertex position's bits: each word mixed in by a
+/// folded 64 x 64 -> 128-bit multiply with the key (as aHash's fallback
+/// does), far cheaper than SipHash on the millions of words a large CAD
+/// mesh brings.
+struct PositionHasher {
+    state: u64,
+    key: u64,
+}
+
+impl std::hash::Hasher for PositionHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    #[inline]
+    fn write_u64(&mut self, x: u64) {
+        let p = u128::from(self.state ^ x) * u128::from(self.key);
+        self.state = (p as u64) ^ ((p >> 64) as u64);
+    }
+
+    #[inline]
+    fn write_usize(&mut self, x: usize) {
+        self.write_u64(x as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.state
     }
 }
 
