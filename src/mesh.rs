@@ -58,12 +58,13 @@ impl TriangleMesh {
     }
 }
 
-/// Per-process random keys of [`PositionHasher`].
+/// Per-process random keys of [`PositionHasher`]: the hash for maps keyed
+/// by words from a model file (vertex positions, edges).
 #[derive(Clone, Copy)]
-struct PositionKeys([u64; 2]);
+pub(crate) struct PositionKeys([u64; 2]);
 
 impl PositionKeys {
-    fn new() -> Self {
+    pub(crate) fn new() -> Self {
         use std::hash::{BuildHasher, Hasher};
         // The standard library's random per-process keys, drawn through
         // two hashers of its own.
@@ -90,7 +91,7 @@ impl std::hash::BuildHasher for PositionKeys {
 /// folded 64 x 64 -> 128-bit multiply with the key (as aHash's fallback
 /// does), far cheaper than SipHash on the millions of words a large CAD
 /// mesh brings.
-struct PositionHasher {
+pub(crate) struct PositionHasher {
     state: u64,
     key: u64,
 }

@@ -11,23 +11,25 @@ use parry3d_f64::shape::Triangle;
 /// Whether every edge is shared by exactly two triangles, none of which
 /// repeats a vertex: a closed surface (indices as welded on loading).
 pub(super) fn is_closed(triangles: &[[u32; 3]]) -> bool {
-    // Each edge as one sortable word, lower index high: sorted, a closed
-    // surface's edges come in pairs. (Sorting, not hashing: a few times
-    // cheaper on a CAD part's thousands of edges, and no input can make it
-    // quadratic.)
-    let mut edges: Vec<u64> = Vec::with_capacity(triangles.len() * 3);
+    // Each edge as one word, lower index high, counted in a map with the
+    // mesh loader's keyed hash (see `TriangleMesh::welded`): two fifths of
+    // what sorting the words cost on a 768-gon bore's 21 k edges.
+    let mut edges: std::collections::HashMap<u64, u32, crate::mesh::PositionKeys> =
+        std::collections::HashMap::with_capacity_and_hasher(
+            triangles.len() * 3 / 2,
+            crate::mesh::PositionKeys::new(),
+        );
     for t in triangles {
         if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
             return false;
         }
         for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-            edges.push((u64::from(a.min(b)) << 32) | u64::from(a.max(b)));
+            *edges
+                .entry((u64::from(a.min(b)) << 32) | u64::from(a.max(b)))
+                .or_insert(0) += 1;
         }
     }
-    edges.sort_unstable();
-    edges
-        .chunk_by(|a, b| a == b)
-        .all(|copies| copies.len() == 2)
+    edges.values().all(|&n| n == 2)
 }
 
 /// Ray directions tried in turn: far from the axes and from each other, so
