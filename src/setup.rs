@@ -545,7 +545,7 @@ impl<'m> Setup<'m> {
             });
         }
         let default_floor = crate::validity::FLOOR_PER_RADIUS * scale;
-        let (planning, certifier): (Arc<dyn MotionValidator>, Arc<dyn MotionValidator>) =
+        let (mut planning, mut certifier): (Arc<dyn MotionValidator>, Arc<dyn MotionValidator>) =
             match options.edges {
                 Edges::Certified { floor } => {
                     let v = Arc::new(CertifiedValidator::new(floor.unwrap_or(default_floor))?);
@@ -575,7 +575,6 @@ impl<'m> Setup<'m> {
         );
         let start_clearance = checker.clearance(&problem.start, f64::INFINITY);
         let mut warnings = Vec::new();
-        let (mut planning, mut certifier) = (planning, certifier);
         if plannable && let Edges::Certified { floor: given } = options.edges {
             let floor = planning.floor().unwrap_or(0.0);
             // The default floor scales with the part, and a large part may

@@ -94,12 +94,15 @@ pub fn mesh_convex_distance(
         let found = m.bvh().find_best(
             best,
             |node, best| {
+                // The plane only where the boxes leave the node open.
                 let b = node.aabb();
-                prune(
-                    aabb_distance(&b, &bb).max(placed.box_gap(&b).0),
-                    best,
-                    &pruned,
-                )
+                let lb = aabb_distance(&b, &bb);
+                let lb = if lb < best {
+                    lb.max(placed.box_gap(&b).0)
+                } else {
+                    lb
+                };
+                prune(lb, best, &pruned)
             },
             |t, best| {
                 let tri = m.triangle(t);
