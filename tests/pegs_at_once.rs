@@ -632,3 +632,34 @@ fn cad_bores_are_post_processed_in_few_certified_steps() {
         }
     }
 }
+
+/// A pose goal in straight sight of the start (the peg lifted straight out
+/// of its hole) is one certified edge, found before any search round; one
+/// beside the block, out of sight, is reached from the start's escape
+/// branch (out of the hole's mouth) by one more edge in the first round.
+/// Both planners, every seed; the paths do not turn. (Before, CONNECT's
+/// steps, each as long as the peg's clearance in the hole allows, took a
+/// distance query per gap's width: 15-90 ms for meshes.)
+#[test]
+fn pose_goals_in_sight_of_the_start_or_its_way_out_are_one_edge() {
+    for planner in ["rrt-connect", "rrt"] {
+        for seed in 1..=5 {
+            for (goal, most, longest) in [
+                ("0,0,0.07,0,0,0", 0, 0.07 * 1.0001),
+                ("0.2,0.1,0.07,0,0,0", 1, (0.07 + 0.224) * 1.15),
+            ] {
+                let args = [
+                    "--robot",
+                    "tests/urdf/peg_square_36.urdf",
+                    "--world",
+                    "tests/urdf/peg_square_hole_40.urdf",
+                    "--goal",
+                    goal,
+                    "--planner",
+                    planner,
+                ];
+                assert_goes_straight(&args, seed, most, longest);
+            }
+        }
+    }
+}

@@ -276,9 +276,11 @@ fn negative_scalars_reach_the_value_parser() {
     assert_names(&text, &["--time-limit", "1e300"]);
 }
 
-/// A point robot taking 1e-5 m steps in an empty room grows a tree of
-/// nearly collinear centres; the run must end at its iteration limit (no
-/// path: exit 1) rather than slow down quadratically.
+/// A point robot taking 1e-5 m steps in an empty closed room grows a tree
+/// of nearly collinear centres; the run must end at its iteration limit (no
+/// path: exit 1) rather than slow down quadratically. (The goal is outside
+/// the room, which no path reaches: a goal in the room would be in straight
+/// sight of the start, and one edge would solve it.)
 #[test]
 fn tiny_range_in_an_empty_room_terminates() {
     bin()
@@ -290,7 +292,9 @@ fn tiny_range_in_an_empty_room_terminates() {
             "--start",
             "0.5,0.5,0.5,0,0,0",
             "--goal",
-            "4,4,4,0,0,0",
+            "5.5,2,2,0,0,0",
+            "--bounds",
+            "-1,-1,-1,6,6,6",
             "--planner",
             "rrt",
             "--range",

@@ -28,7 +28,7 @@ use crate::problem::Problem;
 use crate::space::{State, StateSpace};
 use crate::validity::{Checker, EdgeCheck, QueryCounts};
 use nn::NearestIndex;
-pub(crate) use straight::{escape, probe_out, straight_out};
+pub(crate) use straight::{direct, escape, meet, probe_out, straight_out};
 
 /// A planner: it sees only the problem (state space, start, goal), the
 /// checker (state validity, edge validation), a random stream and a budget.

@@ -6,8 +6,8 @@ use rand::Rng;
 
 use super::targets::Targets;
 use super::{
-    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, escape, extend, join,
-    param, straight_out,
+    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, direct, escape, extend,
+    join, meet, param, straight_out,
 };
 
 /// Registration: `rrt`, settings `range`, `goal-bias`, `axis-samples` and
@@ -91,7 +91,10 @@ impl Planner for Rrt {
                 Ok(path) => solution = Some(path),
                 Err(free) => ways = free,
             }
+        } else if let Some(g) = problem.goal.target() {
+            solution = direct(problem, checker, &mut tree, 0, &g);
         }
+        let since = tree.len();
         if solution.is_none() {
             escape(problem, checker, &mut tree, 0, range, &ctx.budget);
         }
@@ -100,9 +103,12 @@ impl Planner for Rrt {
         // never grows, are half the goal-biased targets, and reaching any
         // of their nodes ends the search along the branch.
         let mut approach = None;
-        if let Some(g) = problem.goal.target() {
+        if let Some(g) = problem.goal.target().filter(|_| solution.is_none()) {
             let mut t = Tree::with_root(&problem.space, g);
             escape(problem, checker, &mut t, 0, range, &ctx.budget);
+            // Branch ends in sight of each other (out of the start's hole
+            // and above the goal's, or the goal itself) are one edge.
+            solution = meet(problem, checker, [&tree, &t], [since, 0]);
             approach = (t.len() > 1).then_some(t);
         }
         while solution.is_none() && !ctx.budget.exhausted(iterations, checker.counts.total()) {

@@ -8,8 +8,8 @@ use rand::Rng;
 use super::local::LocalTrees;
 use super::targets::Targets;
 use super::{
-    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, escape, extend,
-    join, param, probe_out, share, straight_out,
+    Context, Entry, Outcome, Params, Planner, PlannerError, Stats, Tree, connect, direct, escape,
+    extend, join, meet, param, probe_out, share, straight_out,
 };
 use crate::space::State;
 
@@ -139,9 +139,14 @@ impl Planner for RrtConnect {
         let mut iterations = 0;
         let mut solution = None;
         let region = problem.goal.is_region();
+        // A pose goal in straight sight of the start is one edge (a region
+        // goal's straight ways out are tried with its first root, below).
+        if let Some(g) = problem.goal.target() {
+            solution = direct(problem, checker, &mut trees[0], 0, &g);
+        }
         // Tree 0 grows from the start; `a` is the tree that extends this round.
         let mut a = 0;
-        while !budget.exhausted(iterations, checker.counts.total()) {
+        while solution.is_none() && !budget.exhausted(iterations, checker.counts.total()) {
             iterations += 1;
             if iterations % 256 == 0 {
                 (ctx.progress)(iterations, trees[0].len() + trees[1].len());
@@ -179,8 +184,13 @@ impl Planner for RrtConnect {
                     // A start or goal in a hole gets straight branches to
                     // its mouth: the trees then meet in the open.
                     if roots == 1 {
+                        let since = [trees[0].len(), trees[1].len()];
                         escape(problem, checker, &mut trees[0], 0, range, &budget);
                         escape(problem, checker, &mut trees[1], id, range, &budget);
+                        solution = meet(problem, checker, [&trees[0], &trees[1]], since);
+                        if solution.is_some() {
+                            break;
+                        }
                     }
                 }
                 if roots == 0 {

@@ -59,6 +59,31 @@ pub(crate) fn straight_out(
     Err(free)
 }
 
+/// The edge from `tree`'s node `from` straight to a pose goal `goal`, tried
+/// as one edge as [`straight_out`] tries a region's ways out: the branch
+/// ending at the goal when it is free. A part lifted straight out of its
+/// hole to a pose above it is then proven in a few queries, where
+/// escape branches and CONNECT's steps (each only as long as the part's
+/// clearance in the hole) take one query per gap's width; a goal not in
+/// straight sight costs a boolean check or two.
+pub(crate) fn direct(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    tree: &mut Tree,
+    from: usize,
+    goal: &State,
+) -> Option<Vec<State>> {
+    let a = tree.states[from];
+    if problem.space.in_bounds(goal)
+        && plausible(problem, checker, &a, goal)
+        && checker.edge_is_free(&a, goal)
+    {
+        let id = tree.add(*goal, Some(from), f64::NAN);
+        return Some(tree.branch(id));
+    }
+    None
+}
+
 /// Boolean checks along a probed way out before it is certified.
 const PROBE_CHECKS: usize = 8;
 
@@ -124,18 +149,18 @@ pub(crate) fn escape(
     }
     // Hemmed in, not merely near one surface (a piano on its casters): at
     // least half the directions blocked a tight clearance's length away.
-    let dirs = straight_directions(checker, &s);
-    let blocked = dirs
-        .iter()
-        .filter(|dir| {
-            let probe = State {
-                centre: s.centre + *dir * (TIGHT_PER_RADIUS * r),
-                ..s
-            };
-            !checker.is_valid(&probe)
-        })
-        .count();
-    if 2 * blocked < dirs.len() {
+    // A direction blocked that near would grow a stub that reaches no
+    // mouth (and costs a distance query per gap's width to find its end).
+    let mut dirs = straight_directions(checker, &s);
+    let all = dirs.len();
+    dirs.retain(|dir| {
+        let probe = State {
+            centre: s.centre + *dir * (TIGHT_PER_RADIUS * r),
+            ..s
+        };
+        checker.is_valid(&probe)
+    });
+    if 2 * (all - dirs.len()) < all {
         return;
     }
     let b = checker.part_box(&s);
@@ -151,6 +176,53 @@ pub(crate) fn escape(
             centre: s.centre + dir * length,
             ..s
         };
+        // A branch free all the way is one edge (the per-shape and
+        // per-plane bounds prove a slide along a hole's walls in a query
+        // or two); one blocked on the way grows in steps up to the block.
+        if plausible(problem, checker, &s, &target) && checker.edge_is_free(&s, &target) {
+            tree.add(target, Some(root), f64::NAN);
+            continue;
+        }
         connect_from(problem, checker, tree, root, &target, range, budget);
     }
+}
+
+/// After escape branches: each new branch end of either tree (nodes from
+/// `since[k]` on in `trees[k]`, the start's tree first, that no node grew
+/// from) tried as one edge
+/// from the other tree's nearest node ([`direct`]'s probes and proof).
+/// The branches end at the mouths of the holes the start and goal sit
+/// in, where the trees meet in the open; left to random targets, each
+/// round's extension from a mouth heads into the block about as often as
+/// not. The joined path when an edge is free; a failed try adds nothing.
+pub(crate) fn meet(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    trees: [&Tree; 2],
+    since: [usize; 2],
+) -> Option<Vec<State>> {
+    for k in 0..2 {
+        let (mine, other) = (trees[k], trees[1 - k]);
+        for i in since[k]..mine.len() {
+            if mine.parents[since[k]..].contains(&Some(i)) {
+                continue;
+            }
+            let q = mine.states[i];
+            let Some((j, _)) = other.nearest(problem, &q) else {
+                continue;
+            };
+            let p = other.states[j];
+            if plausible(problem, checker, &p, &q) && checker.edge_is_free(&p, &q) {
+                // The start tree's branch, then the goal tree's back to its
+                // root; the two nodes differ (`join` is for one state
+                // reached from both trees).
+                let (s, g) = if k == 0 { (mine, i) } else { (other, j) };
+                let (t, h) = if k == 0 { (other, j) } else { (mine, i) };
+                let mut path = s.branch(g);
+                path.extend(t.branch(h).into_iter().rev());
+                return Some(path);
+            }
+        }
+    }
+    None
 }
