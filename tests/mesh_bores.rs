@@ -400,3 +400,46 @@ fn a_fork_over_a_post_is_judged_by_its_triangles() {
         );
     }
 }
+
+/// A 48-gon peg lifted out of its tilted bore (0.5 mm to spare) while
+/// drifting towards the wall, 0.6 mm over a 50 mm lift: the clearance
+/// falls until the foot leaves the bore 34.5 mm up, then rises, so the
+/// smallest is inside the edge and, up to it, every state is a new
+/// smallest: neither the displacement rule nor a step bound at the
+/// smallest so far skips any. The report looks ahead, measures the
+/// clearance there, and proves the way to it with one step bound: a few
+/// dozen queries for the 500 states (before, one or two per state), and
+/// still the smallest clearance of the states it would have measured.
+#[test]
+fn the_report_of_a_lift_drifting_towards_a_wall_looks_ahead() {
+    let tilt = nalgebra::Isometry3::new(Vector3::new(0.3, 0.1, -0.2), Vector3::new(0.4, -0.3, 0.2));
+    let gap = 0.0005;
+    let (world, part) = tilted(
+        bored_block_n(0.015, 0.05, 0.04, 48),
+        tessellate::cylinder_mesh(0.015 - gap, 0.07, 48, Fit::Inscribed),
+        tilt,
+    );
+    let (space, a) = start_of(&part, true);
+    let b = State {
+        centre: a.centre + tilt.rotation * Vector3::new(0.0006, 0.0, 0.05),
+        ..a
+    };
+    let mut checker = Checker::new(&world, &part, &space, EdgeMode::Certified { floor: FLOOR });
+    assert!(checker.edge_is_free(&a, &b), "the lift is free");
+    let spacing = 1e-4;
+    let states = rrt_planner::path::resample(&space, &[a, b], spacing, 1 << 20).expect("states");
+    let nearest = states
+        .iter()
+        .map(|s| checker.clearance(s, 1.0))
+        .fold(f64::INFINITY, f64::min);
+    let ends = checker.clearance(&a, 1.0).min(checker.clearance(&b, 1.0));
+    assert!(nearest < 0.5 * ends, "the smallest is inside the edge");
+    let before = checker.counts.distance;
+    let report = rrt_planner::path::min_clearance_along(&mut checker, &[a, b], spacing);
+    let queries = checker.counts.distance - before;
+    assert!(queries <= 80, "{queries} distance queries for the report");
+    assert!(
+        report <= nearest && report > nearest * 0.99,
+        "reported {report} m, nearest {nearest} m"
+    );
+}

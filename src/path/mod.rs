@@ -145,6 +145,9 @@ pub fn min_clearance(checker: &mut Checker<'_>, states: &[State]) -> f64 {
 
 /// States skipped at most after one query of [`min_clearance_spaced`].
 const MAX_SKIP: usize = 16;
+/// States the clearance report looks ahead where its step bound proves
+/// little ([`min_clearance_along`]).
+const LOOK_AHEAD: usize = 64;
 
 /// [`min_clearance`] of `states` no two consecutive of which are more than
 /// `spacing` apart (point displacement, as [`resample`] makes them), for
@@ -255,14 +258,20 @@ pub fn min_clearance_along_from(
         // (both waypoints, queried above).
         let end = if e + 1 == last { n } else { n - 1 };
         let (mut moving, mut paying) = (false, true);
+        // A state measured ahead of the walk (index, answer).
+        let mut ahead: Option<(usize, (f64, bool))> = None;
+        let mut look = LOOK_AHEAD;
         let mut k = 0;
         while k <= end {
+            let at = |k: usize| space.interpolate(&w[0], &w[1], k as f64 / n as f64);
             let (s, (d, capped)) = if k == 0 {
                 (w[0], corners[e])
             } else if k == n {
                 (w[1], corners[e + 1])
+            } else if let Some((_, known)) = ahead.filter(|&(j, _)| j == k) {
+                (at(k), known)
             } else {
-                let s = space.interpolate(&w[0], &w[1], k as f64 / n as f64);
+                let s = at(k);
                 let (d, capped) = query(checker, &s, best);
                 if !capped {
                     best = best.min(d);
@@ -289,12 +298,38 @@ pub fn min_clearance_along_from(
                 // pairs may look at many more triangles for it.
                 let budget = 16 * crate::collision::STEP_GJK_BUDGET;
                 let t = k as f64 / n as f64;
-                let (dt, _) = checker.step_capped_within(&s, floor, 1.0 - t, budget);
-                let more = ((dt * n as f64).floor() as usize).min(end - k);
+                let step = |checker: &mut Checker<'_>, floor: f64| {
+                    let (dt, _) = checker.step_capped_within(&s, floor, 1.0 - t, budget);
+                    ((dt * n as f64).floor() as usize).min(end - k)
+                };
+                let mut more = step(checker, floor);
+                // Sliding slowly towards a wall, every state is a new
+                // smallest and a bound at it proves next to nothing; one
+                // at the clearance some states on proves the way there
+                // (measured first) in one go.
+                // Where the clearance dips and comes back before there, a
+                // nearer look follows (halved at each miss, doubled back
+                // at each hit).
+                let j = (k + look).min(end);
+                let looked = more < MAX_SKIP && j > k + 1 + skip.max(more) && j < n;
+                if looked {
+                    let (dj, cj) = query(checker, &at(j), best);
+                    if !cj {
+                        best = best.min(dj);
+                    }
+                    ahead = Some((j, (dj, cj)));
+                    more = more.max(step(checker, best * (1.0 - 1e-6)));
+                    look = if k + more >= j {
+                        (2 * look).min(LOOK_AHEAD)
+                    } else {
+                        look / 2
+                    };
+                }
+                let floor = best * (1.0 - 1e-6);
                 if more > skip {
                     proved = proved.min(floor);
                     skip = more;
-                } else {
+                } else if !looked || look < 2 {
                     paying = false;
                 }
             }
