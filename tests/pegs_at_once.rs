@@ -193,15 +193,17 @@ fn pegs_in_tilted_and_deep_holes_come_straight_out() {
 
 /// A peg moved from one hole into another (2 mm to spare at both ends):
 /// the start and the goal escape their holes along the holes' axis first,
-/// so the search meets in the open within a few iterations, and the path lifts,
-/// crosses and lowers without turning. (Before, no seed was solved in
-/// 10 s: nearly every random extension hit a wall at once, at both ends.)
+/// and the escape branches' ends, each turned off its branch just above
+/// the mouth, are joined by one edge in the first round, so the path lifts,
+/// crosses and lowers without turning, within 2 % of the shortest. (Before
+/// the escapes, no seed was solved in 10 s: nearly every random extension
+/// hit a wall at once, at both ends; before the turn-offs, the path was up
+/// to 15 % longer.)
 #[test]
 fn a_peg_moves_from_one_hole_into_another() {
     // Up 58 mm until the bottom clears the walls, across 0.2 m, down.
     let shortest = 0.058 + 0.2 + 0.058;
-    // RRT grows one tree a step at a time: more iterations, still few.
-    for (planner, most) in [("rrt-connect", 100), ("rrt", 20_000)] {
+    for (planner, most) in [("rrt-connect", 1), ("rrt", 0)] {
         for seed in 1..=20 {
             let args = [
                 "--robot",
@@ -215,7 +217,7 @@ fn a_peg_moves_from_one_hole_into_another() {
                 "--time-limit",
                 "20",
             ];
-            assert_goes_straight(&args, seed, most, shortest * 1.15);
+            assert_goes_straight(&args, seed, most, shortest * 1.02);
         }
     }
 }
@@ -636,17 +638,18 @@ fn cad_bores_are_post_processed_in_few_certified_steps() {
 /// A pose goal in straight sight of the start (the peg lifted straight out
 /// of its hole) is one certified edge, found before any search round; one
 /// beside the block, out of sight, is reached from the start's escape
-/// branch (out of the hole's mouth) by one more edge in the first round.
-/// Both planners, every seed; the paths do not turn. (Before, CONNECT's
-/// steps, each as long as the peg's clearance in the hole allows, took a
-/// distance query per gap's width: 15-90 ms for meshes.)
+/// branch (turned off just above the hole's mouth) by one more edge, in
+/// the first round. Both planners, every seed; the paths do not turn and
+/// are no longer than lifting out and crossing. (Before, CONNECT's steps,
+/// each as long as the peg's clearance in the hole allows, took a distance
+/// query per gap's width: 15-90 ms for meshes.)
 #[test]
 fn pose_goals_in_sight_of_the_start_or_its_way_out_are_one_edge() {
     for planner in ["rrt-connect", "rrt"] {
         for seed in 1..=5 {
             for (goal, most, longest) in [
                 ("0,0,0.07,0,0,0", 0, 0.07 * 1.0001),
-                ("0.2,0.1,0.07,0,0,0", 1, (0.07 + 0.224) * 1.15),
+                ("0.2,0.1,0.07,0,0,0", 1, 0.07 + 0.224),
             ] {
                 let args = [
                     "--robot",

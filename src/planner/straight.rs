@@ -213,16 +213,66 @@ pub(crate) fn meet(
             };
             let p = other.states[j];
             if plausible(problem, checker, &p, &q) && checker.edge_is_free(&p, &q) {
-                // The start tree's branch, then the goal tree's back to its
-                // root; the two nodes differ (`join` is for one state
-                // reached from both trees).
-                let (s, g) = if k == 0 { (mine, i) } else { (other, j) };
-                let (t, h) = if k == 0 { (other, j) } else { (mine, i) };
-                let mut path = s.branch(g);
-                path.extend(t.branch(h).into_iter().rev());
+                // The branch up to the lowest corner found, then the other
+                // tree's branch back to its root.
+                let mut mine_part = mine.branch(i);
+                let mut corner = q;
+                if let Some(&Some(parent)) = mine.parents.get(i) {
+                    corner = lowest_corner(problem, checker, &mine.states[parent], &q, &p);
+                    *mine_part.last_mut()? = corner;
+                }
+                // And the other end likewise, towards its own parent.
+                let mut theirs = other.branch(j);
+                if let Some(&Some(parent)) = other.parents.get(j) {
+                    *theirs.last_mut()? =
+                        lowest_corner(problem, checker, &other.states[parent], &p, &corner);
+                }
+                let path = if k == 0 {
+                    theirs.reverse();
+                    mine_part.extend(theirs);
+                    mine_part
+                } else {
+                    mine_part.reverse();
+                    theirs.extend(mine_part);
+                    theirs
+                };
                 return Some(path);
             }
         }
     }
     None
+}
+
+/// Halvings of a branch's last edge in [`lowest_corner`].
+const CORNER_HALVINGS: usize = 6;
+
+/// The point of the edge from `from` to `end` (a tree edge, free) nearest
+/// `from`, to a sixty-fourth of the edge, from which the edge to `to` is
+/// still free, given that it is from `end` (else `end`). An escape branch
+/// runs up to twice the part's size out of the hole's mouth; turning off
+/// it just above the mouth is the shorter path, which post-processing
+/// otherwise has to find by random shortcuts.
+fn lowest_corner(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    from: &State,
+    end: &State,
+    to: &State,
+) -> State {
+    let space = &problem.space;
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..CORNER_HALVINGS {
+        let mid = 0.5 * (lo + hi);
+        let c = space.interpolate(from, end, mid);
+        if plausible(problem, checker, &c, to) && checker.edge_is_free(&c, to) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    if hi < 1.0 {
+        space.interpolate(from, end, hi)
+    } else {
+        *end
+    }
 }
