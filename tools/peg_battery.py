@@ -4,12 +4,13 @@ and a table of how the planner does on them.
 
 Written for this project (MIT OR Apache-2.0). Python standard library only.
 
-    python3 tools/peg_battery.py DIR [--runs N] [--bin PATH] [--only SUBSTR]
+    python3 tools/peg_battery.py DIR [--runs N] [--bin PATH] [--only SUBSTR] [--extracted]
 
 writes each case under DIR/<case>/ (URDFs, STL meshes, a problem file),
 runs `rrt-planner bench` on it and prints, per case: solved runs, median
 whole-process time, median rotation and the centre travel as a share of
-the straight way out ("proven": solved with every edge certified). Cases vary the shape (round or square peg, square,
+the straight way out, median and largest ("proven": solved with every
+edge certified). Cases vary the shape (round or square peg, square,
 octagonal or tessellated hole, a stepped shaft, a handle), the fit (1-3 %
 of the peg's size to spare), the depth, the scale (a 1 mm pin to a 2 m
 pile), the representation (primitives, STL meshes, both) and the
@@ -17,7 +18,11 @@ assembly's attitude (upright, tilted, on its side).
 
 Every case's goal is a pose: the start moved along the hole's axis until
 the peg's foot clears the hole's mouth by a fifth of the peg's radius, so
-the straight lift is the shortest path and its length is known.
+the straight lift is the shortest path and its length is known. With
+--extracted the goal is `extracted` instead (the peg's box clear of the
+block's grown box) and the travel column is against that straight lift
+(the way out of a tilted hole's box is longer than the lift out of the
+hole: only upright cases are near 1).
 """
 
 import csv
@@ -144,7 +149,7 @@ def octagon_hole(u, asm, apothem, depth, outer, base):
         u.box("wall_%d" % k, (t, chord, depth), xyz, rpy)
 
 
-def case(root, name, scale, rpy, hole, peg, gap, depth, aside=0.0, foot=0.0005):
+def case(root, name, scale, rpy, hole, peg, gap, depth, aside=0.0, foot=0.0005, extracted=False):
     """One problem: a peg of radius 15 mm x scale (round, square or stepped),
     `gap` x scale to spare on each side, in a hole `depth` x scale deep, its
     foot `foot` x scale above the floor; hole: 'square', 'octagon', 'mesh48',
@@ -217,7 +222,10 @@ def case(root, name, scale, rpy, hole, peg, gap, depth, aside=0.0, foot=0.0005):
     goal = [lift * a[k] + side * x[k] for k in range(3)] + [0, 0, 0]
     with open(os.path.join(d, "problem.toml"), "w") as f:
         f.write('name = "%s"\nrobot = "peg.urdf"\nworld = "block.urdf"\n' % name)
-        f.write("goal = [%s]\n" % ", ".join(mp.num(v) for v in goal))
+        if extracted:
+            f.write('goal = "extracted"\n')
+        else:
+            f.write("goal = [%s]\n" % ", ".join(mp.num(v) for v in goal))
     return os.path.join(d, "problem.toml"), lift + side
 
 
@@ -255,7 +263,7 @@ def main():
     if not args:
         sys.exit(__doc__)
     root = os.path.abspath(args[0])
-    runs, binary, only = 20, "target/release/rrt-planner", None
+    runs, binary, only, extracted = 20, "target/release/rrt-planner", None, False
     i = 1
     while i < len(args):
         if args[i] == "--runs":
@@ -264,13 +272,17 @@ def main():
             binary, i = args[i + 1], i + 2
         elif args[i] == "--only":
             only, i = args[i + 1], i + 2
+        elif args[i] == "--extracted":
+            extracted, i = True, i + 1
         else:
             sys.exit("unknown argument %s" % args[i])
-    print("%-22s %7s %9s %9s %9s %9s %8s" % ("case", "proven", "plan ms", "whole ms", "max ms", "turn rad", "travel"))
+    print("%-22s %7s %9s %9s %9s %9s %8s" % ("case", "proven", "plan ms", "whole ms", "max ms", "turn rad", "travel (max)"))
     for name, scale, rpy, hole, peg, gap, depth, *aside in CASES:
         if only and only not in name:
             continue
-        problem, lift = case(root, name, scale, rpy, hole, peg, gap, depth, *aside)
+        if extracted and aside:
+            continue
+        problem, lift = case(root, name, scale, rpy, hole, peg, gap, depth, *aside, extracted=extracted)
         table = os.path.join(root, name, "bench.csv")
         out = subprocess.run(
             [binary, "bench", "--problem", problem, "--runs", str(runs), "--csv", table,
@@ -286,9 +298,9 @@ def main():
         turn = sorted(float(r["rotation_rad"]) for r in rows)
         travel = sorted(float(r["length_m"]) / lift for r in rows)
         solved = sum(1 for r in rows if r["solved"] == "true" and r["verified"] == "true")
-        print("%-22s %3d/%-3d %9.2f %9.2f %9.2f %9.4f %4.3f-%4.3f" % (
+        print("%-22s %3d/%-3d %9.2f %9.2f %9.2f %9.4f %5.3f (%5.3f)" % (
             name, solved, len(rows), median(plan), median(whole), whole[-1], median(turn) if turn else -1,
-            travel[0], travel[-1]))
+            median(travel), travel[-1]))
         sys.stdout.flush()
 
 
