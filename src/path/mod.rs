@@ -261,6 +261,8 @@ pub fn min_clearance_along_from(
         // A state measured ahead of the walk (index, answer).
         let mut ahead: Option<(usize, (f64, bool))> = None;
         let mut look = LOOK_AHEAD;
+        // The last state measured on this edge (index, clearance).
+        let mut last: Option<(usize, f64)> = None;
         let mut k = 0;
         while k <= end {
             let at = |k: usize| space.interpolate(&w[0], &w[1], k as f64 / n as f64);
@@ -309,9 +311,14 @@ pub fn min_clearance_along_from(
                 // (measured first) in one go.
                 // Where the clearance dips and comes back before there, a
                 // nearer look follows (halved at each miss, doubled back
-                // at each hit).
+                // at each hit). Not where it falls by more than a quarter
+                // of a spacing a state (heading into a rim): the dip is
+                // then a few states on, and measuring them is cheaper
+                // than looking past it.
                 let j = (k + look).min(end);
-                let looked = more < MAX_SKIP && j > k + 1 + skip.max(more) && j < n;
+                let slow = last
+                    .is_none_or(|(i, di): (usize, f64)| di - d < 0.25 * spacing * (k - i) as f64);
+                let looked = slow && more < MAX_SKIP && j > k + 1 + skip.max(more) && j < n;
                 if looked {
                     let (dj, cj) = query(checker, &at(j), best);
                     if !cj {
@@ -333,6 +340,7 @@ pub fn min_clearance_along_from(
                     paying = false;
                 }
             }
+            last = Some((k, d));
             k += 1 + skip;
         }
     }
