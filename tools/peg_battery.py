@@ -11,9 +11,9 @@ runs `rrt-planner bench` on it and prints, per case: solved runs, median
 whole-process time, median rotation and the centre travel as a share of
 the straight way out, median and largest ("proven": solved with every
 edge certified). Cases vary the shape (round or square peg, square,
-octagonal or tessellated hole, a stepped shaft, a handle), the fit (1-3 %
-of the peg's size to spare), the depth, the scale (a 1 mm pin to a 2 m
-pile), the representation (primitives, STL meshes, both) and the
+octagonal or tessellated hole, a stepped shaft, a handle), the fit (2-7 %
+of the peg's radius to spare on each side), the depth, the scale (radii
+from 0.75 mm to 0.9 m), the representation (primitives, STL meshes, both) and the
 assembly's attitude (upright, tilted, on its side).
 
 Every case's goal is a pose: the start moved along the hole's axis until
