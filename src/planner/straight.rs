@@ -44,7 +44,7 @@ pub(crate) fn straight_out(
     // clearance spent in every direction) take one per gap's width. Only
     // when none is free do the blocked ones grow branches.
     for (_, g) in &ways {
-        if plausible(problem, checker, &a, g) && checker.edge_is_free(&a, g) {
+        if in_sight(problem, checker, &a, g) {
             let id = tree.add(*g, Some(from), f64::NAN);
             return Ok(tree.branch(id));
         }
@@ -60,12 +60,12 @@ pub(crate) fn straight_out(
 }
 
 /// The edge from `tree`'s node `from` straight to a pose goal `goal`, tried
-/// as one edge as [`straight_out`] tries a region's ways out: the branch
-/// ending at the goal when it is free. A part lifted straight out of its
-/// hole to a pose above it is then proven in a few queries, where
-/// escape branches and CONNECT's steps (each only as long as the part's
-/// clearance in the hole) take one query per gap's width; a goal not in
-/// straight sight costs a boolean check or two.
+/// as one edge ([`in_sight`]) as [`straight_out`] tries a region's ways
+/// out: the branch ending at the goal when it is free. A part lifted
+/// straight out of its hole to a pose above it is then proven in a few
+/// queries, where escape branches and CONNECT's steps (each only as long
+/// as the part's clearance in the hole) take one query per gap's width; a
+/// goal not in straight sight costs a boolean check or two.
 pub(crate) fn direct(
     problem: &Problem,
     checker: &mut Checker<'_>,
@@ -74,10 +74,7 @@ pub(crate) fn direct(
     goal: &State,
 ) -> Option<Vec<State>> {
     let a = tree.states[from];
-    if problem.space.in_bounds(goal)
-        && plausible(problem, checker, &a, goal)
-        && checker.edge_is_free(&a, goal)
-    {
+    if problem.space.in_bounds(goal) && in_sight(problem, checker, &a, goal) {
         let id = tree.add(*goal, Some(from), f64::NAN);
         return Some(tree.branch(id));
     }
@@ -99,6 +96,15 @@ fn plausible(problem: &Problem, checker: &mut Checker<'_>, a: &State, b: &State)
     })
 }
 
+/// Whether the edge from `a` (valid) to `b` is free, by a proof: first
+/// [`plausible`] (most straight edges near a hole hit a wall, and a few
+/// boolean checks see it cheaply), then certified as one edge with the
+/// per-shape and per-plane bounds, which prove a slide along a hole's
+/// walls in a query or two.
+fn in_sight(problem: &Problem, checker: &mut Checker<'_>, a: &State, b: &State) -> bool {
+    plausible(problem, checker, a, b) && checker.edge_is_free(a, b)
+}
+
 /// A node's straight ways out, each tried as one edge: collision-free at
 /// [`PROBE_CHECKS`] evenly spaced states first (most ways from deep inside
 /// a case hit a wall, and a boolean check is the cheapest way to see it),
@@ -114,10 +120,7 @@ pub(crate) fn probe_out(
     let mut ways = ways_out(checker, &*problem.goal, &a);
     ways.sort_by(|x, y| x.0.total_cmp(&y.0));
     for (_, g) in ways {
-        if problem.space.in_bounds(&g)
-            && plausible(problem, checker, &a, &g)
-            && checker.edge_is_free(&a, &g)
-        {
+        if problem.space.in_bounds(&g) && in_sight(problem, checker, &a, &g) {
             let mut path = tree.branch(from);
             path.push(g);
             return Some(path);
@@ -179,7 +182,7 @@ pub(crate) fn escape(
         // A branch free all the way is one edge (the per-shape and
         // per-plane bounds prove a slide along a hole's walls in a query
         // or two); one blocked on the way grows in steps up to the block.
-        if plausible(problem, checker, &s, &target) && checker.edge_is_free(&s, &target) {
+        if in_sight(problem, checker, &s, &target) {
             tree.add(target, Some(root), f64::NAN);
             continue;
         }
@@ -189,12 +192,12 @@ pub(crate) fn escape(
 
 /// After escape branches: each new branch end of either tree (nodes from
 /// `since[k]` on in `trees[k]`, the start's tree first, that no node grew
-/// from) tried as one edge
-/// from the other tree's nearest node ([`direct`]'s probes and proof).
-/// The branches end at the mouths of the holes the start and goal sit
-/// in, where the trees meet in the open; left to random targets, each
-/// round's extension from a mouth heads into the block about as often as
-/// not. The joined path when an edge is free; a failed try adds nothing.
+/// from) tried as one edge from the other tree's nearest node
+/// ([`in_sight`]). The branches end at the mouths of the holes the start
+/// and goal sit in, where the trees meet in the open; left to random
+/// targets, each round's extension from a mouth heads into the block about
+/// as often as not. The joined path when an edge is free; a failed try
+/// adds nothing.
 pub(crate) fn meet(
     problem: &Problem,
     checker: &mut Checker<'_>,
@@ -203,8 +206,16 @@ pub(crate) fn meet(
 ) -> Option<Vec<State>> {
     for k in 0..2 {
         let (mine, other) = (trees[k], trees[1 - k]);
+        // Which new nodes have a child (in one pass: a tiny range makes
+        // branches of thousands of nodes).
+        let mut grown = vec![false; mine.len().saturating_sub(since[k])];
+        for p in mine.parents[since[k]..].iter().flatten() {
+            if let Some(g) = p.checked_sub(since[k]).and_then(|i| grown.get_mut(i)) {
+                *g = true;
+            }
+        }
         for i in since[k]..mine.len() {
-            if mine.parents[since[k]..].contains(&Some(i)) {
+            if grown[i - since[k]] {
                 continue;
             }
             let q = mine.states[i];
@@ -212,7 +223,7 @@ pub(crate) fn meet(
                 continue;
             };
             let p = other.states[j];
-            if plausible(problem, checker, &p, &q) && checker.edge_is_free(&p, &q) {
+            if in_sight(problem, checker, &p, &q) {
                 // The branch up to the lowest corner found, then the other
                 // tree's branch back to its root.
                 let mut mine_part = mine.branch(i);
@@ -264,7 +275,7 @@ fn lowest_corner(
     for _ in 0..CORNER_HALVINGS {
         let mid = 0.5 * (lo + hi);
         let c = space.interpolate(from, end, mid);
-        if plausible(problem, checker, &c, to) && checker.edge_is_free(&c, to) {
+        if in_sight(problem, checker, &c, to) {
             hi = mid;
         } else {
             lo = mid;
