@@ -4,7 +4,7 @@ and a table of how the planner does on them.
 
 Written for this project (MIT OR Apache-2.0). Python standard library only.
 
-    python3 tools/peg_battery.py DIR [--runs N] [--bin PATH] [--only SUBSTR] [--extracted]
+    python3 tools/peg_battery.py DIR [--runs N] [--bin PATH] [--only SUBSTR] [--extracted] [--check]
 
 writes each case under DIR/<case>/ (URDFs, STL meshes, a problem file),
 runs `rrt-planner bench` on it and prints, per case: solved runs, median
@@ -19,6 +19,9 @@ assembly's attitude (upright, tilted, on its side).
 Every case's goal is a pose: the start moved along the hole's axis until
 the peg's foot clears the hole's mouth by a fifth of the peg's radius, so
 the straight lift is the shortest path and its length is known. With
+--check the script exits 1 unless every run of every case is proven,
+turns less than 0.05 rad and, for pose goals, travels at most 5 % more
+than the straight way (CI runs it; times are not checked). With
 --extracted the goal is `extracted` instead (the peg's box clear of the
 block's grown box) and the travel column is against that straight lift
 (the way out of a tilted hole's box is longer than the lift out of the
@@ -263,7 +266,8 @@ def main():
     if not args:
         sys.exit(__doc__)
     root = os.path.abspath(args[0])
-    runs, binary, only, extracted = 20, "target/release/rrt-planner", None, False
+    runs, binary, only, extracted, check = 20, "target/release/rrt-planner", None, False, False
+    failures = []
     i = 1
     while i < len(args):
         if args[i] == "--runs":
@@ -274,6 +278,8 @@ def main():
             only, i = args[i + 1], i + 2
         elif args[i] == "--extracted":
             extracted, i = True, i + 1
+        elif args[i] == "--check":
+            check, i = True, i + 1
         else:
             sys.exit("unknown argument %s" % args[i])
     print("%-22s %7s %9s %9s %9s %9s %8s" % ("case", "proven", "plan ms", "whole ms", "max ms", "turn rad", "travel (max)"))
@@ -291,6 +297,7 @@ def main():
         )
         if out.returncode != 0:
             print("%-22s failed: %s" % (name, out.stderr.strip().splitlines()[-1:]))
+            failures.append("%s: bench failed" % name)
             continue
         rows = read_csv(table)
         whole = sorted(float(r["whole_s"]) * 1e3 for r in rows)
@@ -302,6 +309,14 @@ def main():
             name, solved, len(rows), median(plan), median(whole), whole[-1], median(turn) if turn else -1,
             median(travel), travel[-1]))
         sys.stdout.flush()
+        if solved < len(rows):
+            failures.append("%s: %d of %d runs proven" % (name, solved, len(rows)))
+        if turn and turn[-1] >= 0.05:
+            failures.append("%s: turned %.3f rad" % (name, turn[-1]))
+        if not extracted and travel and travel[-1] > 1.05:
+            failures.append("%s: travelled %.3f x the straight way" % (name, travel[-1]))
+    if check and failures:
+        sys.exit("peg battery: " + "; ".join(failures))
 
 
 def median(v):
