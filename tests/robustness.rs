@@ -490,3 +490,41 @@ fn a_closed_stdout_ends_output_without_a_panic() {
         Some(0)
     );
 }
+
+/// The same tiny range towards the `extracted` goal, out of the closed
+/// room: the straight ways out are blocked by the walls 4-5 m away, and
+/// they grow in steps of at least a hundredth of the space's extent, not
+/// the range. (Before, each grew 400,000 certified 1e-5 m steps, one tree
+/// node each: 1.5 M nodes and 142 s for 5000 iterations.)
+#[test]
+fn tiny_range_straight_ways_out_step_at_a_share_of_the_extent() {
+    let out = bin()
+        .args([
+            "--robot",
+            "tests/urdf/point.urdf",
+            "--world",
+            "tests/urdf/room.urdf",
+            "--start",
+            "0.5,0.5,0.5,0,0,0",
+            "--goal",
+            "extracted",
+            "--planner",
+            "rrt",
+            "--range",
+            "1e-5",
+            "--max-iterations",
+            "5000",
+            "--time-limit",
+            "20",
+            "--seed",
+            "1",
+            "--json",
+        ])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let nodes = v["tree_sizes"][0].as_u64().expect("tree size");
+    assert_eq!(v["iterations"].as_u64(), Some(5000), "{v}");
+    assert!(nodes < 20_000, "{nodes} nodes for 5000 iterations");
+}

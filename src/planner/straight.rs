@@ -14,6 +14,19 @@ use crate::validity::Checker;
 /// and which is blocked this far away along at least half its straight
 /// directions, is in a tight spot and gets escape branches.
 const TIGHT_PER_RADIUS: f64 = 0.1;
+/// Straight branches (blocked ways out, escapes) step at least this share
+/// of the space's extent, whatever the planner's range: a range of 1e-5 m
+/// grew a way out of a closed room 4 m long in 400,000 certified steps,
+/// each a tree node. (The defaults, 4.5 % and 9 % of the extent, are
+/// longer.)
+const MIN_BRANCH_STEP: f64 = 0.01;
+
+/// The step of straight branches: `range`, or [`MIN_BRANCH_STEP`] of the
+/// extent if that is longer.
+fn branch_step(problem: &Problem, range: f64) -> f64 {
+    range.max(MIN_BRANCH_STEP * problem.space.extent())
+}
+
 /// Escape branches reach at most this many times the part's largest
 /// dimension (its box's longest side at the root): a part is rarely
 /// sunk deeper than its own length, and past that the search does better.
@@ -50,8 +63,9 @@ pub(crate) fn straight_out(
         }
     }
     let mut free = Vec::new();
+    let step = branch_step(problem, range);
     for (_, g) in ways {
-        if let Some(id) = connect_from(problem, checker, tree, from, &g, range, budget) {
+        if let Some(id) = connect_from(problem, checker, tree, from, &g, step, budget) {
             return Ok(tree.branch(id));
         }
         free.push(g);
@@ -186,7 +200,15 @@ pub(crate) fn escape(
             tree.add(target, Some(root), f64::NAN);
             continue;
         }
-        connect_from(problem, checker, tree, root, &target, range, budget);
+        connect_from(
+            problem,
+            checker,
+            tree,
+            root,
+            &target,
+            branch_step(problem, range),
+            budget,
+        );
     }
 }
 
