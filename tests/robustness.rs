@@ -276,6 +276,30 @@ fn negative_scalars_reach_the_value_parser() {
     assert_names(&text, &["--time-limit", "1e300"]);
 }
 
+/// A point robot in the closed room `tests/urdf/room.urdf`, planning with
+/// rrt in 1e-5 m steps for at most 5000 iterations (seed 1); the caller
+/// adds the goal and the rest.
+fn tiny_steps_in_the_room() -> Command {
+    let mut cmd = bin();
+    cmd.args([
+        "--robot",
+        "tests/urdf/point.urdf",
+        "--world",
+        "tests/urdf/room.urdf",
+        "--start",
+        "0.5,0.5,0.5,0,0,0",
+        "--planner",
+        "rrt",
+        "--range",
+        "1e-5",
+        "--max-iterations",
+        "5000",
+        "--seed",
+        "1",
+    ]);
+    cmd
+}
+
 /// A point robot taking 1e-5 m steps in an empty closed room grows a tree
 /// of nearly collinear centres; the run must end at its iteration limit (no
 /// path: exit 1) rather than slow down quadratically. (The goal is outside
@@ -283,32 +307,29 @@ fn negative_scalars_reach_the_value_parser() {
 /// sight of the start, and one edge would solve it.)
 #[test]
 fn tiny_range_in_an_empty_room_terminates() {
-    bin()
-        .args([
-            "--robot",
-            "tests/urdf/point.urdf",
-            "--world",
-            "tests/urdf/room.urdf",
-            "--start",
-            "0.5,0.5,0.5,0,0,0",
-            "--goal",
-            "5.5,2,2,0,0,0",
-            "--bounds",
-            "-1,-1,-1,6,6,6",
-            "--planner",
-            "rrt",
-            "--range",
-            "1e-5",
-            "--max-iterations",
-            "5000",
-            "--time-limit",
-            "600",
-            "--seed",
-            "1",
-            "--quiet",
-        ])
+    tiny_steps_in_the_room()
+        .args(["--goal", "5.5,2,2,0,0,0", "--bounds", "-1,-1,-1,6,6,6"])
+        .args(["--time-limit", "600", "--quiet"])
         .assert()
         .code(1);
+}
+
+/// The same tiny range towards the `extracted` goal, out of the closed
+/// room: the straight ways out are blocked by the walls 4-5 m away, and
+/// they grow in steps of at least a hundredth of the space's extent, not
+/// the range. (Before, each grew 400,000 certified 1e-5 m steps, one tree
+/// node each: 1.5 M nodes and 142 s for 5000 iterations.)
+#[test]
+fn tiny_range_straight_ways_out_step_at_a_share_of_the_extent() {
+    let out = tiny_steps_in_the_room()
+        .args(["--goal", "extracted", "--time-limit", "20", "--json"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
+    let nodes = v["tree_sizes"][0].as_u64().expect("tree size");
+    assert_eq!(v["iterations"].as_u64(), Some(5000), "{v}");
+    assert!(nodes < 20_000, "{nodes} nodes for 5000 iterations");
 }
 
 #[test]
@@ -489,42 +510,4 @@ fn a_closed_stdout_ends_output_without_a_panic() {
         with_closed_stdout(&["check", "--robot", ROBOT, "--world", WORLD]),
         Some(0)
     );
-}
-
-/// The same tiny range towards the `extracted` goal, out of the closed
-/// room: the straight ways out are blocked by the walls 4-5 m away, and
-/// they grow in steps of at least a hundredth of the space's extent, not
-/// the range. (Before, each grew 400,000 certified 1e-5 m steps, one tree
-/// node each: 1.5 M nodes and 142 s for 5000 iterations.)
-#[test]
-fn tiny_range_straight_ways_out_step_at_a_share_of_the_extent() {
-    let out = bin()
-        .args([
-            "--robot",
-            "tests/urdf/point.urdf",
-            "--world",
-            "tests/urdf/room.urdf",
-            "--start",
-            "0.5,0.5,0.5,0,0,0",
-            "--goal",
-            "extracted",
-            "--planner",
-            "rrt",
-            "--range",
-            "1e-5",
-            "--max-iterations",
-            "5000",
-            "--time-limit",
-            "20",
-            "--seed",
-            "1",
-            "--json",
-        ])
-        .output()
-        .expect("runs");
-    assert_eq!(out.status.code(), Some(1), "{out:?}");
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("json");
-    let nodes = v["tree_sizes"][0].as_u64().expect("tree size");
-    assert_eq!(v["iterations"].as_u64(), Some(5000), "{v}");
-    assert!(nodes < 20_000, "{nodes} nodes for 5000 iterations");
 }
