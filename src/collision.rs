@@ -14,6 +14,7 @@ mod mesh_step;
 mod near;
 mod part;
 mod round;
+mod symmetry;
 mod tri_pair;
 mod trimesh;
 

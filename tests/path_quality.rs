@@ -226,6 +226,48 @@ fn pegs_come_straight_out_of_their_holes() {
     }
 }
 
+/// problems/cube-window: a 0.1 m cube through a window 15 % wider than
+/// itself, turned differently at either end. Turning straight into the
+/// nearest of the window's attitudes (the cube fits it in any of its 24)
+/// and on to the goal turns it 1.0 rad in all; the search passes the
+/// window in whichever attitude it met first, which before relabelling by
+/// the cube's symmetries left 2.0 and 4.3 rad on these seeds.
+#[test]
+fn a_cube_passes_a_window_in_the_attitude_nearest_its_ends() {
+    let m = load(
+        "problems/cube-window/cube.urdf",
+        "problems/cube-window/wall.urdf",
+    );
+    let (part, world) = (&m.part, &m.world);
+    let rpy = |x, y, z, r, p, w| {
+        Isometry3::from_parts(
+            nalgebra::Translation3::new(x, y, z),
+            nalgebra::UnitQuaternion::from_euler_angles(r, p, w),
+        )
+    };
+    let spec = ProblemSpec {
+        start: rpy(-0.3, 0.2, 0.1, 0.3, 0.2, 0.1),
+        goal: GoalSpec::Pose {
+            pose: rpy(0.3, -0.2, -0.1, 0.0, 0.5, 0.4),
+            position: 1e-3,
+            angle: 1e-2,
+        },
+        bounds: Some((
+            nalgebra::Vector3::repeat(-0.5),
+            nalgebra::Vector3::repeat(0.5),
+        )),
+        dof: Dof::ALL,
+    };
+    for seed in [1, 4] {
+        let label = format!("cube-window seed {seed}");
+        let (problem, _, done) = plan_and_process(&m, &spec, &PostOptions::default(), seed);
+        dense_check(part, world, &spec, &problem, &done.path, &label);
+        assert!(done.steps.iter().any(|s| s.step == "symmetry"), "{label}");
+        let r = done.quality.rotation_rad;
+        assert!(r <= 1.3, "{label}: turned {r} rad");
+    }
+}
+
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
@@ -345,6 +387,7 @@ fn every_post_processing_step_keeps_the_path_certified() {
             [
                 "goal",
                 "shortcut",
+                "symmetry",
                 "goal",
                 "deflate",
                 "smooth",

@@ -16,6 +16,7 @@ mod deflate;
 mod optimize;
 mod post;
 mod quality;
+mod relabel;
 mod shortcut;
 mod smooth;
 
@@ -32,6 +33,7 @@ pub use deflate::deflate;
 pub use optimize::{OptimizeReport, optimize};
 pub use post::{PostOptions, Processed, StepReport, post_process};
 pub use quality::{PathQuality, quality};
+pub use relabel::relabel_symmetric;
 pub use shortcut::{ShortcutKind, partial_shortcuts, remove_redundant, simplify, untwist_suffixes};
 pub use smooth::smooth;
 

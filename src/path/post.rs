@@ -6,7 +6,8 @@
 //! 2. drop redundant waypoints, twist removal from suffixes
 //!    ([`untwist_suffixes`]), then whole, translation-only, rotation-only
 //!    and twist shortcuts ([`partial_shortcuts`]), then drop redundant
-//!    waypoints again;
+//!    waypoints again; for a symmetric part, stretches relabelled by its
+//!    symmetries ([`relabel_symmetric`]) and shortcuts again;
 //! 3. move the end and untwist again (the shortened path may now leave
 //!    earlier);
 //! 4. turning less at each waypoint, the centre giving way ([`deflate`]):
@@ -25,7 +26,7 @@ use rand::Rng;
 
 use super::{
     ClearanceReport, OptimizeReport, PathQuality, deflate, improve_goal, optimize,
-    partial_shortcuts, push_clearance, quality, smooth, untwist_suffixes,
+    partial_shortcuts, push_clearance, quality, relabel_symmetric, smooth, untwist_suffixes,
 };
 use crate::problem::Problem;
 use crate::space::State;
@@ -70,8 +71,8 @@ impl Default for PostOptions {
 /// One step's effect.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct StepReport {
-    /// The step's name: `goal`, `shortcut`, `deflate`, `smooth`,
-    /// `clearance` or `optimize`.
+    /// The step's name: `goal`, `shortcut`, `symmetry`, `deflate`,
+    /// `smooth`, `clearance` or `optimize`.
     pub step: &'static str,
     /// The path after the step.
     pub quality: PathQuality,
@@ -148,6 +149,20 @@ pub fn post_process<R: Rng>(
         path = partial_shortcuts(checker, path, opts.shortcuts, rng, deadline);
         path = super::shortcut::remove_redundant_until(checker, path, Some(deadline));
         step("shortcut", checker, &path, t0, q0);
+        // A symmetric part may have passed a narrow place in an attitude
+        // far from both ends, which no shortcut undoes (see
+        // [`relabel_symmetric`]); shortcut again where it moved.
+        let symmetries = checker.part_symmetries();
+        if !symmetries.is_empty() {
+            let (t0, q0) = (Instant::now(), queries(checker));
+            let before = path.clone();
+            path = relabel_symmetric(checker, goal, path, &symmetries, deadline);
+            if path != before {
+                path = partial_shortcuts(checker, path, opts.shortcuts, rng, deadline);
+                path = super::shortcut::remove_redundant_until(checker, path, Some(deadline));
+            }
+            step("symmetry", checker, &path, t0, q0);
+        }
         // The shortened path may leave earlier, or untwist further, now.
         let (t0, q0) = (Instant::now(), queries(checker));
         // Unless shortcutting changed nothing: the same path would meet the

@@ -372,6 +372,21 @@ impl<'a> Checker<'a> {
         out
     }
 
+    /// The part's symmetries about the space's pivot, as root-frame
+    /// rotations `A`: a state's rotation `R` and `R·A` put the part's
+    /// points in the same place (see `RigidPart::symmetries_about`).
+    pub fn part_symmetries(&self) -> Vec<nalgebra::UnitQuaternion<f64>> {
+        let p = self.space.pivot();
+        self.part
+            .symmetries_about(Vector::new(p.x, p.y, p.z))
+            .into_iter()
+            .map(|a| {
+                let m = nalgebra::Matrix3::from_column_slice(&a.to_cols_array());
+                nalgebra::UnitQuaternion::from_matrix(&m)
+            })
+            .collect()
+    }
+
     /// The part's own frames as rotations in its root link's frame: the
     /// root's (the identity), then each shape's (a mesh adds its
     /// surface's principal axes).

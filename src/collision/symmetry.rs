@@ -1,0 +1,244 @@
+//! The part's turns about its pivot that leave it where it was: rotations
+//! mapping every collision shape onto one of the same kind and size (a
+//! cube has 24, a brick 4, a shaft of coaxial cylinders 4 of the quarter
+//! turns about its axis that are looked for). A state turned by one puts
+//! every point of the part where it was, so post-processing may relabel a
+//! stretch of a path with it: a cube through a square window then passes
+//! in whichever of its attitudes is nearest the path's ends, not in the
+//! one the random search happened on.
+//!
+//! Candidates are the 24 signed-axis turns in the root frame and in the
+//! frames of the part's shapes (a symmetry of a union of boxes and
+//! cylinders nearly always permutes some shape's axes); continuous
+//! symmetries (about a cylinder's axis) are represented by their quarter
+//! turns. Meshes are not matched: a part with one has no symmetries here.
+
+use parry3d_f64::math::{Mat3, Vector};
+
+use super::{Convex, RigidPart, Shape};
+
+/// Shapes beyond which no symmetry is looked for (the test is quadratic in
+/// them, and parts of hundreds of primitives are seldom symmetric).
+const MAX_SHAPES: usize = 256;
+/// Distinct shape frames tried as candidate frames, besides the root's.
+const MAX_FRAMES: usize = 8;
+/// Matching tolerance: positions relative to the part's radius, directions
+/// and sizes relative to 1 and to the sizes. Far above the rounding of
+/// URDF angles (1e-16) and far below any gap a certified edge keeps.
+const TOL: f64 = 1e-9;
+
+impl RigidPart {
+    /// Rotations `A` (root-link frame, not the identity) such that
+    /// `x ↦ pivot + A (x − pivot)` maps each collision shape onto a shape
+    /// of the part: a root rotation `R` and `R·A` place the part's points
+    /// in the same set. Empty for parts with meshes or with more than
+    /// `MAX_SHAPES` (256) shapes.
+    pub fn symmetries_about(&self, pivot: Vector) -> Vec<Mat3> {
+        let shapes = self.shapes();
+        if shapes.is_empty()
+            || shapes.len() > MAX_SHAPES
+            || shapes.iter().any(|s| matches!(s.shape, Shape::Mesh(_)))
+        {
+            return Vec::new();
+        }
+        let turns = signed_axis_turns();
+        let mut frames = vec![Mat3::IDENTITY];
+        for s in shapes {
+            if frames.len() > MAX_FRAMES {
+                break;
+            }
+            let f = Mat3::from_quat(s.pose.rotation);
+            if !frames
+                .iter()
+                .any(|g| signed_permutation(&(g.transpose() * f)).is_some())
+            {
+                frames.push(f);
+            }
+        }
+        let tol = TOL * self.radius().max(f64::MIN_POSITIVE);
+        let mut found: Vec<Mat3> = Vec::new();
+        for f in &frames {
+            for g in &turns {
+                let a = *f * *g * f.transpose();
+                let near = |b: &Mat3| (a - *b).abs().to_cols_array().iter().all(|&d| d <= TOL);
+                if near(&Mat3::IDENTITY) || found.iter().any(near) {
+                    continue;
+                }
+                let maps = shapes.iter().all(|s| {
+                    let centre = pivot + a * (s.pose.translation - pivot);
+                    let rot = a * Mat3::from_quat(s.pose.rotation);
+                    shapes.iter().any(|t| {
+                        (t.pose.translation - centre).abs().max_element() <= tol
+                            && same_shape(
+                                &s.shape,
+                                &rot,
+                                &t.shape,
+                                &Mat3::from_quat(t.pose.rotation),
+                            )
+                    })
+                });
+                if maps {
+                    found.push(a);
+                }
+            }
+        }
+        found
+    }
+}
+
+/// The 24 rotations that permute the axes with signs.
+fn signed_axis_turns() -> Vec<Mat3> {
+    const PERMS: [[usize; 3]; 6] = [
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ];
+    let mut out = Vec::with_capacity(24);
+    for p in PERMS {
+        for signs in 0..8u32 {
+            let col = |k: usize| {
+                let sign = if signs & (1 << k) == 0 { 1.0 } else { -1.0 };
+                Vector::AXES[p[k]] * sign
+            };
+            let m = Mat3::from_cols(col(0), col(1), col(2));
+            if m.determinant() > 0.0 {
+                out.push(m);
+            }
+        }
+    }
+    out
+}
+
+/// For a matrix that permutes the axes with signs (within [`TOL`]), the
+/// axis each column lands on.
+fn signed_permutation(m: &Mat3) -> Option<[usize; 3]> {
+    let mut to = [0; 3];
+    for (k, slot) in to.iter_mut().enumerate() {
+        let c = m.col(k).abs();
+        let i = (0..3).find(|&i| c[i] >= 1.0 - TOL)?;
+        if (0..3).any(|j| j != i && c[j] > TOL) {
+            return None;
+        }
+        *slot = i;
+    }
+    Some(to)
+}
+
+/// Is shape `a` at rotation `ra` the same set as shape `b` at rotation
+/// `rb` (same centre assumed)?
+fn same_shape(a: &Shape, ra: &Mat3, b: &Shape, rb: &Mat3) -> bool {
+    let close = |x: f64, y: f64| (x - y).abs() <= TOL * x.abs().max(y.abs());
+    let parallel = |u: Vector, v: Vector| u.dot(v).abs() >= 1.0 - TOL;
+    match (a, b) {
+        (Shape::Convex(Convex::Cuboid(x)), Shape::Convex(Convex::Cuboid(y))) => {
+            // Box y's axes, in box x's frame, must be x's axes up to signs,
+            // each of the same half extent.
+            let Some(to) = signed_permutation(&(rb.transpose() * *ra)) else {
+                return false;
+            };
+            (0..3).all(|k| close(x.half_extents[k], y.half_extents[to[k]]))
+        }
+        (Shape::Convex(Convex::Cylinder(x)), Shape::Convex(Convex::Cylinder(y))) => {
+            close(x.radius, y.radius)
+                && close(x.half_height, y.half_height)
+                && parallel(ra.y_axis, rb.y_axis)
+        }
+        (Shape::Convex(Convex::Capsule(x)), Shape::Convex(Convex::Capsule(y))) => {
+            // Capsules about their own centres (the centres matched).
+            let (ua, ub) = (x.segment.b - x.segment.a, y.segment.b - y.segment.a);
+            let (ca, cb) = (x.center(), y.center());
+            close(x.radius, y.radius)
+                && close(ua.length(), ub.length())
+                && (ca.length() <= TOL * x.radius && cb.length() <= TOL * y.radius)
+                && (ua.length() == 0.0 || parallel((*ra * ua).normalize(), (*rb * ub).normalize()))
+        }
+        (Shape::Convex(Convex::Ball(x)), Shape::Convex(Convex::Ball(y))) => {
+            close(x.radius, y.radius)
+        }
+        _ => false,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robot::RigidBodyTree;
+
+    /// A part of one link with these `<collision>` bodies.
+    fn part(collisions: &str) -> RigidPart {
+        let text = format!(r#"<robot name="p"><link name="a">{collisions}</link></robot>"#);
+        let tree = RigidBodyTree::from_urdf_str(&text, "p.urdf").expect("parses");
+        RigidPart::new(&tree, &tree.home()).expect("primitives")
+    }
+
+    fn count(collisions: &str) -> usize {
+        let p = part(collisions);
+        let c = p.centre();
+        p.symmetries_about(Vector::new(c.x, c.y, c.z)).len()
+    }
+
+    fn body(origin: &str, geometry: &str) -> String {
+        format!(r#"<collision><origin {origin}/><geometry>{geometry}</geometry></collision>"#)
+    }
+
+    #[test]
+    fn boxes_and_cylinders_have_their_symmetries() {
+        let none = r#"xyz="0 0 0""#;
+        // Proper rotations only: a cube's 24, a square prism's 8, a
+        // brick's 4, a cylinder's quarter turns and flips 8 (less the
+        // identity each time).
+        assert_eq!(count(&body(none, r#"<box size="0.1 0.1 0.1"/>"#)), 23);
+        assert_eq!(count(&body(none, r#"<box size="0.1 0.1 0.3"/>"#)), 7);
+        assert_eq!(count(&body(none, r#"<box size="0.1 0.2 0.3"/>"#)), 3);
+        assert_eq!(
+            count(&body(none, r#"<cylinder radius="0.05" length="0.3"/>"#)),
+            7
+        );
+        // Tilted and away from the root's origin: the same.
+        let tilted = r#"xyz="1 2 3" rpy="0.3 -0.2 0.7""#;
+        assert_eq!(count(&body(tilted, r#"<box size="0.1 0.2 0.3"/>"#)), 3);
+        assert_eq!(
+            count(&body(tilted, r#"<cylinder radius="0.05" length="0.3"/>"#)),
+            7
+        );
+    }
+
+    #[test]
+    fn a_ball_on_a_bricks_face_leaves_the_half_turn_about_their_axis() {
+        let brick = body(r#"xyz="0 0 0""#, r#"<box size="0.1 0.2 0.3"/>"#);
+        let ball = body(r#"xyz="0.05 0 0""#, r#"<sphere radius="0.02"/>"#);
+        let p = part(&format!("{brick}{ball}"));
+        let c = p.centre();
+        let found = p.symmetries_about(Vector::new(c.x, c.y, c.z));
+        assert_eq!(found.len(), 1);
+        let a = found[0];
+        assert!((a * Vector::X - Vector::X).length() < 1e-12, "{a:?}");
+        // About another point nothing maps the part onto itself.
+        assert!(
+            p.symmetries_about(Vector::new(c.x, c.y + 0.01, c.z))
+                .is_empty()
+        );
+    }
+
+    #[test]
+    fn coaxial_cylinders_of_different_sizes_turn_only_about_their_axis() {
+        let a = body(
+            r#"xyz="0 0 0""#,
+            r#"<cylinder radius="0.05" length="0.3"/>"#,
+        );
+        let b = body(
+            r#"xyz="0 0 0.1""#,
+            r#"<cylinder radius="0.08" length="0.05"/>"#,
+        );
+        let p = part(&format!("{a}{b}"));
+        let c = p.centre();
+        let found = p.symmetries_about(Vector::new(c.x, c.y, c.z));
+        assert_eq!(found.len(), 3, "quarter, half and three-quarter turns");
+        for m in found {
+            assert!((m * Vector::Z - Vector::Z).length() < 1e-12, "{m:?}");
+        }
+    }
+}
