@@ -315,6 +315,11 @@ pub const DEFAULT_TIME_LIMIT: f64 = 10.0;
 pub const MAX_TIME_LIMIT: f64 = 3.2e7;
 /// Resampled paths longer than this many rows are refused.
 pub const MAX_PATH_ROWS: usize = 10_000_000;
+
+/// Post-processing's least share of the time limit: a path found in the
+/// limit's last moments still gets this long (the run then overruns the
+/// limit by at most this share), instead of going out raw.
+pub const POST_TIME_SHARE: f64 = 0.1;
 /// Shortest planner range accepted, as a fraction of the search space's
 /// extent: a shorter step would need more than ten million steps to cross
 /// the space, and steps far shorter than that round to no move at all (the
@@ -729,8 +734,9 @@ impl<'m> Setup<'m> {
                     optimize: self.options.optimize.map(Duration::from_secs_f64),
                     ..PostOptions::default()
                 };
+                let until = deadline.max(Instant::now() + self.time_limit.mul_f64(POST_TIME_SHARE));
                 let p =
-                    path::post_process(&mut checker, &self.problem, raw, &post, &mut rng, deadline);
+                    path::post_process(&mut checker, &self.problem, raw, &post, &mut rng, until);
                 let path = p.path.clone();
                 solution.processed = Some(p);
                 path

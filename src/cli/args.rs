@@ -340,7 +340,8 @@ pub struct SearchArgs {
     /// [default: 0].
     #[arg(long, value_name = "P", value_parser = parse_fraction, allow_negative_numbers = true)]
     pub square_bridges: Option<f64>,
-    /// Time limit of one run: search and post-processing (seconds).
+    /// Time limit of one run (seconds): the search stops there, and
+    /// post-processing gets what is left, at least a tenth of it
     /// [default: 10]
     #[arg(long, value_name = "SECONDS", value_parser = parse_positive, allow_negative_numbers = true)]
     pub time_limit: Option<f64>,
