@@ -30,3 +30,30 @@ pub fn aabb_from_parry(aabb: &Aabb) -> (Point3<f64>, Point3<f64>) {
     let p = |v: Vector| Point3::new(v.x, v.y, v.z);
     (p(aabb.mins), p(aabb.maxs))
 }
+
+/// The 24 rotations that permute the coordinate axes with signs (column
+/// `k` is `±e_p(k)`), the identity first.
+pub fn signed_axis_turns() -> Vec<nalgebra::Matrix3<f64>> {
+    const PERMS: [[usize; 3]; 6] = [
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ];
+    let mut out = Vec::with_capacity(24);
+    for p in PERMS {
+        for signs in 0..8u32 {
+            let col = |k: usize| {
+                let sign = if signs & (1 << k) == 0 { 1.0 } else { -1.0 };
+                nalgebra::Vector3::ith(p[k], sign)
+            };
+            let m = nalgebra::Matrix3::from_columns(&[col(0), col(1), col(2)]);
+            if m.determinant() > 0.0 {
+                out.push(m);
+            }
+        }
+    }
+    out
+}

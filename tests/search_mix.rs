@@ -7,12 +7,13 @@
 //! so one search plans the same path either way; a strategy flag makes
 //! every search alike; `--search-mix` is a documented flag, refused with
 //! a one-line error when its value is unknown; bench's CSV names the
-//! winning search and its local trees.
+//! winning search and its local trees. And a peg threaded through a
+//! plate's hole from free space, by a local tree rooted in the hole.
 
 use predicates::prelude::*;
 use rrt_planner::planner::mix::SearchMix;
 use rrt_planner::problem_file::ProblemFile;
-use rrt_planner::setup::{Models, Options, Setup};
+use rrt_planner::setup::{GoalChoice, Models, Options, Setup};
 
 mod support;
 
@@ -41,6 +42,50 @@ fn the_default_mix_takes_the_cube_through_a_window_15_percent_wider() {
             sol.searches.winner
         );
         assert!(sol.stats().local_trees > 0, "seed {seed}");
+    }
+}
+
+/// A peg threaded through a hole in a plate, from free space on one side
+/// to a pose on the other, turned differently at either end: 2 mm to spare
+/// all round, so it must be within about 0.13 rad of the hole's axis and 2
+/// mm of it all the way through. Two plain searches, and the bridge-rooted
+/// local trees, solved 3 of 10 seeds in 10 s (a few hundred thousand
+/// rounds); the varied search roots a local tree in the hole, square to
+/// the plate, with straight branches along the axis out of both sides,
+/// and the trees meet within a few hundred rounds.
+#[test]
+fn the_default_mix_threads_a_peg_through_a_plates_hole_from_free_space() {
+    let m = Models::load(
+        "tests/urdf/peg_round_36_150.urdf".as_ref(),
+        "tests/urdf/plate_hole_40.urdf".as_ref(),
+        &[],
+    )
+    .expect("models load");
+    let pose = |x, y, z, r, p, w| {
+        nalgebra::Isometry3::from_parts(
+            nalgebra::Translation3::new(x, y, z),
+            nalgebra::UnitQuaternion::from_euler_angles(r, p, w),
+        )
+    };
+    let opts = Options {
+        start: pose(-0.25, 0.1, 0.05, 0.3, 1.2, 0.2),
+        goal: GoalChoice::Pose {
+            pose: pose(0.25, -0.1, -0.05, -0.2, 1.4, 0.3),
+            position: None,
+            angle: None,
+        },
+        bounds: Some((
+            nalgebra::Vector3::repeat(-0.5),
+            nalgebra::Vector3::repeat(0.5),
+        )),
+        max_iterations: Some(5_000),
+        ..Options::default()
+    };
+    let setup = Setup::new(&m, opts).expect("consistent");
+    for seed in 1..=4 {
+        let sol = support::solves_certified(&m, &setup, seed, &format!("seed {seed}"));
+        assert!(sol.searches.varied, "seed {seed}: won by the plain search");
+        assert!(sol.stats().grafted > 0, "seed {seed}: no local tree met");
     }
 }
 

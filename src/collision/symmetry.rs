@@ -41,7 +41,10 @@ impl RigidPart {
         {
             return Vec::new();
         }
-        let turns = signed_axis_turns();
+        let turns: Vec<Mat3> = crate::math::signed_axis_turns()
+            .iter()
+            .map(|m| Mat3::from_cols_slice(m.as_slice()))
+            .collect();
         let mut frames = vec![Mat3::IDENTITY];
         for s in shapes {
             if frames.len() > MAX_FRAMES {
@@ -84,32 +87,6 @@ impl RigidPart {
         }
         found
     }
-}
-
-/// The 24 rotations that permute the axes with signs.
-fn signed_axis_turns() -> Vec<Mat3> {
-    const PERMS: [[usize; 3]; 6] = [
-        [0, 1, 2],
-        [0, 2, 1],
-        [1, 0, 2],
-        [1, 2, 0],
-        [2, 0, 1],
-        [2, 1, 0],
-    ];
-    let mut out = Vec::with_capacity(24);
-    for p in PERMS {
-        for signs in 0..8u32 {
-            let col = |k: usize| {
-                let sign = if signs & (1 << k) == 0 { 1.0 } else { -1.0 };
-                Vector::AXES[p[k]] * sign
-            };
-            let m = Mat3::from_cols(col(0), col(1), col(2));
-            if m.determinant() > 0.0 {
-                out.push(m);
-            }
-        }
-    }
-    out
 }
 
 /// For a matrix that permutes the axes with signs (within [`TOL`]), the

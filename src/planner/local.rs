@@ -23,6 +23,8 @@
 
 use rand::Rng;
 
+use super::gaps::gap_states;
+use super::straight::escape;
 use super::targets::{BRIDGE_SPREAD, translation_bridge};
 use super::{Budget, Tree, connect, extend};
 use crate::problem::Problem;
@@ -48,6 +50,9 @@ pub struct LocalTrees {
     trees: Vec<Tree>,
     /// Which tree grows next (they take turns).
     turn: usize,
+    /// Whether trees were rooted at the gap states ([`gap_states`]): the
+    /// first time a local tree is sought.
+    gaps_sought: bool,
     /// Trees rooted and grafted so far.
     rooted: usize,
     grafted: usize,
@@ -98,7 +103,7 @@ impl LocalTrees {
             return;
         }
         if self.trees.len() < MAX_LOCAL_TREES && rng.random::<f64>() < self.share {
-            self.seed(problem, checker, rng, mains, range);
+            self.seed(problem, checker, rng, mains, range, budget);
         }
         if self.trees.is_empty() {
             return;
@@ -130,7 +135,11 @@ impl LocalTrees {
 
     /// Roots a local tree at a bridge state, unless none is found or it
     /// lies within a step of a tree already there (the main trees reach
-    /// such gaps themselves).
+    /// such gaps themselves). The first time, trees at the gap states
+    /// ([`gap_states`]) go first, up to half the trees, each with straight
+    /// escape branches at once: a peg in a plate's hole leaves it only
+    /// along the hole's axis, which random extensions seldom keep to. (The
+    /// bridge seeding then draws as it would without them.)
     fn seed<R: Rng + ?Sized>(
         &mut self,
         problem: &Problem,
@@ -138,17 +147,36 @@ impl LocalTrees {
         rng: &mut R,
         mains: &[Tree; 2],
         range: f64,
+        budget: &Budget,
     ) {
+        if !self.gaps_sought {
+            self.gaps_sought = true;
+            for g in gap_states(problem, checker) {
+                if self.trees.len() == MAX_LOCAL_TREES / 2 {
+                    break;
+                }
+                if self.is_new(problem, mains, &g, range) {
+                    let mut tree = Tree::with_root(&problem.space, g);
+                    escape(problem, checker, &mut tree, 0, range, budget);
+                    self.trees.push(tree);
+                    self.rooted += 1;
+                }
+            }
+        }
         let Some(m) = translation_bridge(problem, checker, rng, range * BRIDGE_SPREAD, self.square)
         else {
             return;
         };
-        let near = |t: &Tree| t.nearest(problem, &m).is_some_and(|(_, d)| d <= range);
-        if mains.iter().any(near) || self.trees.iter().any(near) {
-            return;
+        if self.is_new(problem, mains, &m, range) {
+            self.trees.push(Tree::with_root(&problem.space, m));
+            self.rooted += 1;
         }
-        self.trees.push(Tree::with_root(&problem.space, m));
-        self.rooted += 1;
+    }
+
+    /// No tree (main or local) has a node within `range` of `m`.
+    fn is_new(&self, problem: &Problem, mains: &[Tree; 2], m: &State, range: f64) -> bool {
+        let near = |t: &Tree| t.nearest(problem, m).is_some_and(|(_, d)| d <= range);
+        !(mains.iter().any(near) || self.trees.iter().any(near))
     }
 }
 

@@ -2,6 +2,7 @@
 //! checker (state validity, edge validation), through the [`Planner`] trait.
 
 /// Local trees rooted in narrow passages (RRT-Connect's `bridge-trees`).
+pub mod gaps;
 pub mod local;
 pub mod mix;
 /// Nearest-neighbour index of a search tree.

@@ -13,7 +13,7 @@ use crate::validity::Checker;
 /// A root whose clearance is below this fraction of the part's radius,
 /// and which is blocked this far away along at least half its straight
 /// directions, is in a tight spot and gets escape branches.
-const TIGHT_PER_RADIUS: f64 = 0.1;
+pub(super) const TIGHT_PER_RADIUS: f64 = 0.1;
 /// Straight branches (blocked ways out, escapes) step at least this share
 /// of the space's extent, whatever the planner's range: a range of 1e-5 m
 /// grew a way out of a closed room 4 m long in 400,000 certified steps,

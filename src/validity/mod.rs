@@ -372,6 +372,16 @@ impl<'a> Checker<'a> {
         out
     }
 
+    /// The obstacles.
+    pub fn world(&self) -> &'a World {
+        self.world
+    }
+
+    /// The part.
+    pub fn part(&self) -> &'a RigidPart {
+        self.part
+    }
+
     /// The part's symmetries about the space's pivot, as root-frame
     /// rotations `A`: a state's rotation `R` and `R·A` put the part's
     /// points in the same place (see `RigidPart::symmetries_about`).
