@@ -13,7 +13,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 use parry3d_f64::query::{ClosestPoints, closest_points};
 
-use super::straight::TIGHT_PER_RADIUS;
+use super::straight::hemmed_in;
 use crate::collision::{Convex, Shape};
 use crate::math::to_parry;
 use crate::problem::Problem;
@@ -38,22 +38,20 @@ const SAME_POINT_PER_RADIUS: f64 = 0.05;
 /// at most [`MAX_GAP_STATES`], narrowest gaps first, in a fixed order.
 /// Empty where rotations are not free or a coordinate is locked (the
 /// attitudes and midpoints would leave the space), and where the start or
-/// a pose goal is in a tight spot.
+/// a pose goal is hemmed in.
 pub fn gap_states(problem: &Problem, checker: &mut Checker<'_>) -> Vec<State> {
     let space = &problem.space;
     if !matches!(space.rotations(), Rotations::Full) || space.free_position().contains(&false) {
         return Vec::new();
     }
     let r = space.radius();
-    // A start or pose goal in a tight spot has its straight escapes
-    // already (see `super::straight::escape`): there the narrow place is
-    // most likely where the part starts or ends (a shaft in its case), and
-    // the gaps elsewhere in the world are seldom the way.
-    let tight = TIGHT_PER_RADIUS * r;
+    // A start or pose goal hemmed in has its straight escapes already
+    // (see `super::straight::escape`): there the narrow place is most
+    // likely where the part starts or ends (a shaft in its case), and the
+    // gaps elsewhere in the world are seldom the way.
     let ends = std::iter::once(problem.start).chain(problem.goal.target());
     for end in ends {
-        let (d, capped) = checker.clearance_capped(&end, tight);
-        if !capped && d < tight {
+        if hemmed_in(problem, checker, &end).is_some() {
             return Vec::new();
         }
     }

@@ -13,7 +13,7 @@ use crate::validity::Checker;
 /// A root whose clearance is below this fraction of the part's radius,
 /// and which is blocked this far away along at least half its straight
 /// directions, is in a tight spot and gets escape branches.
-pub(super) const TIGHT_PER_RADIUS: f64 = 0.1;
+const TIGHT_PER_RADIUS: f64 = 0.1;
 /// Straight branches (blocked ways out, escapes) step at least this share
 /// of the space's extent, whatever the planner's range: a range of 1e-5 m
 /// grew a way out of a closed room 4 m long in 400,000 certified steps,
@@ -143,6 +143,34 @@ pub(crate) fn probe_out(
     None
 }
 
+/// For a state in a tight spot (clearance below [`TIGHT_PER_RADIUS`] of
+/// the part's radius) that is hemmed in, not merely near one surface (a
+/// piano on its casters): at least half its straight directions blocked a
+/// tight clearance's length away. Then the directions that are free there
+/// (a direction blocked that near would grow a stub that reaches no mouth,
+/// and costs a distance query per gap's width to find its end).
+pub(super) fn hemmed_in(
+    problem: &Problem,
+    checker: &mut Checker<'_>,
+    s: &State,
+) -> Option<Vec<nalgebra::Vector3<f64>>> {
+    let tight = TIGHT_PER_RADIUS * problem.space.radius();
+    let (d, capped) = checker.clearance_capped(s, tight);
+    if capped || d >= tight {
+        return None;
+    }
+    let mut dirs = straight_directions(checker, s);
+    let all = dirs.len();
+    dirs.retain(|dir| {
+        let probe = State {
+            centre: s.centre + *dir * tight,
+            ..*s
+        };
+        checker.is_valid(&probe)
+    });
+    (2 * (all - dirs.len()) >= all).then_some(dirs)
+}
+
 /// Straight escape branches from `tree`'s node `root` when it is in a
 /// tight spot: along each straight direction ([`straight_directions`]),
 /// certified steps towards a point [`ESCAPE_PER_SIZE`] part sizes away,
@@ -159,27 +187,9 @@ pub(crate) fn escape(
     budget: &Budget,
 ) {
     let s = tree.states[root];
-    let r = problem.space.radius();
-    let (d, capped) = checker.clearance_capped(&s, TIGHT_PER_RADIUS * r);
-    if capped || d >= TIGHT_PER_RADIUS * r {
+    let Some(dirs) = hemmed_in(problem, checker, &s) else {
         return;
-    }
-    // Hemmed in, not merely near one surface (a piano on its casters): at
-    // least half the directions blocked a tight clearance's length away.
-    // A direction blocked that near would grow a stub that reaches no
-    // mouth (and costs a distance query per gap's width to find its end).
-    let mut dirs = straight_directions(checker, &s);
-    let all = dirs.len();
-    dirs.retain(|dir| {
-        let probe = State {
-            centre: s.centre + *dir * (TIGHT_PER_RADIUS * r),
-            ..s
-        };
-        checker.is_valid(&probe)
-    });
-    if 2 * (all - dirs.len()) < all {
-        return;
-    }
+    };
     let b = checker.part_box(&s);
     let size = (0..3).map(|k| b.maxs[k] - b.mins[k]).fold(0.0, f64::max);
     for dir in dirs {
