@@ -306,23 +306,7 @@ fn write_mesh_stl(
         .iter()
         .map(|t| t.map(|i| at * m.vertices[i as usize]))
         .collect();
-    write_stl(path, &triangles);
-}
-
-/// Writes a binary STL.
-fn write_stl(path: &std::path::Path, triangles: &[[Point3<f64>; 3]]) {
-    let mut out = vec![0u8; 80];
-    out.extend((triangles.len() as u32).to_le_bytes());
-    for t in triangles {
-        out.extend([0u8; 12]);
-        for p in t {
-            for c in [p.x, p.y, p.z] {
-                out.extend((c as f32).to_le_bytes());
-            }
-        }
-        out.extend([0u8; 2]);
-    }
-    std::fs::write(path, out).expect("writes the STL");
+    support::write_stl(path, &triangles);
 }
 
 /// A CAD export: the peg and the block as meshes whose vertices are in the
@@ -341,8 +325,8 @@ fn a_cad_mesh_peg_leaves_its_tilted_mesh_hole_along_its_axis() {
         .iter()
         .flat_map(|b| box_triangles(&tilt, b))
         .collect();
-    write_stl(&dir.join("hole.stl"), &hole);
-    write_stl(&dir.join("peg.stl"), &box_triangles(&tilt, &peg_box));
+    support::write_stl(&dir.join("hole.stl"), &hole);
+    support::write_stl(&dir.join("peg.stl"), &box_triangles(&tilt, &peg_box));
     for name in ["hole", "peg"] {
         let urdf = format!(
             "<?xml version=\"1.0\"?>\n<robot name=\"{name}\"><link name=\"base\"><collision>\

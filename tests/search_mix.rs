@@ -61,13 +61,23 @@ fn the_default_mix_threads_a_peg_through_a_plates_hole_from_free_space() {
         &[],
     )
     .expect("models load");
+    let setup = Setup::new(&m, threading_options()).expect("consistent");
+    for seed in 1..=4 {
+        let sol = support::solves_certified(&m, &setup, seed, &format!("seed {seed}"));
+        assert!(sol.searches.varied, "seed {seed}: won by the plain search");
+        assert!(sol.stats().grafted > 0, "seed {seed}: no local tree met");
+    }
+}
+
+/// The start and goal on either side of the plate in the x = 0 plane.
+fn threading_options() -> Options {
     let pose = |x, y, z, r, p, w| {
         nalgebra::Isometry3::from_parts(
             nalgebra::Translation3::new(x, y, z),
             nalgebra::UnitQuaternion::from_euler_angles(r, p, w),
         )
     };
-    let opts = Options {
+    Options {
         start: pose(-0.25, 0.1, 0.05, 0.3, 1.2, 0.2),
         goal: GoalChoice::Pose {
             pose: pose(0.25, -0.1, -0.05, -0.2, 1.4, 0.3),
@@ -80,10 +90,51 @@ fn the_default_mix_threads_a_peg_through_a_plates_hole_from_free_space() {
         )),
         max_iterations: Some(5_000),
         ..Options::default()
+    }
+}
+
+/// The same plate as one closed triangle mesh, the way a CAD export
+/// comes: a 16-gon annulus 30 mm thick, the hole's apothem 20 mm. Its
+/// gaps come from rays across the mesh's own walls.
+#[test]
+fn the_default_mix_threads_a_peg_through_a_mesh_plates_hole() {
+    use nalgebra::Point3;
+    let (n, apothem, outer, half) = (16, 0.020, 0.5, 0.015);
+    let corner = |radius: f64, x: f64, k: usize| {
+        let a = std::f64::consts::TAU * (k as f64 + 0.5) / n as f64;
+        Point3::new(x, radius * a.cos(), radius * a.sin())
     };
-    let setup = Setup::new(&m, opts).expect("consistent");
-    for seed in 1..=4 {
-        let sol = support::solves_certified(&m, &setup, seed, &format!("seed {seed}"));
+    let inner = apothem / (std::f64::consts::PI / n as f64).cos();
+    let mut triangles = Vec::new();
+    for k in 0..n {
+        let j = (k + 1) % n;
+        let (fi, fo) = (|k| corner(inner, half, k), |k| corner(outer, half, k));
+        let (bi, bo) = (|k| corner(inner, -half, k), |k| corner(outer, -half, k));
+        triangles.extend([
+            [fi(k), fo(k), fo(j)],
+            [fi(k), fo(j), fi(j)],
+            [bi(k), bo(j), bo(k)],
+            [bi(k), bi(j), bo(j)],
+            [fo(k), bo(k), bo(j)],
+            [fo(k), bo(j), fo(j)],
+            [fi(k), bi(j), bi(k)],
+            [fi(k), fi(j), bi(j)],
+        ]);
+    }
+    let dir = tempfile::tempdir().expect("temp dir");
+    support::write_stl(&dir.path().join("plate.stl"), &triangles);
+    let world = dir.path().join("plate.urdf");
+    std::fs::write(
+        &world,
+        r#"<robot name="plate"><link name="plate"><collision>
+        <geometry><mesh filename="plate.stl"/></geometry></collision></link></robot>"#,
+    )
+    .expect("writes the URDF");
+    let m = Models::load("tests/urdf/peg_round_36_150.urdf".as_ref(), &world, &[])
+        .expect("models load");
+    let setup = Setup::new(&m, threading_options()).expect("consistent");
+    for seed in 1..=2 {
+        let sol = support::solves_certified(&m, &setup, seed, &format!("mesh plate seed {seed}"));
         assert!(sol.searches.varied, "seed {seed}: won by the plain search");
         assert!(sol.stats().grafted > 0, "seed {seed}: no local tree met");
     }

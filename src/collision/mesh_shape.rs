@@ -185,6 +185,41 @@ impl MeshShape {
         self.placed(pose) * self.vertices()[0]
     }
 
+    /// Gaps across the surface's free side: from the centroids of up to
+    /// `max` triangles (evenly spaced through the list), a ray along each
+    /// side of the normal to the first triangle it meets within `reach`.
+    /// Each hit is `(midpoint, unit direction, width)` placed at `pose`
+    /// (the element's): the walls of a hole through a plate face each
+    /// other across it, and the midpoints lie on its axis.
+    pub fn gaps_across(&self, pose: &Pose, reach: f64, max: usize) -> Vec<(Vector, Vector, f64)> {
+        use parry3d_f64::query::{Ray, RayCast};
+        let placed = self.placed(pose);
+        let n = self.num_triangles();
+        let stride = n.div_ceil(max.max(1)).max(1);
+        // Off the surface by a hair, so the ray does not meet its own
+        // triangle; hits within the same hair are that triangle's edges.
+        let hair = 1e-9 * self.radius.max(f64::MIN_POSITIVE);
+        let mut out = Vec::new();
+        for i in (0..n).step_by(stride) {
+            let Some(normal) = self.normals[i] else {
+                continue;
+            };
+            let t = self.mesh.triangle(i as u32);
+            let c = (t.a + t.b + t.c) / 3.0;
+            for dir in [normal, -normal] {
+                let ray = Ray::new(c + dir * hair, dir);
+                if let Some(toi) = self.mesh.cast_local_ray(&ray, reach, false)
+                    && toi > hair
+                {
+                    let width = toi + hair;
+                    let mid = c + dir * (width * 0.5);
+                    out.push((placed * mid, placed.rotation * dir, width));
+                }
+            }
+        }
+        out
+    }
+
     /// Number of triangles.
     pub fn num_triangles(&self) -> usize {
         self.mesh.num_triangles()

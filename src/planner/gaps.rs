@@ -6,9 +6,11 @@
 //! a 30 mm plate must be within about 0.1 rad of the hole's axis, and
 //! within 2 mm of it), bridge-test states hardly more often. Here each
 //! pair of world primitives a little apart gives the midpoint of their
-//! closest points, and there the part is tried in the attitudes that put
-//! one of its frames square to one of the pair's (the signed-axis turns);
-//! the free ones are the candidates, nearest gaps first.
+//! closest points, and each world mesh the midpoints of rays cast across
+//! its free side from its triangles (a hole's walls face each other
+//! across its axis); there the part is tried in the attitudes that put
+//! one of its frames square to one of the shapes' (the signed-axis
+//! turns); the free ones are the candidates, narrowest gaps first.
 
 use nalgebra::{UnitQuaternion, Vector3};
 use parry3d_f64::query::{ClosestPoints, closest_points};
@@ -30,11 +32,13 @@ pub const MAX_GAP_STATES: usize = 16;
 const MAX_PAIRS: usize = 4096;
 /// Distinct part frames, and frames per pair, tried.
 const MAX_FRAMES: usize = 3;
+/// Triangles of each world mesh whose gaps are looked for, at most.
+const MAX_MESH_RAYS: usize = 512;
 /// Midpoints closer than this share of the part's radius are one gap.
 const SAME_POINT_PER_RADIUS: f64 = 0.05;
 
-/// Free states in gaps between world primitives wider than the part's
-/// least width and at most its diameter:
+/// Free states in gaps between world primitives, or across a world mesh,
+/// wider than the part's least width and at most its diameter:
 /// at most [`MAX_GAP_STATES`], narrowest gaps first, in a fixed order.
 /// Empty where rotations are not free or a coordinate is locked (the
 /// attitudes and midpoints would leave the space), and where the start or
@@ -73,11 +77,12 @@ pub fn gap_states(problem: &Problem, checker: &mut Checker<'_>) -> Vec<State> {
         })
         .fold(f64::INFINITY, f64::min);
     let world = checker.world();
-    let shapes: Vec<_> = world
+    let (indices, shapes): (Vec<usize>, Vec<_>) = world
         .shapes()
         .iter()
-        .filter(|s| matches!(s.shape, Shape::Convex(_)))
-        .collect();
+        .enumerate()
+        .filter(|(_, s)| matches!(s.shape, Shape::Convex(_)))
+        .unzip();
     // Pairs whose boxes are apart by at most the part's diameter, nearest
     // boxes first.
     let boxes: Vec<_> = shapes.iter().map(|s| s.shape.aabb(&s.pose)).collect();
@@ -108,12 +113,32 @@ pub fn gap_states(problem: &Problem, checker: &mut Checker<'_>) -> Vec<State> {
         }
         let m = (pa + pb) * 0.5;
         let n = (pb - pa) / d;
+        let mut frames = frames_of(&sa.shape, sa.pose.rotation);
+        frames.extend(frames_of(&sb.shape, sb.pose.rotation));
         points.push(Gap {
             width: d,
             mid: Vector3::new(m.x, m.y, m.z),
             across: Vector3::new(n.x, n.y, n.z),
-            pair: (a, b),
+            frames,
+            pair: (indices[a], indices[b]),
         });
+    }
+    // Across world meshes: their surfaces' own facing walls.
+    for (k, w) in world.shapes().iter().enumerate() {
+        let Shape::Mesh(mesh) = &w.shape else {
+            continue;
+        };
+        for (m, n, d) in mesh.gaps_across(&w.pose, 2.0 * r, MAX_MESH_RAYS) {
+            if d > width {
+                points.push(Gap {
+                    width: d,
+                    mid: Vector3::new(m.x, m.y, m.z),
+                    across: Vector3::new(n.x, n.y, n.z),
+                    frames: frames_of(&w.shape, w.pose.rotation),
+                    pair: (k, k),
+                });
+            }
+        }
     }
     points.sort_by(|x, y| x.width.total_cmp(&y.width).then(x.pair.cmp(&y.pair)));
     let mut kept_points: Vec<Vector3<f64>> = Vec::new();
@@ -123,7 +148,8 @@ pub fn gap_states(problem: &Problem, checker: &mut Checker<'_>) -> Vec<State> {
         width: d,
         mid: m,
         across: n,
-        pair: (a, b),
+        frames,
+        ..
     } in points
     {
         if kept_points.len() == MAX_POINTS || out.len() == MAX_GAP_STATES {
@@ -136,14 +162,7 @@ pub fn gap_states(problem: &Problem, checker: &mut Checker<'_>) -> Vec<State> {
             continue;
         }
         kept_points.push(m);
-        let pair_frames = distinct(
-            [shapes[a].pose.rotation, shapes[b].pose.rotation]
-                .iter()
-                .map(|q| {
-                    UnitQuaternion::new_normalize(nalgebra::Quaternion::new(q.w, q.x, q.y, q.z))
-                })
-                .collect(),
-        );
+        let pair_frames = distinct(frames);
         // The first free attitude at this gap (more would be one local
         // tree's worth of the same gap).
         'attitudes: for fw in &pair_frames {
@@ -178,8 +197,21 @@ struct Gap {
     mid: Vector3<f64>,
     /// Unit direction from the first's closest point to the second's.
     across: Vector3<f64>,
-    /// Their indices among the world's primitives.
+    /// The frames of the shapes on either side (a mesh's: its own and its
+    /// surface's principal axes), to turn the part square to.
+    frames: Vec<UnitQuaternion<f64>>,
+    /// Their indices among the world's shapes (a mesh's twice).
     pair: (usize, usize),
+}
+
+/// A world shape's frames as rotations (world frame): its own, and a
+/// mesh's surface's principal axes.
+fn frames_of(shape: &Shape, r: parry3d_f64::math::Rotation) -> Vec<UnitQuaternion<f64>> {
+    let r = UnitQuaternion::new_normalize(nalgebra::Quaternion::new(r.w, r.x, r.y, r.z));
+    match shape {
+        Shape::Mesh(m) => vec![r, r * m.principal_axes()],
+        Shape::Convex(_) => vec![r],
+    }
 }
 
 /// Width along unit `n` of the convex hull of the part's primitives at

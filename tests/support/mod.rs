@@ -1,6 +1,6 @@
 //! Helpers shared by the tests: seeded random poses, a closed-form
 //! triangle-triangle distance (independent of GJK), a minimal binary
-//! STL reader for the generated SM-465 meshes, a bored block, where
+//! STL reader for the generated SM-465 meshes and a writer, a bored block, where
 //! example-robot-data is installed, and a dense re-check of paths.
 #![allow(dead_code)]
 
@@ -453,4 +453,20 @@ pub fn input_error(args: &[&str]) -> String {
     assert_eq!(text.trim_end().lines().count(), 1, "not one line: {text}");
     assert!(!text.contains("panicked"), "{text}");
     text
+}
+
+/// Writes a binary STL.
+pub fn write_stl(path: &std::path::Path, triangles: &[[Point3<f64>; 3]]) {
+    let mut out = vec![0u8; 80];
+    out.extend((triangles.len() as u32).to_le_bytes());
+    for t in triangles {
+        out.extend([0u8; 12]);
+        for p in t {
+            for c in [p.x, p.y, p.z] {
+                out.extend((c as f32).to_le_bytes());
+            }
+        }
+        out.extend([0u8; 2]);
+    }
+    std::fs::write(path, out).expect("writes the STL");
 }
