@@ -111,8 +111,8 @@ pub fn gap_states(problem: &Problem, checker: &mut Checker<'_>) -> Vec<State> {
         if d <= width {
             continue;
         }
-        let m = (pa + pb) * 0.5;
         let n = (pb - pa) / d;
+        let m = centred((pa + pb) * 0.5, n, (ca, &sa.pose), (cb, &sb.pose));
         let mut frames = frames_of(&sa.shape, sa.pose.rotation);
         frames.extend(frames_of(&sb.shape, sb.pose.rotation));
         points.push(Gap {
@@ -229,6 +229,35 @@ fn hull_width(checker: &Checker<'_>, s: &State, n: &Vector3<f64>) -> Option<f64>
         lo = lo.min(c.support_point(&pose, -n).dot(n));
     }
     Some(hi - lo)
+}
+
+/// `m` moved, square to `n`, to the middle of where the two shapes face
+/// each other: two walls beside a door have closest points anywhere on
+/// their facing ends (parry returns a corner's), and the part fits the
+/// door halfway up it, not at the floor. Along each axis of the first
+/// shape's frame that is roughly square to `n` (made square), to the
+/// middle of the overlap of the two shapes' extents, where they overlap.
+fn centred(
+    m: parry3d_f64::math::Vector,
+    n: parry3d_f64::math::Vector,
+    (ca, pa): (&Convex, &parry3d_f64::math::Pose),
+    (cb, pb): (&Convex, &parry3d_f64::math::Pose),
+) -> parry3d_f64::math::Vector {
+    let mut m = m;
+    for k in 0..3 {
+        let axis = pa.rotation * parry3d_f64::math::Vector::AXES[k];
+        if axis.dot(n).abs() > 0.5 {
+            continue;
+        }
+        let u = (axis - n * axis.dot(n)).normalize();
+        let extent = |c: &Convex, p| (c.support_point(p, -u).dot(u), c.support_point(p, u).dot(u));
+        let ((la, ha), (lb, hb)) = (extent(ca, pa), extent(cb, pb));
+        let (lo, hi) = (la.max(lb), ha.min(hb));
+        if lo <= hi {
+            m += u * ((lo + hi) * 0.5 - m.dot(u));
+        }
+    }
+    m
 }
 
 /// Closest points of two placed primitives within `margin` (world frame).
