@@ -22,8 +22,8 @@ use crate::problem::Problem;
 use crate::space::{Rotations, State};
 use crate::validity::Checker;
 
-/// Gap midpoints tried at most (the nearest pairs' first): each costs a
-/// boolean check per attitude.
+/// Gap midpoints tried at most (the narrowest gaps' first): each costs a
+/// boolean check per attitude until one is free.
 const MAX_POINTS: usize = 12;
 /// Gap states kept at most.
 pub const MAX_GAP_STATES: usize = 16;
@@ -189,11 +189,12 @@ pub fn gap_states(problem: &Problem, checker: &mut Checker<'_>) -> Vec<State> {
     out
 }
 
-/// The gap between two world primitives.
+/// The gap between two world primitives, or across a world mesh.
 struct Gap {
     /// Distance between them.
     width: f64,
-    /// Midpoint of their closest points.
+    /// Midpoint of their closest points (see [`centred`]), or of a ray
+    /// across the mesh.
     mid: Vector3<f64>,
     /// Unit direction from the first's closest point to the second's.
     across: Vector3<f64>,
