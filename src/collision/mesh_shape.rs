@@ -220,6 +220,11 @@ impl MeshShape {
         out
     }
 
+    /// The triangles' vertex indices.
+    pub fn indices(&self) -> &[[u32; 3]] {
+        self.mesh.indices()
+    }
+
     /// Number of triangles.
     pub fn num_triangles(&self) -> usize {
         self.mesh.num_triangles()

@@ -49,6 +49,10 @@ pub struct RigidPart {
     /// Tells scratch caches which part filled them (clones share it: the
     /// part is immutable).
     id: u64,
+    /// The symmetries about [`Self::centre`], found when first asked (see
+    /// `symmetry.rs`): a mesh's matching costs a hash per vertex and
+    /// triangle, and every plan's post-processing asks.
+    pub(super) symmetries: std::sync::OnceLock<Vec<Mat3>>,
 }
 
 impl RigidPart {
@@ -113,6 +117,7 @@ impl RigidPart {
             bounds: (lo, hi),
             rot,
             id: next_model_id(),
+            symmetries: std::sync::OnceLock::new(),
         })
     }
 
