@@ -61,11 +61,17 @@ fn the_default_mix_threads_a_peg_through_a_plates_hole_from_free_space() {
         &[],
     )
     .expect("models load");
-    let setup = Setup::new(&m, threading_options()).expect("consistent");
-    for seed in 1..=4 {
-        let sol = support::solves_certified(&m, &setup, seed, &format!("seed {seed}"));
-        assert!(sol.searches.varied, "seed {seed}: won by the plain search");
-        assert!(sol.stats().grafted > 0, "seed {seed}: no local tree met");
+    threads_through(&m, 1..=4, "plate");
+}
+
+/// Each seed solves, certified, by the varied search through a local tree.
+fn threads_through(m: &Models, seeds: std::ops::RangeInclusive<u64>, what: &str) {
+    let setup = Setup::new(m, threading_options()).expect("consistent");
+    for seed in seeds {
+        let label = format!("{what} seed {seed}");
+        let sol = support::solves_certified(m, &setup, seed, &label);
+        assert!(sol.searches.varied, "{label}: won by the plain search");
+        assert!(sol.stats().grafted > 0, "{label}: no local tree met");
     }
 }
 
@@ -132,12 +138,7 @@ fn the_default_mix_threads_a_peg_through_a_mesh_plates_hole() {
     .expect("writes the URDF");
     let m = Models::load("tests/urdf/peg_round_36_150.urdf".as_ref(), &world, &[])
         .expect("models load");
-    let setup = Setup::new(&m, threading_options()).expect("consistent");
-    for seed in 1..=2 {
-        let sol = support::solves_certified(&m, &setup, seed, &format!("mesh plate seed {seed}"));
-        assert!(sol.searches.varied, "seed {seed}: won by the plain search");
-        assert!(sol.stats().grafted > 0, "seed {seed}: no local tree met");
-    }
+    threads_through(&m, 1..=2, "mesh plate");
 }
 
 #[test]
